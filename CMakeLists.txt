@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.14...3.29)
+project(FeaturePreservingSmoothing VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(CGAL REQUIRED)
+find_package(Eigen3 3.3 QUIET)
+include(CGAL_Eigen3_support)
+find_package(TBB QUIET)
+include(CGAL_TBB_support)
+
+# The header-only library.
+add_library(FeaturePreservingSmoothing INTERFACE)
+add_library(FeaturePreservingSmoothing::FeaturePreservingSmoothing ALIAS FeaturePreservingSmoothing)
+target_include_directories(FeaturePreservingSmoothing INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(FeaturePreservingSmoothing INTERFACE cxx_std_17)
+target_link_libraries(FeaturePreservingSmoothing INTERFACE CGAL::CGAL)
+
+# The pieces of the command-line tool that the tests use too.
+find_package(CLI11 QUIET)
+add_library(fpsmooth_tools STATIC src/mesh_io.cpp src/noise.cpp src/metrics.cpp src/demo_cube.cpp)
+target_include_directories(fpsmooth_tools PUBLIC src)
+target_link_libraries(fpsmooth_tools PUBLIC FeaturePreservingSmoothing)
+if(TARGET CGAL::TBB_support)
+  target_link_libraries(fpsmooth_tools PUBLIC CGAL::TBB_support)
+endif()
+
+add_executable(fpsmooth src/fpsmooth.cpp)
+target_compile_definitions(fpsmooth PRIVATE FPSMOOTH_VERSION="${PROJECT_VERSION}")
+target_link_libraries(fpsmooth PRIVATE fpsmooth_tools)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(fpsmooth PRIVATE CLI11::CLI11)
+endif()
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(test)
+endif()
+
+# Installation and the package config for find_package(FeaturePreservingSmoothing).
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS FeaturePreservingSmoothing EXPORT FeaturePreservingSmoothingTargets)
+install(TARGETS fpsmooth RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+set(FPS_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/FeaturePreservingSmoothing)
+install(EXPORT FeaturePreservingSmoothingTargets NAMESPACE FeaturePreservingSmoothing::
+        DESTINATION ${FPS_CMAKE_DIR})
+configure_package_config_file(cmake/FeaturePreservingSmoothingConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/FeaturePreservingSmoothingConfig.cmake INSTALL_DESTINATION ${FPS_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/FeaturePreservingSmoothingConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/FeaturePreservingSmoothingConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/FeaturePreservingSmoothingConfigVersion.cmake
+        DESTINATION ${FPS_CMAKE_DIR})

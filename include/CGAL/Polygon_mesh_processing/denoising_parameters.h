@@ -1,0 +1,139 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Named parameters of the feature-preserving smoothing package: the package's own
+// tags, a pack class that chains them with CGAL's, and the free functions that start
+// a chain or append package entries to a pack built with `CGAL::parameters`.
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_DENOISING_PARAMETERS_H
+#define CGAL_POLYGON_MESH_PROCESSING_DENOISING_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+
+#include <type_traits>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+
+/// \ingroup PkgFeaturePreservingSmoothingRef
+/// The face-normal filter that `feature_preserving_smoothing()` applies before each
+/// vertex update.
+enum class Normal_filter
+{
+  FEATURE_WEIGHTED, ///< eqs. 10-11: the mean where the surface is smooth, the nearest normal at features (default)
+  MEAN,             ///< eqs. 2-3: area-weighted mean over the 1-ring face neighbourhood
+  ANGLE_MEDIAN,     ///< eq. 1: the neighbour normal with the least sum of angles to the others
+  NEAREST           ///< eq. 9: the neighbour normal nearest to the face's own
+};
+
+/// Tags of the package's own named parameters. They live here, not in
+/// `CGAL::internal_np`, so that they never collide with CGAL's list.
+namespace denoising_np {
+enum sigma_t { sigma };
+enum normal_filter_t { normal_filter };
+enum vertex_update_iterations_t { vertex_update_iterations };
+enum convergence_tolerance_t { convergence_tolerance };
+enum face_feature_measure_map_t { face_feature_measure_map };
+} // namespace denoising_np
+
+// Every entry a `Denoising_parameters` pack can chain: the package's tags and the CGAL
+// tags that `feature_preserving_smoothing()` documents. X(tag type, member name).
+#define CGAL_PMP_DENOISING_PACKAGE_PARAMETERS(X)                                        \
+  X(CGAL::Polygon_mesh_processing::denoising_np::sigma_t, sigma)                         \
+  X(CGAL::Polygon_mesh_processing::denoising_np::normal_filter_t, normal_filter)         \
+  X(CGAL::Polygon_mesh_processing::denoising_np::vertex_update_iterations_t,             \
+    vertex_update_iterations)                                                            \
+  X(CGAL::Polygon_mesh_processing::denoising_np::convergence_tolerance_t,                \
+    convergence_tolerance)                                                               \
+  X(CGAL::Polygon_mesh_processing::denoising_np::face_feature_measure_map_t,             \
+    face_feature_measure_map)
+
+#define CGAL_PMP_DENOISING_CGAL_PARAMETERS(X)                                           \
+  X(CGAL::internal_np::number_of_iterations_t, number_of_iterations)                     \
+  X(CGAL::internal_np::vertex_point_t, vertex_point_map)                                 \
+  X(CGAL::internal_np::geom_traits_t, geom_traits)                                       \
+  X(CGAL::internal_np::vertex_is_constrained_t, vertex_is_constrained_map)               \
+  X(CGAL::internal_np::edge_is_constrained_t, edge_is_constrained_map)                   \
+  X(CGAL::internal_np::face_index_t, face_index_map)                                     \
+  X(CGAL::internal_np::vertex_index_t, vertex_index_map)                                 \
+  X(CGAL::internal_np::callback_t, callback)
+
+/// \ingroup PkgFeaturePreservingSmoothingRef
+/// A named-parameter pack that is a `CGAL::Named_function_parameters` (so CGAL's
+/// `get_parameter()` and `choose_parameter()` read it) and whose members chain both
+/// the package's parameters and the CGAL parameters of `feature_preserving_smoothing()`.
+/// Users never name this type: they start a chain with a free function of
+/// `denoising_parameters` or with `denoising_parameters::combine()`.
+template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
+struct Denoising_parameters : CGAL::Named_function_parameters<T, Tag, Base>
+{
+  using Cgal_pack = CGAL::Named_function_parameters<T, Tag, Base>;
+  using self = Denoising_parameters<T, Tag, Base>;
+
+  Denoising_parameters(const T& v) : Cgal_pack(v) {}
+  Denoising_parameters(const T& v, const Base& b) : Cgal_pack(v, b) {}
+
+#define CGAL_PMP_DENOISING_MEMBER(TagType, name)                                        \
+  template <typename K>                                                                  \
+  Denoising_parameters<K, TagType, self> name(const K& k) const                          \
+  {                                                                                      \
+    return Denoising_parameters<K, TagType, self>(k, *this);                             \
+  }
+  CGAL_PMP_DENOISING_PACKAGE_PARAMETERS(CGAL_PMP_DENOISING_MEMBER)
+  CGAL_PMP_DENOISING_CGAL_PARAMETERS(CGAL_PMP_DENOISING_MEMBER)
+#undef CGAL_PMP_DENOISING_MEMBER
+};
+
+/// \ingroup PkgFeaturePreservingSmoothingRef
+/// Free functions that start a chain of named parameters, e.g.
+/// `denoising_parameters::sigma(0.05).normal_filter(Normal_filter::MEAN).number_of_iterations(10)`.
+namespace denoising_parameters {
+
+#define CGAL_PMP_DENOISING_STARTER(TagType, name)                                       \
+  template <typename K>                                                                  \
+  Denoising_parameters<K, TagType> name(const K& k)                                      \
+  {                                                                                      \
+    return Denoising_parameters<K, TagType>(k);                                          \
+  }
+CGAL_PMP_DENOISING_PACKAGE_PARAMETERS(CGAL_PMP_DENOISING_STARTER)
+CGAL_PMP_DENOISING_CGAL_PARAMETERS(CGAL_PMP_DENOISING_STARTER)
+#undef CGAL_PMP_DENOISING_STARTER
+
+/// returns `pack` itself: the end of the recursion of the variadic `combine()`.
+template <typename Pack>
+Pack combine(const Pack& pack)
+{
+  return pack;
+}
+
+/// appends single-entry packs (as made by the free functions of this namespace) to
+/// `pack`, typically one built with `CGAL::parameters`:
+/// `combine(CGAL::parameters::number_of_iterations(5), denoising_parameters::sigma(0.1))`.
+/// The result chains further with the members of `Denoising_parameters`.
+template <typename Pack, typename T, typename Tag, typename... Rest>
+auto combine(const Pack& pack,
+             const Denoising_parameters<T, Tag, CGAL::internal_np::No_property>& entry,
+             const Rest&... rest)
+{
+  return combine(Denoising_parameters<T, Tag, Pack>(entry.v, pack), rest...);
+}
+
+} // namespace denoising_parameters
+
+namespace internal {
+
+template <typename T, typename Tag, typename Base>
+std::true_type is_named_function_parameters_impl(const CGAL::Named_function_parameters<T, Tag, Base>*);
+std::false_type is_named_function_parameters_impl(...);
+
+// True for every named-parameter pack, CGAL's or the package's: guards overloads whose
+// first argument could otherwise bind a pack held in a non-const variable.
+template <typename T>
+constexpr bool is_named_function_parameters =
+  decltype(is_named_function_parameters_impl(static_cast<std::remove_reference_t<T>*>(nullptr)))::value;
+
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_POLYGON_MESH_PROCESSING_DENOISING_PARAMETERS_H

@@ -1,0 +1,212 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_FACE_NEIGHBORHOODS_H
+#define CGAL_POLYGON_MESH_PROCESSING_FACE_NEIGHBORHOODS_H
+
+#include <CGAL/Polygon_mesh_processing/denoising_parameters.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compressed_rows.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+
+/// \ingroup PkgFeaturePreservingSmoothingRef
+/// The 1-ring face neighbourhoods N(T) of a set of triangles (section 2.1 of the paper):
+/// for every triangle T, the triangles of the set that share at least one vertex with
+/// T, T itself excluded. Faces are numbered 0 .. `size()`-1 in the order of the range
+/// they were computed from; `neighbors(i)` lists these numbers, in increasing order.
+/// Made by `compute_face_neighborhoods()`.
+///
+/// \tparam TriangleMesh a model of `FaceGraph`
+template <typename TriangleMesh>
+class Face_neighborhoods
+{
+public:
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  using Index = internal::Feature_preserving_smoothing::Index;
+  using Index_range = internal::Feature_preserving_smoothing::Index_span;
+
+  /// the number of faces in the set
+  std::size_t size() const { return faces_.size(); }
+  /// the face numbered `i`
+  face_descriptor face(std::size_t i) const { return faces_[i]; }
+  /// the numbers of the faces of N(T) for T = `face(i)`, T excluded, in increasing order
+  Index_range neighbors(std::size_t i) const { return rows_.row(i); }
+
+  /// \cond SKIP_IN_MANUAL
+  Face_neighborhoods(std::vector<face_descriptor> faces,
+                     internal::Feature_preserving_smoothing::Compressed_rows rows)
+    : faces_(std::move(faces)), rows_(std::move(rows))
+  {}
+  const std::vector<face_descriptor>& faces() const { return faces_; }
+  const internal::Feature_preserving_smoothing::Compressed_rows& rows() const { return rows_; }
+  /// \endcond
+
+private:
+  std::vector<face_descriptor> faces_;
+  internal::Feature_preserving_smoothing::Compressed_rows rows_;
+};
+
+namespace internal {
+namespace Feature_preserving_smoothing {
+
+constexpr std::size_t no_index = (std::numeric_limits<std::size_t>::max)();
+
+// Maps the index of every face of `tmesh` (through `fim`) to its position in `faces`,
+// or to `no_index` for a face outside `faces`.
+template <typename TriangleMesh, typename FaceIndexMap, typename FaceList>
+std::vector<std::size_t> positions_in_list(const TriangleMesh& tmesh, FaceIndexMap fim,
+                                           const FaceList& faces)
+{
+  std::size_t size = 0;
+  for(auto f : CGAL::faces(tmesh))
+    size = (std::max)(size, std::size_t(get(fim, f)) + 1);
+  std::vector<std::size_t> position(size, no_index);
+  for(std::size_t i = 0; i < faces.size(); ++i)
+    position[get(fim, faces[i])] = i;
+  return position;
+}
+
+// Appends to `out` the faces of the set met when turning around the target vertex of
+// `h` from face(h), in both directions, stopping at a border, a constrained edge or a
+// face outside the set. `face_position(f)` is `no_index` for faces outside the set.
+template <typename TriangleMesh, typename EdgeIsConstrainedMap, typename FacePosition>
+void collect_fan_around_target(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h,
+                               const TriangleMesh& tmesh, EdgeIsConstrainedMap ecm,
+                               const FacePosition& face_position, std::vector<Index>& out)
+{
+  const auto start_face = face(h, tmesh);
+  // the step limit only guards against corrupted combinatorics
+  const std::size_t max_steps = num_faces(tmesh) + 1;
+
+  // turns across the edge of next(g), then of g: returns whether a full turn happened
+  auto turn = [&](bool across_next) {
+    auto g = h;
+    for(std::size_t step = 0; step < max_steps; ++step)
+    {
+      const auto crossed = across_next ? next(g, tmesh) : g;
+      if(get(ecm, edge(crossed, tmesh)))
+        return false;
+      const auto opp = opposite(crossed, tmesh);
+      if(is_border(opp, tmesh))
+        return false;
+      const auto f = face(opp, tmesh);
+      if(f == start_face)
+        return true;
+      const std::size_t p = face_position(f);
+      if(p == no_index)
+        return false;
+      out.push_back(Index(p));
+      g = across_next ? opp : prev(opp, tmesh);
+    }
+    return false;
+  };
+  if(!turn(true))
+    turn(false);
+}
+
+} // namespace Feature_preserving_smoothing
+} // namespace internal
+
+/// \ingroup PkgFeaturePreservingSmoothingRef
+/// \brief computes the 1-ring face neighbourhood N(T) of every triangle T of `faces`:
+/// the triangles of `faces` that share a vertex with T.
+///
+/// Around each vertex of T, the neighbourhood stops at constrained edges, so normals
+/// are never averaged across a feature line that the user marked. It is computed once
+/// and reused by every normal filter and every iteration.
+///
+/// \tparam FaceRange a model of `Range` with value type `face_descriptor`
+/// \tparam TriangleMesh a model of `FaceGraph`
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param faces the triangles whose neighbourhoods are computed; neighbours are taken
+///              from this range only. Faces of degree other than three are skipped.
+/// \param tmesh the mesh `faces` belong to
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{edge_is_constrained_map}
+///     \cgalParamDescription{a property map telling which edges no neighbourhood crosses}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `edge_descriptor` as key and `bool` as value}
+///     \cgalParamDefault{no edge is constrained}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map giving each face of `tmesh` a unique index in `[0, num_faces(tmesh))`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and `std::size_t` as value}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the neighbourhoods, faces numbered in the order of `faces`
+///
+/// Complexity: linear in the sum over faces of the neighbourhood sizes (about 13 per
+/// face on a regular mesh), plus a sort of each neighbourhood.
+///
+/// \sa `feature_preserving_smoothing()`
+template <typename FaceRange, typename TriangleMesh,
+          typename NamedParameters = parameters::Default_named_parameters,
+          typename = std::enable_if_t<!internal::is_named_function_parameters<TriangleMesh>>>
+Face_neighborhoods<TriangleMesh>
+compute_face_neighborhoods(const FaceRange& faces, const TriangleMesh& tmesh,
+                           const NamedParameters& np = parameters::default_values())
+{
+  using namespace internal::Feature_preserving_smoothing;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using edge_descriptor = typename boost::graph_traits<TriangleMesh>::edge_descriptor;
+  using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+
+  auto ecm = choose_parameter(get_parameter(np, internal_np::edge_is_constrained),
+                              Static_boolean_property_map<edge_descriptor, false>());
+  const auto fim = CGAL::get_initialized_face_index_map(tmesh, np);
+
+  std::vector<face_descriptor> triangles;
+  for(face_descriptor f : faces)
+    if(degree(f, tmesh) == 3)
+      triangles.push_back(f);
+
+  const std::vector<std::size_t> position = positions_in_list(tmesh, fim, triangles);
+  auto face_position = [&](face_descriptor f) { return position[get(fim, f)]; };
+
+  Compressed_rows rows;
+  std::vector<Index> neighbours;
+  for(std::size_t i = 0; i < triangles.size(); ++i)
+  {
+    neighbours.clear();
+    for(auto h : halfedges_around_face(halfedge(triangles[i], tmesh), tmesh))
+      collect_fan_around_target(h, tmesh, ecm, face_position, neighbours);
+    std::sort(neighbours.begin(), neighbours.end());
+    neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+    neighbours.erase(std::remove(neighbours.begin(), neighbours.end(), Index(i)), neighbours.end());
+    rows.push_row(neighbours.begin(), neighbours.end());
+  }
+  return Face_neighborhoods<TriangleMesh>(std::move(triangles), std::move(rows));
+}
+
+/// \ingroup PkgFeaturePreservingSmoothingRef
+/// computes the 1-ring face neighbourhoods of all faces of `tmesh`; see the overload
+/// with a face range.
+template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters,
+          typename = std::enable_if_t<internal::is_named_function_parameters<NamedParameters>>>
+Face_neighborhoods<TriangleMesh>
+compute_face_neighborhoods(const TriangleMesh& tmesh,
+                           const NamedParameters& np = parameters::default_values())
+{
+  return compute_face_neighborhoods(CGAL::faces(tmesh), tmesh, np);
+}
+
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_POLYGON_MESH_PROCESSING_FACE_NEIGHBORHOODS_H

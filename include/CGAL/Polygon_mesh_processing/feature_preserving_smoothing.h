@@ -1,0 +1,217 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Feature-preserving smoothing of triangle meshes after "Shape smoothing with feature
+// preserving weighted filters": face normals are filtered over 1-ring face
+// neighbourhoods (the mean where the surface is smooth, the nearest normal at sharp
+// features, blended by a feature measure), then vertices are moved to fit them.
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_FEATURE_PRESERVING_SMOOTHING_H
+#define CGAL_POLYGON_MESH_PROCESSING_FEATURE_PRESERVING_SMOOTHING_H
+
+#include <CGAL/Polygon_mesh_processing/denoising_parameters.h>
+#include <CGAL/Polygon_mesh_processing/face_feature_measure.h>
+#include <CGAL/Polygon_mesh_processing/face_neighborhoods.h>
+#include <CGAL/Polygon_mesh_processing/face_normal_filters.h>
+#include <CGAL/Polygon_mesh_processing/fit_vertices_to_face_normals.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/smoothing_loop.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/working_mesh.h>
+
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/tags.h>
+
+#include <functional>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+
+/// \ingroup PkgFeaturePreservingSmoothingRef
+/// What a call of `feature_preserving_smoothing()` did.
+struct Feature_preserving_smoothing_result
+{
+  unsigned int iterations = 0; ///< iterations run (fewer than asked when the tolerance stopped the loop)
+  double sigma = 0;            ///< sigma of eq. 11 used by the feature-weighted filter (given or automatic)
+};
+
+/// \ingroup PkgFeaturePreservingSmoothingRef
+/// \brief smooths the shape of a triangle mesh while keeping its sharp edges and corners,
+/// by filtering face normals and moving vertices to fit them.
+///
+/// Each iteration (section 3 of the paper) computes, for every face T, the area-weighted
+/// mean normal m(T) of its 1-ring face neighbourhood (eqs. 2-3), the neighbour normal
+/// nearest to its own e(T) (eq. 9) and the feature measure s(T) (eqs. 7-8), blends them
+/// with the Gaussian weight W(s) (eqs. 10-11), and then moves every vertex to fit the
+/// filtered normals of its faces (eqs. 4-6, a Jacobi update). Connectivity never changes.
+/// Only vertices move whose faces all belong to `faces` and that are not constrained;
+/// border vertices move too (along face normals only, so a border never shrinks inward).
+///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), `CGAL::Parallel_tag` or
+///         `CGAL::Parallel_if_available_tag`; the parallel result equals the sequential one.
+/// \tparam FaceRange a model of `Range` with value type `face_descriptor`
+/// \tparam TriangleMesh a model of `MutableFaceGraph`, of triangles
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param faces the faces to smooth; faces of degree other than three are left alone
+/// \param tmesh the mesh `faces` belong to
+/// \param np an optional sequence of named parameters among the ones listed below; the
+///        package's own come from `denoising_parameters` (see `combine()` to append them
+///        to a `CGAL::parameters` chain)
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{number_of_iterations}
+///     \cgalParamDescription{the number of normal-filter passes, each followed by the vertex update}
+///     \cgalParamType{unsigned int}
+///     \cgalParamDefault{`30`, as in the paper}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{normal_filter}
+///     \cgalParamDescription{the face-normal filter}
+///     \cgalParamType{`Normal_filter`}
+///     \cgalParamDefault{`Normal_filter::FEATURE_WEIGHTED`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{sigma}
+///     \cgalParamDescription{sigma of the feature weight W(s) = exp(-s^2 / (2 sigma^2)) of eq. 11}
+///     \cgalParamType{double}
+///     \cgalParamDefault{automatic: 0.75 times the median feature measure s of the input's faces}
+///     \cgalParamExtra{read by the feature-weighted filter only; larger values smooth more}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_update_iterations}
+///     \cgalParamDescription{Jacobi vertex-update steps per normal-filter pass, with the same target normals}
+///     \cgalParamType{unsigned int}
+///     \cgalParamDefault{`1`, as in the paper}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{convergence_tolerance}
+///     \cgalParamDescription{stop before `number_of_iterations` when no vertex moved farther than this
+///                           fraction of the mean edge length in an iteration}
+///     \cgalParamType{double}
+///     \cgalParamDefault{`0`: run every iteration}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_feature_measure_map}
+///     \cgalParamDescription{receives the feature measure s of eq. 7 of every face of `faces`, as
+///                           computed in the last iteration}
+///     \cgalParamType{a model of `WritablePropertyMap` with `face_descriptor` as key and `double` as value}
+///     \cgalParamDefault{unused}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{callback}
+///     \cgalParamDescription{called after each iteration with the fraction of iterations done;
+///                           returning `false` stops the smoothing there, with the mesh as that
+///                           iteration left it}
+///     \cgalParamType{a model of `std::function<bool(double)>`, as in CGAL's point-set functions}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tmesh`}
+///     \cgalParamType{a model of `ReadWritePropertyMap` with `vertex_descriptor` as key and
+///                    `geom_traits::Point_3` as value}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tmesh)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{geom_traits}
+///     \cgalParamDescription{an instance of a geometric traits class}
+///     \cgalParamType{a model of `Kernel`}
+///     \cgalParamDefault{a \cgal Kernel deduced from the point type}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_is_constrained_map}
+///     \cgalParamDescription{a property map telling which vertices never move}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and `bool` as value}
+///     \cgalParamDefault{no vertex is constrained}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{edge_is_constrained_map}
+///     \cgalParamDescription{a property map telling which edges normals are never averaged across,
+///                           such as the output of `detect_sharp_edges()`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `edge_descriptor` as key and `bool` as value}
+///     \cgalParamDefault{no edge is constrained}
+///     \cgalParamExtra{unlike in `angle_and_area_smoothing()`, the endpoints of a constrained edge still move}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_index_map}
+///     \cgalParamDescription{a property map giving each face a unique index in `[0, num_faces(tmesh))`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `face_descriptor` as key and `std::size_t` as value}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_index_map}
+///     \cgalParamDescription{a property map giving each vertex a unique index in `[0, num_vertices(tmesh))`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and `std::size_t` as value}
+///     \cgalParamDefault{an automatically indexed internal map}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \returns the number of iterations run and the sigma used
+///
+/// Complexity: O(F k) time per iteration for F faces and neighbourhoods of k faces
+/// (k is about 13 on a regular mesh; the angle-median filter is O(F k^2)), O(F k) memory.
+///
+/// \pre `tmesh` is a triangle mesh; the kernel has inexact constructions (e.g.
+///      `Exact_predicates_inexact_constructions_kernel`).
+///
+/// \sa `angle_and_area_smoothing()`, `smooth_shape()`, `tangential_relaxation()`,
+///     `detect_sharp_edges()`, `compute_face_neighborhoods()`, `fit_vertices_to_face_normals()`
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename FaceRange, typename TriangleMesh,
+          typename NamedParameters = parameters::Default_named_parameters,
+          typename = std::enable_if_t<!internal::is_named_function_parameters<TriangleMesh>>>
+Feature_preserving_smoothing_result
+feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
+                             const NamedParameters& np = parameters::default_values())
+{
+  namespace fps = internal::Feature_preserving_smoothing;
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  using parameters::is_default_parameter;
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+  using edge_descriptor = typename boost::graph_traits<TriangleMesh>::edge_descriptor;
+  using GT = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  using Point = typename GT::Point_3;
+
+  auto vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                              get_property_map(CGAL::vertex_point, tmesh));
+  auto vcm = choose_parameter(get_parameter(np, internal_np::vertex_is_constrained),
+                              Static_boolean_property_map<vertex_descriptor, false>());
+  auto ecm = choose_parameter(get_parameter(np, internal_np::edge_is_constrained),
+                              Static_boolean_property_map<edge_descriptor, false>());
+  const auto vim = CGAL::get_initialized_vertex_index_map(tmesh, np);
+  const auto fim = CGAL::get_initialized_face_index_map(tmesh, np);
+
+  fps::Smoothing_settings settings;
+  settings.iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 30);
+  settings.filter = choose_parameter(get_parameter(np, denoising_np::normal_filter), Normal_filter::FEATURE_WEIGHTED);
+  settings.automatic_sigma = is_default_parameter<NamedParameters, denoising_np::sigma_t>::value;
+  settings.sigma = choose_parameter(get_parameter(np, denoising_np::sigma), 0.0);
+  settings.vertex_steps = choose_parameter(get_parameter(np, denoising_np::vertex_update_iterations), 1);
+  settings.tolerance = choose_parameter(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
+  constexpr bool want_measures = !is_default_parameter<NamedParameters, denoising_np::face_feature_measure_map_t>::value;
+  settings.want_measures = want_measures;
+  settings.callback = choose_parameter(get_parameter(np, internal_np::callback), std::function<bool(double)>());
+
+  // only CGAL's tags go into CGAL's functions
+  const auto neighborhoods =
+    compute_face_neighborhoods(faces, tmesh, parameters::edge_is_constrained_map(ecm).face_index_map(fim));
+  fps::Working_mesh<TriangleMesh> wm =
+    fps::make_working_mesh(tmesh, neighborhoods.faces(), vpm, vcm, vim, fim);
+
+  std::vector<double> measures;
+  const fps::Smoothing_outcome outcome =
+    fps::run_smoothing<ConcurrencyTag>(wm, neighborhoods.rows(), settings, measures);
+  fps::write_positions<TriangleMesh, decltype(vpm), Point>(wm, vpm);
+
+  if constexpr(want_measures)
+  {
+    auto measure_map = get_parameter(np, denoising_np::face_feature_measure_map);
+    for(std::size_t i = 0; i < neighborhoods.size(); ++i)
+      put(measure_map, neighborhoods.face(i), measures.empty() ? 0.0 : measures[i]);
+  }
+  return {outcome.iterations, outcome.sigma};
+}
+
+/// \ingroup PkgFeaturePreservingSmoothingRef
+/// smooths all faces of `tmesh`; see the overload with a face range for the parameters.
+template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
+          typename NamedParameters = parameters::Default_named_parameters,
+          typename = std::enable_if_t<internal::is_named_function_parameters<NamedParameters>>>
+Feature_preserving_smoothing_result
+feature_preserving_smoothing(TriangleMesh& tmesh, const NamedParameters& np = parameters::default_values())
+{
+  return feature_preserving_smoothing<ConcurrencyTag>(CGAL::faces(tmesh), tmesh, np);
+}
+
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif // CGAL_POLYGON_MESH_PROCESSING_FEATURE_PRESERVING_SMOOTHING_H

@@ -1,0 +1,147 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The per-face kernels of the paper's normal filters and feature measure, over flat
+// arrays. Face i's neighbourhood N(T) \ {T} is `neighbors`; a degenerate face has a
+// zero normal and a zero area and is skipped wherever it appears as a neighbour.
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_NORMAL_FILTERS_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_NORMAL_FILTERS_H
+
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compressed_rows.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Feature_preserving_smoothing {
+
+// A blend or a sum of unit normals shorter than this has no usable direction.
+constexpr double min_normal_length = 1e-12;
+
+// eqs. 2-3: the area-weighted mean m(T) of the normals of N(T), T included, with
+// w(S) = 1, normalised. Opposite normals that cancel leave n(T) itself.
+inline Vec3 mean_normal(std::size_t i, Index_span neighbors,
+                        const std::vector<Vec3>& normals, const std::vector<double>& areas)
+{
+  if(is_zero(normals[i]))
+    return Vec3{};
+  Vec3 sum = areas[i] * normals[i];
+  double total_area = areas[i];
+  for(Index j : neighbors)
+  {
+    sum += areas[j] * normals[j];
+    total_area += areas[j];
+  }
+  const Vec3 m = normalized_or_zero(sum, min_normal_length * total_area);
+  return is_zero(m) ? normals[i] : m;
+}
+
+// eq. 9: e_i, the normal n_j of N(T) \ {T} nearest to n_i; n_i itself when T has no
+// usable neighbour.
+inline Vec3 nearest_normal(std::size_t i, Index_span neighbors, const std::vector<Vec3>& normals)
+{
+  const Vec3& ni = normals[i];
+  if(is_zero(ni))
+    return Vec3{};
+  Vec3 nearest = ni;
+  double best = (std::numeric_limits<double>::max)();
+  for(Index j : neighbors)
+  {
+    if(is_zero(normals[j]))
+      continue;
+    const double d = squared_length(normals[j] - ni);
+    if(d < best)
+    {
+      best = d;
+      nearest = normals[j];
+    }
+  }
+  return nearest;
+}
+
+// The angle between two unit vectors, clamped against rounding.
+inline double angle_between_unit_vectors(const Vec3& a, const Vec3& b)
+{
+  return std::acos((std::max)(-1.0, (std::min)(1.0, dot(a, b))));
+}
+
+// eq. 1: the angle median n_AMED over the window {T} U N(T), the member whose sum of
+// angles to all members is least (ties: the earliest, T first). `window` is scratch.
+inline Vec3 angle_median_normal(std::size_t i, Index_span neighbors,
+                                const std::vector<Vec3>& normals, std::vector<Index>& window,
+                                std::vector<double>& angle_sums)
+{
+  if(is_zero(normals[i]))
+    return Vec3{};
+  window.assign(1, Index(i));
+  for(Index j : neighbors)
+    if(!is_zero(normals[j]))
+      window.push_back(j);
+  angle_sums.assign(window.size(), 0.0);
+  for(std::size_t a = 0; a < window.size(); ++a)
+    for(std::size_t b = a + 1; b < window.size(); ++b)
+    {
+      const double angle = angle_between_unit_vectors(normals[window[a]], normals[window[b]]);
+      angle_sums[a] += angle;
+      angle_sums[b] += angle;
+    }
+  const std::size_t best = std::size_t(std::min_element(angle_sums.begin(), angle_sums.end()) - angle_sums.begin());
+  return normals[window[best]];
+}
+
+// eqs. 7-8: the feature measure s_i, the mean squared deviation of the normal
+// distances d_j = ||n_i - n_j||, j in N(T) \ {T}, from their median n_MED (eq. 8; for
+// an even count, the lower of the two middle values, x_((N+1)/2)). Zero when T has no
+// usable neighbour. `distances` is scratch.
+inline double feature_measure(std::size_t i, Index_span neighbors,
+                              const std::vector<Vec3>& normals, std::vector<double>& distances)
+{
+  const Vec3& ni = normals[i];
+  if(is_zero(ni))
+    return 0.0;
+  distances.clear();
+  for(Index j : neighbors)
+    if(!is_zero(normals[j]))
+      distances.push_back(length(ni - normals[j]));
+  if(distances.empty())
+    return 0.0;
+  const std::size_t n = distances.size();
+  const auto median_position = distances.begin() + (n - 1) / 2;
+  std::nth_element(distances.begin(), median_position, distances.end());
+  const double median = *median_position;
+  double sum = 0.0;
+  for(double d : distances)
+    sum += (d - median) * (d - median);
+  return sum / double(n);
+}
+
+// eq. 11: W(s) = exp(-s^2 / (2 sigma^2)); with sigma = 0, 1 for s = 0 and 0 otherwise.
+inline double feature_weight(double s, double sigma)
+{
+  if(s == 0.0)
+    return 1.0;
+  if(!(sigma > 0.0))
+    return 0.0;
+  return std::exp(-(s * s) / (2.0 * sigma * sigma));
+}
+
+// eq. 10: W(s) m + (1 - W(s)) e, normalised; e when the blend (nearly) vanishes.
+inline Vec3 feature_weighted_normal(const Vec3& mean, const Vec3& nearest, double s, double sigma)
+{
+  const double w = feature_weight(s, sigma);
+  const Vec3 blend = normalized_or_zero(w * mean + (1.0 - w) * nearest, min_normal_length);
+  return is_zero(blend) ? nearest : blend;
+}
+
+} // namespace Feature_preserving_smoothing
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,47 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_PARALLEL_FOR_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_PARALLEL_FOR_H
+
+#include <CGAL/tags.h>
+
+#include <cstddef>
+#include <type_traits>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Feature_preserving_smoothing {
+
+// Calls `chunk(begin, end)` over disjoint sub-ranges covering [0, n): in parallel with
+// TBB for `Parallel_tag`, as one call otherwise. Every caller writes only the elements
+// of its own sub-range, so the result does not depend on the split.
+template <typename ConcurrencyTag, typename Chunk>
+void parallel_for(std::size_t n, const Chunk& chunk)
+{
+#ifndef CGAL_LINKED_WITH_TBB
+  static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
+                "Parallel_tag is enabled but TBB is unavailable.");
+#else
+  if constexpr(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
+  {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024),
+                      [&](const tbb::blocked_range<std::size_t>& r) { chunk(r.begin(), r.end()); });
+    return;
+  }
+#endif
+  chunk(std::size_t(0), n);
+}
+
+} // namespace Feature_preserving_smoothing
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,87 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_SMOOTHING_LOOP_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_SMOOTHING_LOOP_H
+
+#include <CGAL/Polygon_mesh_processing/denoising_parameters.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/face_geometry.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/filter_pass.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vertex_update.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/working_mesh.h>
+
+#include <functional>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Feature_preserving_smoothing {
+
+struct Smoothing_settings
+{
+  unsigned int iterations = 30;
+  Normal_filter filter = Normal_filter::FEATURE_WEIGHTED;
+  bool automatic_sigma = true;
+  double sigma = 0;
+  unsigned int vertex_steps = 1;
+  double tolerance = 0;     // relative to the mean edge length; 0: run every iteration
+  bool want_measures = false;
+  std::function<bool(double)> callback; // told the fraction done after each iteration; false stops
+};
+
+struct Smoothing_outcome
+{
+  unsigned int iterations = 0; // normal passes run
+  double sigma = 0;            // sigma of eq. 11 used by the feature-weighted filter
+};
+
+// The iteration of section 3: filter the face normals (steps 1-4), fit the vertices
+// to them (step 5, `vertex_steps` Jacobi steps with the same targets), until
+// `iterations` passes ran or the largest move fell below the tolerance (step 6).
+// The automatic sigma is chosen once, from the feature measures of the input. A
+// callback that returns false stops the loop after a complete iteration.
+template <typename ConcurrencyTag, typename TriangleMesh>
+Smoothing_outcome run_smoothing(Working_mesh<TriangleMesh>& wm, const Compressed_rows& neighbors,
+                                const Smoothing_settings& settings, std::vector<double>& measures)
+{
+  Smoothing_outcome outcome;
+  outcome.sigma = settings.sigma;
+  const bool need_measures = settings.want_measures || settings.filter == Normal_filter::FEATURE_WEIGHTED;
+  const double move_tolerance = settings.tolerance * wm.mean_edge_length;
+
+  Face_geometry geometry;
+  std::vector<Vec3> targets, new_positions;
+  for(unsigned int it = 0; it < settings.iterations; ++it)
+  {
+    compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry);
+    if(need_measures)
+      compute_feature_measures<ConcurrencyTag>(neighbors, geometry.normals, measures);
+    if(it == 0 && settings.automatic_sigma && need_measures)
+      outcome.sigma = automatic_sigma(measures, geometry.normals);
+    filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, measures,
+                                             outcome.sigma, targets);
+    double largest_move = 0;
+    for(unsigned int step = 0; step < settings.vertex_steps; ++step)
+    {
+      if(step > 0)
+        compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry);
+      largest_move = fit_vertices_to_targets<ConcurrencyTag>(wm.positions, wm.is_fixed, wm.vertex_faces,
+                                                             geometry, targets, new_positions);
+      wm.positions.swap(new_positions);
+    }
+    outcome.iterations = it + 1;
+    if(largest_move <= move_tolerance && settings.tolerance > 0)
+      break;
+    if(settings.callback && !settings.callback(double(it + 1) / settings.iterations))
+      break;
+  }
+  return outcome;
+}
+
+} // namespace Feature_preserving_smoothing
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,69 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_VERTEX_UPDATE_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_VERTEX_UPDATE_H
+
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compressed_rows.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/face_geometry.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/parallel_for.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
+
+#include <algorithm>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Feature_preserving_smoothing {
+
+// eqs. 4-5 for one vertex P: P' = P + (1 / sum A(T)) sum_T A(T) [PC . m(T)] m(T) over
+// the faces T around P that are not degenerate and have a target normal m(T); P stays
+// where it is when there is none.
+inline Vec3 fitted_position(const Vec3& p, Index_span incident_faces, const Face_geometry& geometry,
+                            const std::vector<Vec3>& targets)
+{
+  Vec3 displacement;
+  double total_area = 0.0;
+  for(Index t : incident_faces)
+  {
+    const Vec3& m = targets[t];
+    const double area = geometry.areas[t];
+    if(area == 0.0 || is_zero(m))
+      continue;
+    displacement += (area * dot(geometry.centroids[t] - p, m)) * m; // eq. 5
+    total_area += area;
+  }
+  if(!(total_area > 0.0))
+    return p;
+  return p + (1.0 / total_area) * displacement; // eq. 4
+}
+
+// One Jacobi step of the vertex update: every new position from the old ones. Fixed
+// vertices keep their position. Returns the largest distance a vertex moved.
+template <typename ConcurrencyTag>
+double fit_vertices_to_targets(const std::vector<Vec3>& positions,
+                               const std::vector<unsigned char>& is_fixed,
+                               const Compressed_rows& vertex_faces, const Face_geometry& geometry,
+                               const std::vector<Vec3>& targets, std::vector<Vec3>& new_positions)
+{
+  new_positions.resize(positions.size());
+  std::vector<double> move(positions.size(), 0.0);
+  parallel_for<ConcurrencyTag>(positions.size(), [&](std::size_t first, std::size_t last) {
+    for(std::size_t v = first; v < last; ++v)
+    {
+      new_positions[v] = is_fixed[v] ? positions[v]
+                                     : fitted_position(positions[v], vertex_faces.row(v), geometry, targets);
+      move[v] = squared_length(new_positions[v] - positions[v]);
+    }
+  });
+  const double largest = move.empty() ? 0.0 : *std::max_element(move.begin(), move.end());
+  return std::sqrt(largest);
+}
+
+} // namespace Feature_preserving_smoothing
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif

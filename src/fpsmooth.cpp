@@ -1,0 +1,292 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// fpsmooth: feature-preserving smoothing of triangle meshes from the command line.
+
+#include "demo_cube.h"
+#include "mesh_io.h"
+#include "metrics.h"
+#include "noise.h"
+
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
+
+#include <CLI/CLI.hpp>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <unistd.h>
+
+#ifndef FPSMOOTH_VERSION
+#define FPSMOOTH_VERSION "unknown"
+#endif
+
+namespace fs = std::filesystem;
+namespace PMP = CGAL::Polygon_mesh_processing;
+namespace dp = PMP::denoising_parameters;
+using namespace fpsmooth;
+
+namespace {
+
+const std::map<std::string, PMP::Normal_filter> filter_names = {
+  {"feature", PMP::Normal_filter::FEATURE_WEIGHTED},
+  {"mean", PMP::Normal_filter::MEAN},
+  {"median", PMP::Normal_filter::ANGLE_MEDIAN},
+  {"nearest", PMP::Normal_filter::NEAREST}};
+
+struct Smooth_options
+{
+  PMP::Normal_filter filter = PMP::Normal_filter::FEATURE_WEIGHTED;
+  unsigned int iterations = 30;
+  std::optional<double> sigma;
+  unsigned int vertex_steps = 1;
+  double tolerance = 0;
+  std::optional<double> sharp_angle;
+  int threads = 0;
+  bool quiet = false;
+};
+
+// An iteration counter on stderr, only when stderr is a terminal and not silenced.
+std::function<bool(double)> progress_printer(unsigned int iterations, bool quiet)
+{
+  if(quiet || !::isatty(STDERR_FILENO))
+    return {};
+  return [iterations](double fraction) {
+    const unsigned int done = unsigned(std::lround(fraction * iterations));
+    std::fprintf(stderr, "\riteration %u/%u", done, iterations);
+    if(done == iterations)
+      std::fprintf(stderr, "\n");
+    return true;
+  };
+}
+
+template <typename ConcurrencyTag, typename NamedParameters>
+PMP::Feature_preserving_smoothing_result smooth_with(Mesh& mesh, const Smooth_options& o, const NamedParameters& np)
+{
+  if(o.sigma)
+    return PMP::feature_preserving_smoothing<ConcurrencyTag>(mesh, np.sigma(*o.sigma));
+  return PMP::feature_preserving_smoothing<ConcurrencyTag>(mesh, np);
+}
+
+PMP::Feature_preserving_smoothing_result smooth_mesh(Mesh& mesh, const Smooth_options& o)
+{
+  auto constrained = mesh.add_property_map<Mesh::Edge_index, bool>("e:fpsmooth_constrained", false).first;
+  if(o.sharp_angle)
+    PMP::detect_sharp_edges(mesh, *o.sharp_angle, constrained);
+  const auto np = dp::normal_filter(o.filter)
+                    .number_of_iterations(o.iterations)
+                    .vertex_update_iterations(o.vertex_steps)
+                    .convergence_tolerance(o.tolerance)
+                    .edge_is_constrained_map(constrained)
+                    .callback(progress_printer(o.iterations, o.quiet));
+  PMP::Feature_preserving_smoothing_result result;
+  if(o.threads == 1)
+    result = smooth_with<CGAL::Sequential_tag>(mesh, o, np);
+  else
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    std::unique_ptr<tbb::global_control> limit;
+    if(o.threads > 1)
+      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, o.threads);
+#endif
+    result = smooth_with<CGAL::Parallel_if_available_tag>(mesh, o, np);
+  }
+  mesh.remove_property_map(constrained);
+  return result;
+}
+
+bool same_file(const std::string& a, const std::string& b)
+{
+  std::error_code ec;
+  if(fs::exists(b, ec) && fs::equivalent(a, b, ec))
+    return true;
+  return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
+}
+
+int run_smooth(const std::string& in, const std::string& out, bool in_place, const Smooth_options& o)
+{
+  if(same_file(in, out) && !in_place)
+    throw Usage_error(out + ": is the input file; pass --in-place to overwrite it");
+  check_output_path(out);
+  Mesh mesh = read_triangle_mesh(in);
+  const auto result = smooth_mesh(mesh, o);
+  write_mesh_atomically(mesh, out);
+  if(!o.quiet)
+    std::cerr << "smoothed " << mesh.num_faces() << " faces in " << result.iterations << " iterations"
+              << (o.filter == PMP::Normal_filter::FEATURE_WEIGHTED ? ", sigma " + std::to_string(result.sigma) : "")
+              << " -> " << out << "\n";
+  return 0;
+}
+
+int run_noise(const std::string& in, const std::string& out, double level, std::uint64_t seed,
+              const std::string& direction)
+{
+  if(same_file(in, out))
+    throw Usage_error(out + ": is the input file; write the noisy mesh elsewhere");
+  check_output_path(out);
+  Mesh mesh = read_triangle_mesh(in);
+  add_gaussian_noise(mesh, level, mean_edge_length(mesh), seed,
+                     direction == "random" ? Noise_direction::RANDOM : Noise_direction::NORMAL);
+  write_mesh_atomically(mesh, out);
+  return 0;
+}
+
+int run_compare(const std::string& reference, const std::string& result, bool json)
+{
+  const Mesh a = read_triangle_mesh(reference);
+  const Mesh b = read_triangle_mesh(result);
+  Comparison c;
+  try
+  {
+    c = compare_meshes(a, b);
+  }
+  catch(const std::invalid_argument& e)
+  {
+    throw File_error(result, std::string("cannot be compared with ") + reference + ": " + e.what());
+  }
+  std::cout << (json ? to_json(c) + "\n" : to_text(c));
+  return 0;
+}
+
+void print_demo_row(const std::string& name, const Comparison& c, double seconds)
+{
+  std::printf("%-10s %10.3f %12.4f %14.5f %12.5f %9.3f\n", name.c_str(), c.mean_normal_angle_degrees,
+              c.ev_per_edge, c.hausdorff_per_diagonal, c.volume_change ? *c.volume_change : 0.0, seconds);
+}
+
+int run_demo(const std::string& dir)
+{
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if(!fs::is_directory(dir))
+    throw File_error(dir, "cannot create the demo folder");
+  const Mesh cube = make_grid_cube(16);
+  Mesh noisy = cube;
+  add_gaussian_noise(noisy, 0.3, median_edge_length(cube), 1, Noise_direction::NORMAL);
+  write_mesh_atomically(cube, (fs::path(dir) / "cube.off").string());
+  write_mesh_atomically(noisy, (fs::path(dir) / "cube_noisy.off").string());
+
+  std::printf("Fig. 1 of the paper: a 16 x 16 x 16 cube (%zu triangles), 0.3 median-edge-length noise\n"
+              "along the vertex normals (seed 1), 30 iterations of each filter. Errors against the clean cube:\n\n",
+              std::size_t(cube.num_faces()));
+  std::printf("%-10s %10s %12s %14s %12s %9s\n", "filter", "angle(deg)", "Ev/edge", "Hausdorff/diag",
+              "volume chg", "time(s)");
+  print_demo_row("noisy", compare_meshes(cube, noisy), 0);
+  for(const char* name : {"feature", "mean", "median", "nearest"})
+  {
+    Mesh mesh = noisy;
+    Smooth_options o;
+    o.filter = filter_names.at(name);
+    o.quiet = true;
+    const auto start = std::chrono::steady_clock::now();
+    smooth_mesh(mesh, o);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    print_demo_row(name, compare_meshes(cube, mesh), seconds);
+    write_mesh_atomically(mesh, (fs::path(dir) / (std::string("cube_") + name + ".off")).string());
+  }
+  std::printf("\nmeshes written to %s/\n", dir.c_str());
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  CLI::App app{"fpsmooth: feature-preserving smoothing (denoising) of triangle meshes"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("fpsmooth ") + FPSMOOTH_VERSION);
+  std::function<int()> command;
+
+  Smooth_options so;
+  std::string in, out, filter = "feature";
+  bool in_place = false;
+  auto* smooth = app.add_subcommand("smooth", "smooth a mesh, keeping its sharp features");
+  smooth->add_option("IN", in, "input mesh (.off, .obj, .ply, .stl)")->required();
+  smooth->add_option("OUT", out, "output mesh; its extension sets the format")->required();
+  smooth->add_option("--filter", filter, "normal filter")->check(CLI::IsMember({"feature", "mean", "median", "nearest"}))
+    ->capture_default_str();
+  smooth->add_option("--iterations", so.iterations, "normal-filter passes")->check(CLI::Range(1u, 1000000u))
+    ->capture_default_str();
+  smooth->add_option("--sigma", so.sigma, "sigma of the feature weight (default: automatic)")
+    ->check(CLI::PositiveNumber);
+  smooth->add_option("--vertex-steps", so.vertex_steps, "vertex-update steps per normal pass")
+    ->check(CLI::Range(1u, 1000u))->capture_default_str();
+  smooth->add_option("--tolerance", so.tolerance, "stop when no vertex moves more than this many mean edge lengths")
+    ->check(CLI::NonNegativeNumber)->capture_default_str();
+  smooth->add_option("--sharp-angle", so.sharp_angle, "keep edges sharper than this dihedral angle (degrees) as constraints")
+    ->check(CLI::Range(0.0, 180.0));
+  smooth->add_option("--threads", so.threads, "worker threads (0: all cores, 1: sequential)")
+    ->check(CLI::Range(0, 1024))->capture_default_str();
+  smooth->add_flag("--in-place", in_place, "allow OUT to be IN");
+  smooth->add_flag("--quiet", so.quiet, "no progress or summary on stderr");
+  smooth->callback([&] {
+    so.filter = filter_names.at(filter);
+    command = [&] { return run_smooth(in, out, in_place, so); };
+  });
+
+  double level = 0;
+  std::uint64_t seed = 1;
+  std::string direction = "normal";
+  auto* noise = app.add_subcommand("noise", "add Gaussian noise of a given level (in mean edge lengths)");
+  noise->add_option("IN", in, "input mesh")->required();
+  noise->add_option("OUT", out, "noisy output mesh")->required();
+  noise->add_option("--level", level, "standard deviation in mean edge lengths")->required()
+    ->check(CLI::Range(0.0, 100.0));
+  noise->add_option("--seed", seed, "random seed")->capture_default_str();
+  noise->add_option("--direction", direction, "along the vertex normal or in a random direction")
+    ->check(CLI::IsMember({"normal", "random"}))->capture_default_str();
+  noise->callback([&] { command = [&] { return run_noise(in, out, level, seed, direction); }; });
+
+  bool json = false;
+  auto* compare = app.add_subcommand("compare", "error metrics of RESULT against REFERENCE (faces matched by index)");
+  compare->add_option("REFERENCE", in, "ground-truth mesh")->required();
+  compare->add_option("RESULT", out, "mesh to evaluate, with the same faces")->required();
+  compare->add_flag("--json", json, "print one JSON object");
+  compare->callback([&] { command = [&] { return run_compare(in, out, json); }; });
+
+  std::string dir = "fpsmooth-demo";
+  auto* demo = app.add_subcommand("demo", "smooth the paper's noisy cube with every filter and print the errors");
+  demo->add_option("DIR", dir, "folder for the meshes")->capture_default_str();
+  demo->callback([&] { command = [&] { return run_demo(dir); }; });
+
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch(const CLI::ParseError& e)
+  {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 1;
+  }
+  try
+  {
+    return command();
+  }
+  catch(const Usage_error& e)
+  {
+    std::cerr << "fpsmooth: " << e.what() << "\n";
+    return 1;
+  }
+  catch(const File_error& e)
+  {
+    std::cerr << "fpsmooth: " << e.what() << "\n";
+    return 2;
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "fpsmooth: error: " << e.what() << "\n";
+    return 2;
+  }
+}
