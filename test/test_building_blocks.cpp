@@ -1,0 +1,327 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Each building block against values worked out by hand on tiny meshes. Test names
+// follow the paper's equations.
+
+#include "test_meshes.h"
+
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+using namespace test_meshes;
+
+namespace {
+
+using Mesh = Surface_mesh;
+using face_descriptor = Mesh::Face_index;
+
+std::vector<std::size_t> neighbor_list(const PMP::Face_neighborhoods<Mesh>& n, std::size_t i)
+{
+  return std::vector<std::size_t>(n.neighbors(i).begin(), n.neighbors(i).end());
+}
+
+Mesh::Property_map<face_descriptor, Vector> vector_map(Mesh& mesh, const std::string& name)
+{
+  return mesh.add_property_map<face_descriptor, Vector>(name, CGAL::NULL_VECTOR).first;
+}
+
+void expect_vector_near(const Vector& actual, const Vector& expected, double tolerance = 1e-12)
+{
+  EXPECT_NEAR(actual.x(), expected.x(), tolerance);
+  EXPECT_NEAR(actual.y(), expected.y(), tolerance);
+  EXPECT_NEAR(actual.z(), expected.z(), tolerance);
+}
+
+Vector unit(const Vector& v) { return v / std::sqrt(v.squared_length()); }
+
+} // namespace
+
+// N(T): the faces sharing at least one vertex with T, T excluded.
+TEST(FaceNeighborhood, TwoTrianglesSeeEachOther)
+{
+  const Mesh mesh = to_mesh<Mesh>(two_triangles());
+  const auto n = PMP::compute_face_neighborhoods(mesh);
+  ASSERT_EQ(n.size(), 2u);
+  EXPECT_EQ(neighbor_list(n, 0), std::vector<std::size_t>{1});
+  EXPECT_EQ(neighbor_list(n, 1), std::vector<std::size_t>{0});
+}
+
+TEST(FaceNeighborhood, TetrahedronFaceSeesTheOtherThree)
+{
+  const Mesh mesh = to_mesh<Mesh>(tetrahedron());
+  const auto n = PMP::compute_face_neighborhoods(mesh);
+  EXPECT_EQ(neighbor_list(n, 0), (std::vector<std::size_t>{1, 2, 3}));
+  EXPECT_EQ(neighbor_list(n, 3), (std::vector<std::size_t>{0, 1, 2}));
+}
+
+TEST(FaceNeighborhood, VertexSharingFacesCount)
+{
+  const Mesh mesh = to_mesh<Mesh>(strip());
+  const auto n = PMP::compute_face_neighborhoods(mesh);
+  EXPECT_EQ(neighbor_list(n, 0), (std::vector<std::size_t>{1, 2})); // 2 shares vertex 2 only
+}
+
+TEST(FaceNeighborhood, InteriorFaceOfRegularGridHasTwelveNeighbours)
+{
+  // valence-6 vertices: 3 x 6 incident faces, minus T counted thrice and the three edge
+  // neighbours counted twice = 12 faces besides T
+  const Mesh mesh = to_mesh<Mesh>(grid(6));
+  const auto n = PMP::compute_face_neighborhoods(mesh);
+  std::size_t largest = 0;
+  for(std::size_t i = 0; i < n.size(); ++i)
+    largest = std::max(largest, n.neighbors(i).size());
+  EXPECT_EQ(largest, 12u);
+}
+
+TEST(FaceNeighborhood, StopsAtConstrainedEdges)
+{
+  Mesh mesh = to_mesh<Mesh>(two_triangles());
+  auto constrained = mesh.add_property_map<Mesh::Edge_index, bool>("e:c", false).first;
+  const auto shared = edge(halfedge(Mesh::Vertex_index(0), Mesh::Vertex_index(1), mesh).first, mesh);
+  constrained[shared] = true;
+  const auto n = PMP::compute_face_neighborhoods(mesh, CGAL::parameters::edge_is_constrained_map(constrained));
+  EXPECT_TRUE(n.neighbors(0).empty());
+  EXPECT_TRUE(n.neighbors(1).empty());
+}
+
+TEST(FaceNeighborhood, FaceRangeLimitsTheNeighbours)
+{
+  const Mesh mesh = to_mesh<Mesh>(tetrahedron());
+  const std::vector<face_descriptor> some = {face_descriptor(0), face_descriptor(2)};
+  const auto n = PMP::compute_face_neighborhoods(some, mesh);
+  ASSERT_EQ(n.size(), 2u);
+  EXPECT_EQ(n.face(1), face_descriptor(2));
+  EXPECT_EQ(neighbor_list(n, 0), std::vector<std::size_t>{1});
+}
+
+// eqs. 2-3: m(T) = sum A(S) n(S) over N(T) with T, normalised.
+TEST(MeanFilterEq2Eq3, AreaWeightedMeanOfTwoTriangles)
+{
+  Mesh mesh = to_mesh<Mesh>(two_triangles(1.0));
+  auto normals = vector_map(mesh, "f:n");
+  auto mean = vector_map(mesh, "f:m");
+  PMP::compute_face_normals(mesh, normals);
+  const auto n = PMP::compute_face_neighborhoods(mesh);
+  PMP::mean_filter_face_normals(mesh, n, normals, mean);
+  // face 0: (0,0,0) (1,0,0) (0,1,0): area 1/2, normal z; face 1: (0,0,0) (1,-1,1) (1,0,0)
+  const Vector n1 = CGAL::cross_product(Vector(1, -1, 1), Vector(1, 0, 0));
+  const double a1 = 0.5 * std::sqrt(n1.squared_length());
+  const Vector expected = unit(0.5 * Vector(0, 0, 1) + a1 * unit(n1));
+  expect_vector_near(mean[face_descriptor(0)], expected);
+  expect_vector_near(mean[face_descriptor(1)], expected);
+}
+
+// eq. 9: e_i is the neighbour normal nearest to n_i, never n_i itself.
+TEST(NearestFilterEq9, PicksTheClosestNeighbourNormal)
+{
+  Mesh mesh = to_mesh<Mesh>(tetrahedron());
+  auto normals = vector_map(mesh, "f:n");
+  auto nearest = vector_map(mesh, "f:e");
+  normals[face_descriptor(0)] = Vector(0, 0, 1);
+  normals[face_descriptor(1)] = unit(Vector(0, 1, 1));
+  normals[face_descriptor(2)] = unit(Vector(0, 1, 3)); // the nearest to face 0
+  normals[face_descriptor(3)] = Vector(0, 1, 0);
+  const auto n = PMP::compute_face_neighborhoods(mesh);
+  PMP::nearest_filter_face_normals(n, normals, nearest);
+  expect_vector_near(nearest[face_descriptor(0)], unit(Vector(0, 1, 3)));
+  expect_vector_near(nearest[face_descriptor(3)], unit(Vector(0, 1, 1)));
+}
+
+// eq. 1: the member of {T} u N(T) with the least sum of angles to the others.
+TEST(AngleMedianFilterEq1, PicksTheCentralNormal)
+{
+  Mesh mesh = to_mesh<Mesh>(strip()); // every window is the three faces
+  auto normals = vector_map(mesh, "f:n");
+  auto median = vector_map(mesh, "f:med");
+  auto tilted = [](double degrees) {
+    const double r = degrees * CGAL_PI / 180;
+    return Vector(std::sin(r), 0, std::cos(r));
+  };
+  // angle sums: 0 deg: 10 + 40 = 50; 10 deg: 10 + 30 = 40; 40 deg: 40 + 30 = 70
+  normals[face_descriptor(0)] = tilted(0);
+  normals[face_descriptor(1)] = tilted(10);
+  normals[face_descriptor(2)] = tilted(40);
+  const auto n = PMP::compute_face_neighborhoods(mesh);
+  PMP::angle_median_filter_face_normals(n, normals, median);
+  for(auto f : faces(mesh))
+    expect_vector_near(median[f], tilted(10));
+}
+
+// eqs. 7-8: s = mean of (d_j - median d)^2 over the neighbour distances d_j = |n_i - n_j|.
+TEST(FeatureMeasureEq7Eq8, OddCountUsesTheMiddleDistance)
+{
+  Mesh mesh = to_mesh<Mesh>(tetrahedron());
+  auto normals = vector_map(mesh, "f:n");
+  auto s = mesh.add_property_map<face_descriptor, double>("f:s", -1).first;
+  normals[face_descriptor(0)] = Vector(0, 0, 1);
+  normals[face_descriptor(1)] = Vector(0, 0, 1);  // d = 0
+  normals[face_descriptor(2)] = Vector(1, 0, 0);  // d = sqrt 2
+  normals[face_descriptor(3)] = Vector(0, 0, -1); // d = 2
+  const auto n = PMP::compute_face_neighborhoods(mesh);
+  PMP::compute_face_feature_measures(n, normals, s);
+  const double r2 = std::sqrt(2.0);
+  EXPECT_NEAR(s[face_descriptor(0)], (r2 * r2 + 0 + (2 - r2) * (2 - r2)) / 3, 1e-12);
+}
+
+TEST(FeatureMeasureEq7Eq8, EvenCountUsesTheLowerMiddleDistance)
+{
+  Mesh mesh = to_mesh<Mesh>(strip());
+  auto normals = vector_map(mesh, "f:n");
+  auto s = mesh.add_property_map<face_descriptor, double>("f:s", -1).first;
+  normals[face_descriptor(0)] = Vector(0, 0, 1);
+  normals[face_descriptor(1)] = Vector(1, 0, 0);  // d = sqrt 2
+  normals[face_descriptor(2)] = Vector(0, 0, -1); // d = 2
+  const auto n = PMP::compute_face_neighborhoods(mesh);
+  PMP::compute_face_feature_measures(n, normals, s);
+  const double r2 = std::sqrt(2.0);
+  // median = sqrt 2 (the lower one): s = (0 + (2 - sqrt 2)^2) / 2
+  EXPECT_NEAR(s[face_descriptor(0)], (2 - r2) * (2 - r2) / 2, 1e-12);
+}
+
+TEST(FeatureMeasureEq7Eq8, FlatSurfaceHasZeroMeasure)
+{
+  Mesh mesh = to_mesh<Mesh>(grid(4));
+  auto normals = vector_map(mesh, "f:n");
+  auto s = mesh.add_property_map<face_descriptor, double>("f:s", -1).first;
+  PMP::compute_face_normals(mesh, normals);
+  const auto n = PMP::compute_face_neighborhoods(mesh);
+  PMP::compute_face_feature_measures(n, normals, s);
+  for(auto f : faces(mesh))
+    EXPECT_EQ(s[f], 0.0);
+  EXPECT_EQ(PMP::automatic_feature_sigma(n, s, normals), 0.0);
+}
+
+TEST(AutomaticSigma, IsThreeQuartersOfTheMedianMeasure)
+{
+  Mesh mesh = to_mesh<Mesh>(grid(3));
+  auto normals = vector_map(mesh, "f:n");
+  auto s = mesh.add_property_map<face_descriptor, double>("f:s", 0).first;
+  PMP::compute_face_normals(mesh, normals);
+  const auto n = PMP::compute_face_neighborhoods(mesh);
+  std::vector<double> values;
+  for(std::size_t i = 0; i < n.size(); ++i)
+  {
+    s[n.face(i)] = double((i * 7) % n.size()); // a permutation of 0 .. 17
+    values.push_back(s[n.face(i)]);
+  }
+  // 18 faces: the lower median of 0 .. 17 is 8
+  EXPECT_DOUBLE_EQ(PMP::automatic_feature_sigma(n, s, normals), 0.75 * 8);
+}
+
+// eqs. 10-11: W(s) m + (1 - W(s)) e, normalised, W(s) = exp(-s^2 / 2 sigma^2).
+TEST(FeatureWeightedFilterEq10Eq11, BlendsByTheGaussianWeight)
+{
+  Mesh mesh = to_mesh<Mesh>(strip());
+  auto m = vector_map(mesh, "f:m");
+  auto e = vector_map(mesh, "f:e");
+  auto out = vector_map(mesh, "f:out");
+  auto s = mesh.add_property_map<face_descriptor, double>("f:s", 0).first;
+  for(auto f : faces(mesh))
+  {
+    m[f] = Vector(0, 0, 1);
+    e[f] = Vector(1, 0, 0);
+  }
+  const double sigma = 0.1;
+  s[face_descriptor(0)] = 0.0;   // W = 1: the mean
+  s[face_descriptor(1)] = 0.1;   // W = exp(-1/2)
+  s[face_descriptor(2)] = 10.0;  // W ~ 0: the nearest
+  const auto n = PMP::compute_face_neighborhoods(mesh);
+  PMP::feature_weighted_filter_face_normals(n, m, e, s, sigma, out);
+  const double w = std::exp(-0.5);
+  expect_vector_near(out[face_descriptor(0)], Vector(0, 0, 1));
+  expect_vector_near(out[face_descriptor(1)], unit(Vector(1 - w, 0, w)));
+  expect_vector_near(out[face_descriptor(2)], Vector(1, 0, 0));
+}
+
+TEST(FeatureWeightedFilterEq10Eq11, VanishingBlendFallsBackToTheNearestNormal)
+{
+  Mesh mesh = to_mesh<Mesh>(two_triangles());
+  auto m = vector_map(mesh, "f:m");
+  auto e = vector_map(mesh, "f:e");
+  auto out = vector_map(mesh, "f:out");
+  auto s = mesh.add_property_map<face_descriptor, double>("f:s", 0).first;
+  const double sigma = 1.0;
+  const double half_weight_s = std::sqrt(2 * std::log(2.0)); // W = 1/2
+  for(auto f : faces(mesh))
+  {
+    m[f] = Vector(0, 0, 1);
+    e[f] = Vector(0, 0, -1);
+    s[f] = half_weight_s;
+  }
+  const auto n = PMP::compute_face_neighborhoods(mesh);
+  PMP::feature_weighted_filter_face_normals(n, m, e, s, sigma, out);
+  expect_vector_near(out[face_descriptor(0)], Vector(0, 0, -1));
+}
+
+// eqs. 4-6: P' = P + sum A(T) [PC . m(T)] m(T) / sum A(T).
+TEST(VertexUpdateEq4Eq5Eq6, SingleTriangleBecomesFlatAtTheCentroidHeight)
+{
+  Soup soup{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0.9}}, {{0, 1, 2}}};
+  Mesh mesh = to_mesh<Mesh>(soup);
+  auto target = vector_map(mesh, "f:t");
+  target[face_descriptor(0)] = Vector(0, 0, 1);
+  PMP::fit_vertices_to_face_normals(mesh, target);
+  // each vertex moves along z to the centroid's height 0.3
+  for(auto v : vertices(mesh))
+    EXPECT_NEAR(mesh.point(v).z(), 0.3, 1e-15);
+  EXPECT_EQ(mesh.point(Mesh::Vertex_index(1)).x(), 1.0);
+}
+
+TEST(VertexUpdateEq4Eq5Eq6, AreaWeightsTheFacesAroundAVertex)
+{
+  // vertex 0 shared by a small and a large triangle with different targets
+  Soup soup{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-2, 0, 0}, {0, -2, 0}}, {{0, 1, 2}, {0, 3, 4}}};
+  Mesh mesh = to_mesh<Mesh>(soup);
+  auto target = vector_map(mesh, "f:t");
+  target[face_descriptor(0)] = Vector(1, 0, 0);
+  target[face_descriptor(1)] = Vector(0, 1, 0);
+  PMP::fit_vertices_to_face_normals(mesh, target, CGAL::parameters::vertex_is_constrained_map(
+                                                      CGAL::Constant_property_map<Mesh::Vertex_index, bool>(false)));
+  // P = 0; face 0: area 1/2, C = (1/3, 1/3, 0), PC.m = 1/3 -> (1/2)(1/3) x
+  // face 1: area 2, C = (-2/3, -2/3, 0), PC.m = -2/3 -> 2 (-2/3) y; divided by 5/2
+  const Point p = mesh.point(Mesh::Vertex_index(0));
+  EXPECT_NEAR(p.x(), (0.5 / 3) / 2.5, 1e-15);
+  EXPECT_NEAR(p.y(), (-4.0 / 3) / 2.5, 1e-15);
+  EXPECT_EQ(p.z(), 0.0);
+}
+
+TEST(VertexUpdateEq4Eq5Eq6, ConstrainedAndOutsideVerticesStay)
+{
+  Soup soup{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0.9}, {1, 1, 0.5}}, {{0, 1, 2}, {1, 3, 2}}};
+  Mesh mesh = to_mesh<Mesh>(soup);
+  auto target = vector_map(mesh, "f:t");
+  for(auto f : faces(mesh))
+    target[f] = Vector(0, 0, 1);
+  auto fixed = mesh.add_property_map<Mesh::Vertex_index, bool>("v:fixed", false).first;
+  fixed[Mesh::Vertex_index(2)] = true;
+  const std::vector<face_descriptor> only_first = {face_descriptor(0)};
+  PMP::fit_vertices_to_face_normals(only_first, mesh, target, CGAL::parameters::vertex_is_constrained_map(fixed));
+  // vertices 1 and 2 touch face 1 (outside the range) or are constrained: only 0 moves
+  EXPECT_EQ(mesh.point(Mesh::Vertex_index(1)), Point(1, 0, 0));
+  EXPECT_EQ(mesh.point(Mesh::Vertex_index(2)), Point(0, 1, 0.9));
+  EXPECT_EQ(mesh.point(Mesh::Vertex_index(3)), Point(1, 1, 0.5));
+  EXPECT_NEAR(mesh.point(Mesh::Vertex_index(0)).z(), 0.3, 1e-15);
+}
+
+TEST(VertexUpdateEq4Eq5Eq6, DegenerateFacesTakeNoPart)
+{
+  // face 1 has zero area (collinear points): vertex 3 has no usable face and stays
+  Soup soup{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0.9}, {2, 0, 0}}, {{0, 1, 2}, {0, 3, 1}}};
+  Mesh mesh = to_mesh<Mesh>(soup);
+  auto target = vector_map(mesh, "f:t");
+  for(auto f : faces(mesh))
+    target[f] = Vector(0, 0, 1);
+  PMP::fit_vertices_to_face_normals(mesh, target);
+  EXPECT_EQ(mesh.point(Mesh::Vertex_index(3)), Point(2, 0, 0));
+  EXPECT_NEAR(mesh.point(Mesh::Vertex_index(0)).z(), 0.3, 1e-15);
+  for(auto v : vertices(mesh))
+    EXPECT_TRUE(std::isfinite(mesh.point(v).z()));
+}

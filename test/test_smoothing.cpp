@@ -1,0 +1,439 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The whole method: its behaviour on noisy planes and cubes, constraints, face
+// ranges, genericity over meshes and kernels, degenerate input, the named parameters,
+// and a pin of the paper's method against a direct transcription of its equations.
+
+#include "demo_cube.h"
+#include "metrics.h"
+#include "noise.h"
+#include "test_meshes.h"
+
+#include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <vector>
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+namespace dp = PMP::denoising_parameters;
+using namespace test_meshes;
+
+namespace {
+
+Soup soup_of(const fpsmooth::Mesh& mesh)
+{
+  Soup soup;
+  for(auto v : mesh.vertices())
+    soup.points.push_back({mesh.point(v).x(), mesh.point(v).y(), mesh.point(v).z()});
+  for(auto f : mesh.faces())
+  {
+    std::vector<std::size_t> t;
+    for(auto v : vertices_around_face(mesh.halfedge(f), mesh))
+      t.push_back(std::size_t(v));
+    soup.triangles.push_back(t);
+  }
+  return soup;
+}
+
+// The paper's cube (Fig. 1) at n x n quads a side with 0.3 median-edge noise.
+struct Noisy_cube
+{
+  fpsmooth::Mesh clean, noisy;
+  explicit Noisy_cube(int n = 8, double level = 0.3, unsigned seed = 1)
+    : clean(fpsmooth::make_grid_cube(n)), noisy(clean)
+  {
+    fpsmooth::add_gaussian_noise(noisy, level, fpsmooth::median_edge_length(clean), seed,
+                                 fpsmooth::Noise_direction::NORMAL);
+  }
+};
+
+double normal_error(const fpsmooth::Mesh& reference, const fpsmooth::Mesh& result)
+{
+  return fpsmooth::compare_meshes(reference, result).mean_normal_angle_degrees;
+}
+
+template <typename Mesh>
+bool all_finite(const Mesh& mesh)
+{
+  for(const auto& p : positions(mesh))
+    for(double c : p)
+      if(!std::isfinite(c))
+        return false;
+  return true;
+}
+
+double rms_height(const std::vector<std::array<double, 3>>& points)
+{
+  double sum = 0;
+  for(const auto& p : points)
+    sum += p[2] * p[2];
+  return std::sqrt(sum / double(points.size()));
+}
+
+// the mean angle in degrees between the face normals and +z
+double mean_tilt(const Surface_mesh& mesh)
+{
+  double sum = 0;
+  for(auto f : faces(mesh))
+  {
+    const auto h = mesh.halfedge(f);
+    const Vector n = CGAL::cross_product(mesh.point(mesh.target(h)) - mesh.point(mesh.source(h)),
+                                         mesh.point(mesh.target(mesh.next(h))) - mesh.point(mesh.source(h)));
+    sum += std::acos(n.z() / std::sqrt(n.squared_length())) * 180 / CGAL_PI;
+  }
+  return sum / double(mesh.num_faces());
+}
+
+} // namespace
+
+TEST(FeaturePreservingSmoothing, NoisyPlaneBecomesFlat)
+{
+  Soup soup = grid(20);
+  perturb(soup, 0.2 / 20, 7, true); // 0.2 edge lengths along the normal
+  Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+  const double height_before = rms_height(positions(mesh)), tilt_before = mean_tilt(mesh);
+  PMP::feature_preserving_smoothing(mesh);
+  const double height_after = rms_height(positions(mesh)), tilt_after = mean_tilt(mesh);
+  // the normal noise goes (what is left is a gentle low-frequency undulation)
+  EXPECT_LT(tilt_after, tilt_before / 8) << tilt_before << " -> " << tilt_after;
+  EXPECT_LT(height_after, height_before / 4) << height_before << " -> " << height_after;
+}
+
+TEST(FeaturePreservingSmoothing, CubeKeepsItsEdgesWhereTheMeanRoundsThem)
+{
+  const Noisy_cube cube(12);
+  fpsmooth::Mesh feature = cube.noisy, mean = cube.noisy;
+  PMP::feature_preserving_smoothing(feature);
+  PMP::feature_preserving_smoothing(mean, dp::normal_filter(PMP::Normal_filter::MEAN));
+  const double noisy_error = normal_error(cube.clean, cube.noisy);
+  const double feature_error = normal_error(cube.clean, feature);
+  const double mean_error = normal_error(cube.clean, mean);
+  EXPECT_LT(feature_error, 5.0);
+  EXPECT_GT(mean_error, 2 * feature_error);
+  EXPECT_LT(feature_error, noisy_error / 4);
+}
+
+TEST(FeaturePreservingSmoothing, DefaultBeatsTheAngleMedianOnTheCube)
+{
+  const Noisy_cube cube(16);
+  fpsmooth::Mesh feature = cube.noisy, median = cube.noisy;
+  PMP::feature_preserving_smoothing(feature);
+  PMP::feature_preserving_smoothing(median, dp::normal_filter(PMP::Normal_filter::ANGLE_MEDIAN));
+  EXPECT_LT(normal_error(cube.clean, feature), normal_error(cube.clean, median));
+}
+
+TEST(FeaturePreservingSmoothing, ConstrainedVerticesStayPut)
+{
+  const Noisy_cube cube(6);
+  fpsmooth::Mesh mesh = cube.noisy;
+  auto fixed = mesh.add_property_map<fpsmooth::Mesh::Vertex_index, bool>("v:fixed", false).first;
+  std::size_t k = 0;
+  for(auto v : mesh.vertices())
+    fixed[v] = (k++ % 3 == 0);
+  PMP::feature_preserving_smoothing(mesh, CGAL::parameters::vertex_is_constrained_map(fixed));
+  std::size_t moved = 0;
+  for(auto v : mesh.vertices())
+  {
+    if(fixed[v])
+      EXPECT_EQ(mesh.point(v), cube.noisy.point(v));
+    else
+      moved += (mesh.point(v) != cube.noisy.point(v));
+  }
+  EXPECT_GT(moved, mesh.num_vertices() / 2);
+}
+
+TEST(FeaturePreservingSmoothing, FaceRangeMovesOnlyVerticesInsideIt)
+{
+  const Noisy_cube cube(6);
+  fpsmooth::Mesh mesh = cube.noisy;
+  std::vector<fpsmooth::Mesh::Face_index> half;
+  std::set<fpsmooth::Mesh::Vertex_index> inside;
+  for(auto f : mesh.faces())
+    if(std::size_t(f) < mesh.num_faces() / 2)
+      half.push_back(f);
+  PMP::feature_preserving_smoothing(half, mesh);
+  std::set<fpsmooth::Mesh::Face_index> in_range(half.begin(), half.end());
+  std::size_t moved = 0;
+  for(auto v : mesh.vertices())
+  {
+    bool all_inside = true;
+    for(auto f : faces_around_target(mesh.halfedge(v), mesh))
+      all_inside = all_inside && in_range.count(f);
+    if(!all_inside)
+      EXPECT_EQ(mesh.point(v), cube.noisy.point(v));
+    else
+      moved += mesh.point(v) != cube.noisy.point(v);
+  }
+  EXPECT_GT(moved, 0u);
+}
+
+TEST(FeaturePreservingSmoothing, SurfaceMeshAndPolyhedronGiveIdenticalResults)
+{
+  const Noisy_cube cube(6);
+  const Soup soup = soup_of(cube.noisy);
+  Surface_mesh sm = to_mesh<Surface_mesh>(soup);
+  Polyhedron poly = to_mesh<Polyhedron>(soup);
+  PMP::feature_preserving_smoothing(sm);
+  PMP::feature_preserving_smoothing(poly);
+  EXPECT_EQ(positions(sm), positions(poly));
+}
+
+TEST(FeaturePreservingSmoothing, SimpleCartesianGivesTheSameResultAsEpick)
+{
+  using SC_mesh = CGAL::Surface_mesh<CGAL::Simple_cartesian<double>::Point_3>;
+  const Noisy_cube cube(6);
+  const Soup soup = soup_of(cube.noisy);
+  Surface_mesh epick = to_mesh<Surface_mesh>(soup);
+  SC_mesh cartesian = to_mesh<SC_mesh>(soup);
+  PMP::feature_preserving_smoothing(epick);
+  PMP::feature_preserving_smoothing(cartesian);
+  EXPECT_EQ(positions(epick), positions(cartesian));
+}
+
+TEST(FeaturePreservingSmoothing, ParallelEqualsSequentialBitForBit)
+{
+  const Noisy_cube cube(24);
+  for(auto filter : {PMP::Normal_filter::FEATURE_WEIGHTED, PMP::Normal_filter::ANGLE_MEDIAN})
+  {
+    fpsmooth::Mesh sequential = cube.noisy, parallel = cube.noisy;
+    PMP::feature_preserving_smoothing<CGAL::Sequential_tag>(sequential, dp::normal_filter(filter));
+    PMP::feature_preserving_smoothing<CGAL::Parallel_if_available_tag>(parallel, dp::normal_filter(filter));
+    EXPECT_EQ(positions(sequential), positions(parallel));
+  }
+}
+
+TEST(FeaturePreservingSmoothing, DegenerateTrianglesAndBordersGiveFiniteOutput)
+{
+  Soup soup = grid(6);
+  perturb(soup, 0.02, 3, false);
+  // collapse one triangle to a point and another to a segment
+  soup.points[soup.triangles[10][1]] = soup.points[soup.triangles[10][0]];
+  soup.points[soup.triangles[30][2]] = soup.points[soup.triangles[30][0]];
+  soup.points[soup.triangles[30][1]] = soup.points[soup.triangles[30][0]];
+  Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+  for(auto filter : {PMP::Normal_filter::FEATURE_WEIGHTED, PMP::Normal_filter::MEAN,
+                     PMP::Normal_filter::ANGLE_MEDIAN, PMP::Normal_filter::NEAREST})
+  {
+    Surface_mesh copy = mesh;
+    PMP::feature_preserving_smoothing(copy, dp::normal_filter(filter));
+    EXPECT_TRUE(all_finite(copy));
+    EXPECT_EQ(copy.num_vertices(), mesh.num_vertices());
+  }
+}
+
+TEST(FeaturePreservingSmoothing, SingleTriangleAndEmptyMeshAreHarmless)
+{
+  Surface_mesh triangle = to_mesh<Surface_mesh>(Soup{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}}});
+  PMP::feature_preserving_smoothing(triangle);
+  EXPECT_EQ(positions(triangle), (std::vector<std::array<double, 3>>{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}));
+  Surface_mesh empty;
+  const auto result = PMP::feature_preserving_smoothing(empty);
+  EXPECT_EQ(result.sigma, 0.0);
+}
+
+TEST(NamedParameters, CgalPackInANamedVariableSelectsTheWholeMeshOverload)
+{
+  const Noisy_cube cube(4);
+  fpsmooth::Mesh mesh = cube.noisy;
+  auto constrained = mesh.add_property_map<fpsmooth::Mesh::Edge_index, bool>("e:c", false).first;
+  auto np = CGAL::parameters::number_of_iterations(3).edge_is_constrained_map(constrained);
+  const auto result = PMP::feature_preserving_smoothing(mesh, np);
+  EXPECT_EQ(result.iterations, 3u);
+}
+
+TEST(NamedParameters, PackageAndCgalParametersChainBothWays)
+{
+  const Noisy_cube cube(4);
+  fpsmooth::Mesh a = cube.noisy, b = cube.noisy;
+  auto ra = PMP::feature_preserving_smoothing(a, dp::sigma(0.02).number_of_iterations(4).vertex_update_iterations(2));
+  auto rb = PMP::feature_preserving_smoothing(
+    b, dp::combine(CGAL::parameters::number_of_iterations(4), dp::vertex_update_iterations(2), dp::sigma(0.02)));
+  EXPECT_EQ(ra.iterations, 4u);
+  EXPECT_EQ(ra.sigma, 0.02);
+  EXPECT_EQ(rb.sigma, 0.02);
+  EXPECT_EQ(positions(a), positions(b));
+}
+
+TEST(NamedParameters, FeatureMeasureMapReceivesLargeValuesAtEdges)
+{
+  const fpsmooth::Mesh cube = fpsmooth::make_grid_cube(4);
+  fpsmooth::Mesh mesh = cube;
+  auto s = mesh.add_property_map<fpsmooth::Mesh::Face_index, double>("f:s", -1).first;
+  PMP::feature_preserving_smoothing(mesh, dp::face_feature_measure_map(s).number_of_iterations(1));
+  double flat = 0, edge = 0;
+  for(auto f : mesh.faces())
+  {
+    bool touches_edge = false;
+    for(auto v : vertices_around_face(mesh.halfedge(f), mesh))
+    {
+      const auto& p = cube.point(v);
+      int on_sides = 0;
+      for(double c : {p.x(), p.y(), p.z()})
+        on_sides += (c == 0 || c == 1);
+      touches_edge = touches_edge || on_sides >= 2;
+    }
+    (touches_edge ? edge : flat) = std::max(touches_edge ? edge : flat, s[f]);
+    EXPECT_GE(s[f], 0.0);
+  }
+  EXPECT_EQ(flat, 0.0);
+  EXPECT_GT(edge, 0.1);
+}
+
+TEST(NamedParameters, ToleranceAndCallbackStopEarly)
+{
+  const Noisy_cube cube(6);
+  fpsmooth::Mesh mesh = cube.noisy;
+  const auto converged = PMP::feature_preserving_smoothing(mesh, dp::convergence_tolerance(1e-2).number_of_iterations(500));
+  EXPECT_LT(converged.iterations, 500u);
+  EXPECT_GT(converged.iterations, 1u);
+
+  fpsmooth::Mesh other = cube.noisy;
+  int calls = 0;
+  const std::function<bool(double)> stop_after_two = [&](double) { return ++calls < 2; };
+  const auto stopped = PMP::feature_preserving_smoothing(other, dp::callback(stop_after_two));
+  EXPECT_EQ(stopped.iterations, 2u);
+  EXPECT_EQ(calls, 2);
+}
+
+// ---------------------------------------------------------------------------------
+// The paper's method, pinned: a direct transcription of eqs. 1-11 and section 3 with
+// CGAL vectors, brute-force neighbourhoods and no shared code, against the library.
+namespace {
+
+struct Reference_paper_method
+{
+  std::vector<Vector> points;
+  std::vector<std::array<std::size_t, 3>> faces;
+  std::vector<std::vector<std::size_t>> ring; // N(T) \ {T}: faces sharing a vertex
+
+  explicit Reference_paper_method(const Soup& soup)
+  {
+    for(const auto& p : soup.points)
+      points.emplace_back(p[0], p[1], p[2]);
+    for(const auto& t : soup.triangles)
+      faces.push_back({t[0], t[1], t[2]});
+    ring.resize(faces.size());
+    for(std::size_t i = 0; i < faces.size(); ++i)
+      for(std::size_t j = 0; j < faces.size(); ++j)
+        if(i != j && shares_vertex(faces[i], faces[j]))
+          ring[i].push_back(j);
+  }
+
+  static bool shares_vertex(const std::array<std::size_t, 3>& a, const std::array<std::size_t, 3>& b)
+  {
+    for(auto u : a)
+      for(auto v : b)
+        if(u == v)
+          return true;
+    return false;
+  }
+
+  Vector cross2(std::size_t t) const // twice the area vector
+  {
+    const auto& f = faces[t];
+    return CGAL::cross_product(points[f[1]] - points[f[0]], points[f[2]] - points[f[0]]);
+  }
+  static Vector normalize(const Vector& v) { return v / std::sqrt(v.squared_length()); }
+
+  // one iteration with the given sigma (or the automatic one when sigma < 0); returns
+  // the sigma used
+  double iterate(double sigma)
+  {
+    const std::size_t F = faces.size();
+    std::vector<Vector> n(F);
+    std::vector<double> area(F);
+    for(std::size_t t = 0; t < F; ++t)
+    {
+      n[t] = normalize(cross2(t));
+      area[t] = std::sqrt(cross2(t).squared_length()) / 2;
+    }
+    std::vector<double> s(F);
+    std::vector<Vector> m(F), e(F);
+    for(std::size_t i = 0; i < F; ++i)
+    {
+      Vector sum = area[i] * n[i]; // eq. 2 with T in N(T), w = 1
+      for(auto j : ring[i])
+        sum = sum + area[j] * n[j];
+      m[i] = normalize(sum); // eq. 3
+      double best = 1e300;
+      std::vector<double> d;
+      for(auto j : ring[i])
+      {
+        const double dist = std::sqrt((n[j] - n[i]).squared_length());
+        d.push_back(dist);
+        if(dist < best) // eq. 9
+        {
+          best = dist;
+          e[i] = n[j];
+        }
+      }
+      std::vector<double> sorted = d;
+      std::sort(sorted.begin(), sorted.end());
+      const double med = sorted[(sorted.size() + 1) / 2 - 1]; // eq. 8: x_((N+1)/2)
+      double var = 0;
+      for(double x : d)
+        var += (x - med) * (x - med);
+      s[i] = var / d.size(); // eq. 7
+    }
+    if(sigma < 0)
+    {
+      std::vector<double> sorted = s;
+      std::sort(sorted.begin(), sorted.end());
+      sigma = 0.75 * sorted[(sorted.size() + 1) / 2 - 1];
+    }
+    std::vector<Vector> target(F);
+    for(std::size_t i = 0; i < F; ++i)
+    {
+      const double W = std::exp(-s[i] * s[i] / (2 * sigma * sigma)); // eq. 11
+      target[i] = normalize(W * m[i] + (1 - W) * e[i]);               // eq. 10
+    }
+    std::vector<Vector> moved = points;
+    for(std::size_t p = 0; p < points.size(); ++p)
+    {
+      Vector sum = CGAL::NULL_VECTOR;
+      double total = 0;
+      for(std::size_t t = 0; t < F; ++t)
+        for(auto v : faces[t])
+          if(v == p)
+          {
+            const Vector C = (points[faces[t][0]] + points[faces[t][1]] + points[faces[t][2]]) / 3; // eq. 6
+            sum = sum + (area[t] * ((C - points[p]) * target[t])) * target[t];                    // eq. 5
+            total += area[t];
+          }
+      moved[p] = points[p] + sum / total; // eq. 4
+    }
+    points = moved;
+    return sigma;
+  }
+};
+
+} // namespace
+
+TEST(PaperMethodPin, LibraryMatchesTheTranscribedEquations)
+{
+  const Noisy_cube cube(4, 0.3, 5);
+  const Soup soup = soup_of(cube.noisy);
+  for(double given_sigma : {-1.0, 0.05})
+  {
+    Reference_paper_method reference(soup);
+    double sigma = given_sigma;
+    for(int it = 0; it < 5; ++it)
+      sigma = reference.iterate(sigma);
+
+    Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
+    const auto result = given_sigma < 0
+                          ? PMP::feature_preserving_smoothing(mesh, dp::number_of_iterations(5))
+                          : PMP::feature_preserving_smoothing(mesh, dp::number_of_iterations(5).sigma(given_sigma));
+    EXPECT_NEAR(result.sigma, sigma, 1e-12 * sigma);
+    const auto library = positions(mesh);
+    for(std::size_t p = 0; p < library.size(); ++p)
+      for(int c = 0; c < 3; ++c)
+        EXPECT_NEAR(library[p][c], reference.points[p][c], 1e-12) << "vertex " << p;
+  }
+}

@@ -1,0 +1,323 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The compare metrics against hand cases, and the fpsmooth binary end to end: every
+// error path (exit code, message, no output file) and the happy paths.
+
+#include "demo_cube.h"
+#include "mesh_io.h"
+#include "metrics.h"
+#include "test_meshes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+using fpsmooth::Mesh;
+using test_meshes::Point;
+
+namespace {
+
+Mesh square_with_raised_corner(double h)
+{
+  return test_meshes::to_mesh<Mesh>({{{0, 0, 0}, {1, 0, 0}, {1, 1, h}, {0, 1, 0}}, {{0, 1, 3}, {1, 2, 3}}});
+}
+
+} // namespace
+
+TEST(CompareMetrics, IdenticalMeshesHaveZeroError)
+{
+  const Mesh cube = fpsmooth::make_grid_cube(3);
+  const auto c = fpsmooth::compare_meshes(cube, cube);
+  EXPECT_EQ(c.mean_normal_angle_degrees, 0.0);
+  EXPECT_EQ(c.ev, 0.0);
+  EXPECT_EQ(c.hausdorff_per_diagonal, 0.0);
+  ASSERT_TRUE(c.volume_change.has_value());
+  EXPECT_EQ(*c.volume_change, 0.0);
+  EXPECT_EQ(c.faces_compared, cube.num_faces());
+}
+
+TEST(CompareMetrics, RaisedCornerByHand)
+{
+  const double h = 0.1;
+  const Mesh reference = square_with_raised_corner(0.0);
+  const Mesh result = square_with_raised_corner(h);
+  const auto c = fpsmooth::compare_meshes(reference, result);
+  // face 0 is unchanged; face 1 = (1,0,0) (1,1,h) (0,1,0) has normal (-h, -h, 1)/|.|
+  const double tilt = std::acos(1.0 / std::sqrt(1 + 2 * h * h)) * 180 / CGAL_PI;
+  EXPECT_NEAR(c.mean_normal_angle_degrees, tilt / 2, 1e-9);
+  // only the raised vertex is off the reference, by h; its area is a third of face 1's
+  const double area0 = 0.5, area1 = 0.5 * std::sqrt(1 + 2 * h * h);
+  const double raised_area = area1 / 3, total_area = area0 + area1;
+  EXPECT_NEAR(c.ev, std::sqrt(raised_area * h * h / total_area), 1e-12);
+  const double mean_edge = (4 + std::sqrt(2.0)) / 5;
+  EXPECT_NEAR(c.ev_per_edge, c.ev / mean_edge, 1e-12);
+  EXPECT_NEAR(c.hausdorff_per_diagonal, h / std::sqrt(2.0), 1e-12);
+  EXPECT_FALSE(c.volume_change.has_value()); // open
+}
+
+TEST(CompareMetrics, ScaledCubeChangesVolumeNotNormals)
+{
+  const Mesh cube = fpsmooth::make_grid_cube(2);
+  Mesh larger = cube;
+  for(auto v : larger.vertices())
+    larger.point(v) = CGAL::ORIGIN + 1.1 * (larger.point(v) - CGAL::ORIGIN);
+  const auto c = fpsmooth::compare_meshes(cube, larger);
+  EXPECT_NEAR(c.mean_normal_angle_degrees, 0.0, 1e-6);
+  EXPECT_NEAR(*c.volume_change, 1.1 * 1.1 * 1.1 - 1, 1e-12);
+}
+
+TEST(CompareMetrics, DifferentFaceCountsAreRefused)
+{
+  EXPECT_THROW(fpsmooth::compare_meshes(fpsmooth::make_grid_cube(2), fpsmooth::make_grid_cube(3)),
+               std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------
+namespace {
+
+struct Tool_run
+{
+  int code;
+  std::string out, err;
+};
+
+class Tool : public ::testing::Test
+{
+protected:
+  fs::path dir;
+
+  void SetUp() override
+  {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    dir = fs::temp_directory_path() / (std::string("fpsmooth_test_") + info->name() + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    fpsmooth::write_mesh_atomically(fpsmooth::make_grid_cube(4), path("cube.off"));
+  }
+  void TearDown() override { fs::remove_all(dir); }
+
+  std::string path(const std::string& name) const { return (dir / name).string(); }
+
+  void write(const std::string& name, const std::string& text) const { std::ofstream(path(name)) << text; }
+
+  static std::string slurp(const std::string& file)
+  {
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+
+  Tool_run run(const std::string& args) const
+  {
+    const std::string out = path("stdout.txt"), err = path("stderr.txt");
+    const int status = std::system((std::string(FPSMOOTH_BINARY) + " " + args + " >" + out + " 2>" + err).c_str());
+    Tool_run r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+  }
+
+  // the files in the test folder besides the given ones
+  std::size_t file_count() const
+  {
+    return std::size_t(std::distance(fs::directory_iterator(dir), fs::directory_iterator()));
+  }
+
+  // smoothing `input` must fail with `code`, name `named` and the reason, and create nothing
+  void expect_refused(const std::string& input, const std::string& reason, int code = 2,
+                      const std::string& extra = "")
+  {
+    const std::size_t before = file_count();
+    const Tool_run r = run("smooth " + path(input) + " " + path("out.off") + " " + extra);
+    EXPECT_EQ(r.code, code) << r.err;
+    EXPECT_NE(r.err.find(input), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(reason), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(path("out.off")));
+    EXPECT_EQ(file_count(), before);
+  }
+};
+
+} // namespace
+
+TEST_F(Tool, MissingFile) { expect_refused("absent.off", "no such file"); }
+TEST_F(Tool, FolderAsInput)
+{
+  fs::create_directories(path("folder.off"));
+  expect_refused("folder.off", "is a folder");
+}
+TEST_F(Tool, EmptyFile)
+{
+  write("empty.off", "");
+  expect_refused("empty.off", "is empty");
+}
+TEST_F(Tool, BinaryGarbage)
+{
+  write("garbage.off", std::string("\x01\x02\xff\xfe garbage \x00\x7f", 16));
+  expect_refused("garbage.off", "malformed");
+}
+TEST_F(Tool, TruncatedFile)
+{
+  write("truncated.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n");
+  expect_refused("truncated.off", "malformed or truncated");
+}
+TEST_F(Tool, NanCoordinate)
+{
+  write("nan.obj", "v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n");
+  expect_refused("nan.obj", "nan.obj: ");
+}
+TEST_F(Tool, InfiniteCoordinate)
+{
+  write("inf.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1e999 0\n3 0 1 2\n");
+  expect_refused("inf.off", "inf.off: ");
+}
+TEST_F(Tool, IndexOutOfRange)
+{
+  write("index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+  expect_refused("index.off", "index.off: ");
+}
+TEST_F(Tool, QuadFace)
+{
+  write("quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
+  expect_refused("quad.off", "only triangle meshes");
+}
+TEST_F(Tool, NonManifoldEdge)
+{
+  write("fin.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
+  expect_refused("fin.off", "not an oriented manifold");
+}
+TEST_F(Tool, UnknownInputExtension)
+{
+  write("mesh.xyz", "0 0 0\n");
+  expect_refused("mesh.xyz", "unknown extension");
+}
+TEST_F(Tool, UnknownOutputExtension)
+{
+  const Tool_run r = run("smooth " + path("cube.off") + " " + path("out.abc"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("out.abc"), std::string::npos);
+  EXPECT_FALSE(fs::exists(path("out.abc")));
+}
+TEST_F(Tool, OutputFolderMissing)
+{
+  const Tool_run r = run("smooth " + path("cube.off") + " " + path("nowhere/out.off"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("folder does not exist"), std::string::npos) << r.err;
+}
+TEST_F(Tool, BadOptionValuesAreUsageErrors)
+{
+  for(const std::string options : {"--iterations 0", "--filter bogus", "--sigma -1", "--sigma abc",
+                                   "--vertex-steps 0", "--tolerance -1", "--sharp-angle 200", "--threads -2"})
+  {
+    const Tool_run r = run("smooth " + path("cube.off") + " " + path("out.off") + " " + options);
+    EXPECT_EQ(r.code, 1) << options << ": " << r.err;
+    EXPECT_FALSE(fs::exists(path("out.off"))) << options;
+  }
+  EXPECT_EQ(run("smooth " + path("cube.off")).code, 1);
+  EXPECT_EQ(run("noise " + path("cube.off") + " " + path("n.off")).code, 1); // --level is required
+  EXPECT_EQ(run("frobnicate").code, 1);
+  EXPECT_EQ(run("").code, 1);
+}
+TEST_F(Tool, OutputEqualToInputNeedsInPlace)
+{
+  const std::string before = slurp(path("cube.off"));
+  Tool_run r = run("noise " + path("cube.off") + " " + path("cube.off") + " --level 0.3");
+  EXPECT_EQ(r.code, 1);
+  r = run("smooth " + path("cube.off") + " " + path("cube.off"));
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("--in-place"), std::string::npos);
+  EXPECT_EQ(slurp(path("cube.off")), before);
+  ASSERT_EQ(run("noise " + path("cube.off") + " " + path("noisy.off") + " --level 0.3").code, 0);
+  const std::string noisy = slurp(path("noisy.off"));
+  r = run("smooth " + path("noisy.off") + " " + path("noisy.off") + " --in-place --quiet");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(slurp(path("noisy.off")), noisy);
+}
+TEST_F(Tool, FailedRunLeavesAnExistingOutputUntouched)
+{
+  write("out.off", "precious");
+  write("bad.off", "OFF\n3 1 0\n0 0 0\n");
+  const Tool_run r = run("smooth " + path("bad.off") + " " + path("out.off"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(slurp(path("out.off")), "precious");
+}
+TEST_F(Tool, SmoothWritesEveryFormatWithoutLeftovers)
+{
+  ASSERT_EQ(run("noise " + path("cube.off") + " " + path("noisy.off") + " --level 0.3 --seed 4").code, 0);
+  for(const std::string ext : {"off", "obj", "ply", "stl"})
+  {
+    const std::string out = path("smoothed." + ext);
+    const Tool_run r = run("smooth " + path("noisy.off") + " " + out + " --quiet --iterations 5");
+    ASSERT_EQ(r.code, 0) << r.err;
+    const Mesh result = fpsmooth::read_triangle_mesh(out);
+    EXPECT_EQ(result.num_faces(), fpsmooth::make_grid_cube(4).num_faces()) << ext;
+  }
+  EXPECT_EQ(file_count(), 6u); // cube, noisy and the four outputs: no temporary files
+  const Tool_run r = run("compare " + path("noisy.off") + " " + path("smoothed.ply") + " --json");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("\"mean_normal_angle_degrees\""), std::string::npos);
+}
+TEST_F(Tool, FullPrecisionRoundTrip)
+{
+  ASSERT_EQ(run("noise " + path("cube.off") + " " + path("noisy.off") + " --level 0.3 --seed 4").code, 0);
+  const Mesh noisy = fpsmooth::read_triangle_mesh(path("noisy.off"));
+  for(const std::string ext : {"obj", "ply", "stl"})
+  {
+    ASSERT_EQ(run("noise " + path("noisy.off") + " " + path("copy." + ext) + " --level 0").code, 0);
+    const Mesh copy = fpsmooth::read_triangle_mesh(path("copy." + ext));
+    ASSERT_EQ(copy.num_vertices(), noisy.num_vertices()) << ext;
+    std::multiset<std::array<double, 3>> a, b; // STL does not keep the vertex order
+    for(auto v : noisy.vertices())
+      a.insert({noisy.point(v).x(), noisy.point(v).y(), noisy.point(v).z()});
+    for(auto v : copy.vertices())
+      b.insert({copy.point(v).x(), copy.point(v).y(), copy.point(v).z()});
+    EXPECT_EQ(a, b) << ext;
+  }
+}
+TEST_F(Tool, NoiseIsReproducible)
+{
+  ASSERT_EQ(run("noise " + path("cube.off") + " " + path("a.off") + " --level 0.2 --seed 9").code, 0);
+  ASSERT_EQ(run("noise " + path("cube.off") + " " + path("b.off") + " --level 0.2 --seed 9").code, 0);
+  ASSERT_EQ(run("noise " + path("cube.off") + " " + path("c.off") + " --level 0.2 --seed 10 --direction random").code, 0);
+  EXPECT_EQ(slurp(path("a.off")), slurp(path("b.off")));
+  EXPECT_NE(slurp(path("a.off")), slurp(path("c.off")));
+  const auto c = fpsmooth::compare_meshes(fpsmooth::read_triangle_mesh(path("cube.off")),
+                                          fpsmooth::read_triangle_mesh(path("a.off")));
+  EXPECT_GT(c.ev_per_edge, 0.05);
+  EXPECT_LT(c.ev_per_edge, 0.4);
+}
+TEST_F(Tool, CompareRefusesMismatchedMeshes)
+{
+  fpsmooth::write_mesh_atomically(fpsmooth::make_grid_cube(3), path("small.off"));
+  const Tool_run r = run("compare " + path("cube.off") + " " + path("small.off"));
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("faces"), std::string::npos);
+}
+TEST_F(Tool, DemoPrintsATableAndWritesTheMeshes)
+{
+  const Tool_run r = run("demo " + path("demo"));
+  ASSERT_EQ(r.code, 0) << r.err;
+  for(const char* row : {"noisy", "feature", "mean", "median", "nearest"})
+    EXPECT_NE(r.out.find(row), std::string::npos) << row;
+  for(const char* file : {"cube.off", "cube_noisy.off", "cube_feature.off", "cube_mean.off"})
+    EXPECT_TRUE(fs::exists(path("demo/") + file)) << file;
+}
+TEST_F(Tool, HelpAndVersion)
+{
+  for(const char* sub : {"smooth", "noise", "compare", "demo"})
+    EXPECT_EQ(run(std::string(sub) + " --help").code, 0) << sub;
+  const Tool_run r = run("--version");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.out.find("fpsmooth"), std::string::npos);
+}
