@@ -5,22 +5,16 @@ sigma chosen afterwards.
 
 usage: sigma_sweep.py FPSMOOTH MESH [MESH ...] [--levels 0.1,0.2] [--seeds 1,2] [--factors ...]
 """
-import argparse
-import json
 import os
 import re
-import subprocess
 import sys
 import tempfile
 
-
-def run(cmd):
-    return subprocess.run(cmd, check=True, capture_output=True, text=True)
+from fpsmooth_runs import argument_parser, measure, run
 
 
 def angle_error(tool, reference, result):
-    out = run([tool, "compare", reference, result, "--json"]).stdout
-    return json.loads(out)["mean_normal_angle_degrees"]
+    return measure(tool, reference, result)["mean_normal_angle_degrees"]
 
 
 def automatic_sigma(tool, noisy, out):
@@ -29,13 +23,8 @@ def automatic_sigma(tool, noisy, out):
 
 
 def main():
-    p = argparse.ArgumentParser()
-    p.add_argument("tool")
-    p.add_argument("meshes", nargs="+")
-    p.add_argument("--levels", default="0.1,0.2,0.3,0.5")
-    p.add_argument("--seeds", default="1,2")
-    p.add_argument("--factors", default="0.25,0.5,1,1.5,2,3,4")
-    p.add_argument("--iterations", default="30")
+    p = argument_parser(__doc__, levels="0.1,0.2,0.3,0.5", seeds="1,2")
+    p.add_argument("--factors", default="0.5,1,1.5,2,4", help="multiples of the automatic sigma")
     a = p.parse_args()
     factors = [float(f) for f in a.factors.split(",")]
     print("model level | auto | " + " | ".join(f"x{f:g}" for f in factors) + " | best factor")

@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -124,9 +125,12 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, con
   const auto result = smooth_mesh(mesh, o);
   write_mesh_atomically(mesh, out);
   if(!o.quiet)
-    std::cerr << "smoothed " << mesh.num_faces() << " faces in " << result.iterations << " iterations"
-              << (o.filter == PMP::Normal_filter::FEATURE_WEIGHTED ? ", sigma " + std::to_string(result.sigma) : "")
-              << " -> " << out << "\n";
+  {
+    std::cerr << "smoothed " << mesh.num_faces() << " faces in " << result.iterations << " iterations";
+    if(o.filter == PMP::Normal_filter::FEATURE_WEIGHTED)
+      std::cerr << ", sigma " << std::setprecision(17) << result.sigma;
+    std::cerr << " -> " << out << "\n";
+  }
   return 0;
 }
 

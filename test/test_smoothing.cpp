@@ -173,27 +173,27 @@ TEST(FeaturePreservingSmoothing, FaceRangeMovesOnlyVerticesInsideIt)
   EXPECT_GT(moved, 0u);
 }
 
-TEST(FeaturePreservingSmoothing, SurfaceMeshAndPolyhedronGiveIdenticalResults)
+// Smooths the same noisy cube held in two mesh types and expects the same positions.
+template <typename MeshA, typename MeshB>
+void expect_identical_results()
 {
   const Noisy_cube cube(6);
   const Soup soup = soup_of(cube.noisy);
-  Surface_mesh sm = to_mesh<Surface_mesh>(soup);
-  Polyhedron poly = to_mesh<Polyhedron>(soup);
-  PMP::feature_preserving_smoothing(sm);
-  PMP::feature_preserving_smoothing(poly);
-  EXPECT_EQ(positions(sm), positions(poly));
+  MeshA a = to_mesh<MeshA>(soup);
+  MeshB b = to_mesh<MeshB>(soup);
+  PMP::feature_preserving_smoothing(a);
+  PMP::feature_preserving_smoothing(b);
+  EXPECT_EQ(positions(a), positions(b));
+}
+
+TEST(FeaturePreservingSmoothing, SurfaceMeshAndPolyhedronGiveIdenticalResults)
+{
+  expect_identical_results<Surface_mesh, Polyhedron>();
 }
 
 TEST(FeaturePreservingSmoothing, SimpleCartesianGivesTheSameResultAsEpick)
 {
-  using SC_mesh = CGAL::Surface_mesh<CGAL::Simple_cartesian<double>::Point_3>;
-  const Noisy_cube cube(6);
-  const Soup soup = soup_of(cube.noisy);
-  Surface_mesh epick = to_mesh<Surface_mesh>(soup);
-  SC_mesh cartesian = to_mesh<SC_mesh>(soup);
-  PMP::feature_preserving_smoothing(epick);
-  PMP::feature_preserving_smoothing(cartesian);
-  EXPECT_EQ(positions(epick), positions(cartesian));
+  expect_identical_results<Surface_mesh, CGAL::Surface_mesh<CGAL::Simple_cartesian<double>::Point_3>>();
 }
 
 TEST(FeaturePreservingSmoothing, ParallelEqualsSequentialBitForBit)

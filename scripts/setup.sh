@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# One command from a fresh Debian 12 machine to a result:
+#   bash scripts/setup.sh demo   install what is missing, build (Release), run `fpsmooth demo`
+#   bash scripts/setup.sh test   install what is missing, build (Release), run the tests and
+#                                build a consumer project against an installed copy
+set -euo pipefail
+
+mode=${1:-demo}
+case "$mode" in demo|test) ;; *) echo "usage: $0 demo|test" >&2; exit 1 ;; esac
+root=$(cd "$(dirname "$0")/.." && pwd)
+build="$root/build"
+jobs=${JOBS:-2}
+
+packages=(g++ make cmake libcgal-dev libcgal-demo libboost-dev libgmp-dev libmpfr-dev
+          libeigen3-dev libtbb-dev libcli11-dev libgtest-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "== installing: ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -q
+  # --no-install-recommends: libcgal-demo would otherwise pull in all of Qt
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+echo "== configuring and building (Release) in $build"
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=$([ "$mode" = test ] && echo ON || echo OFF)
+cmake --build "$build" -j"$jobs"
+
+if [ "$mode" = demo ]; then
+  "$build/fpsmooth" demo "$build/fpsmooth-demo"
+  exit 0
+fi
+
+echo "== running the tests"
+ctest --test-dir "$build" --output-on-failure -j"$jobs"
+
+echo "== installing into a prefix and building a consumer project with find_package"
+prefix="$build/install"
+rm -rf "$prefix" "$build/consumer"
+cmake --install "$build" --prefix "$prefix"
+cmake -S "$root/test/consumer" -B "$build/consumer" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix"
+cmake --build "$build/consumer" -j"$jobs"
+"$build/consumer/consumer"
+"$prefix/bin/fpsmooth" --version
+echo "== all tests passed"
