@@ -14,6 +14,7 @@ add_executable(fpsmooth_tests
   test_smoothing.cpp
   test_tool.cpp)
 target_link_libraries(fpsmooth_tests PRIVATE fpsmooth_tools GTest::gtest_main)
+target_compile_options(fpsmooth_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(fpsmooth_tests PRIVATE
   FPSMOOTH_BINARY="$<TARGET_FILE:fpsmooth>"
   FPSMOOTH_TEST_DATA="${FPS_TEST_DATA}/data/meshes")

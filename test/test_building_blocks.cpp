@@ -325,3 +325,46 @@ TEST(VertexUpdateEq4Eq5Eq6, DegenerateFacesTakeNoPart)
   for(auto v : vertices(mesh))
     EXPECT_TRUE(std::isfinite(mesh.point(v).z()));
 }
+
+// The clean cube corner: three mutually orthogonal planes, so two face normals are either
+// equal (distance 0) or a sqrt 2 apart. With a faces of its own plane and b of the
+// others among N neighbours, the lower median is 0 when a > (N - 1) / 2, and then
+// s = 2 b / N; otherwise it is sqrt 2 and s = 2 a / N.
+TEST(FeatureMeasureEq7Eq8, CubeCornerByHand)
+{
+  Mesh mesh = to_mesh<Mesh>(cube_corner(3));
+  auto normals = vector_map(mesh, "f:n");
+  auto s = mesh.add_property_map<face_descriptor, double>("f:s", -1).first;
+  PMP::compute_face_normals(mesh, normals);
+  const auto n = PMP::compute_face_neighborhoods(mesh);
+  PMP::compute_face_feature_measures(n, normals, s);
+  std::size_t at_features = 0;
+  for(std::size_t i = 0; i < n.size(); ++i)
+  {
+    const Vector own = normals[n.face(i)];
+    std::size_t a = 0, b = 0;
+    for(auto j : n.neighbors(i))
+      ((normals[n.face(j)] - own).squared_length() < 1e-20 ? a : b) += 1;
+    const std::size_t count = a + b;
+    const double expected = 2.0 * double(a > (count - 1) / 2 ? b : a) / double(count);
+    EXPECT_NEAR(s[n.face(i)], expected, 1e-12) << "face " << i;
+    at_features += (b > 0);
+  }
+  EXPECT_GT(at_features, 0u);
+}
+
+TEST(FeaturePreservingFilters, CleanCubeCornerIsAFixedPointOfTheFeatureFilterNotOfTheMean)
+{
+  const Mesh clean = to_mesh<Mesh>(cube_corner(4));
+  Mesh feature = clean, mean = clean;
+  PMP::feature_preserving_smoothing(feature);
+  PMP::feature_preserving_smoothing(mean, PMP::denoising_parameters::normal_filter(PMP::Normal_filter::MEAN));
+  double feature_move = 0, mean_move = 0;
+  for(auto v : vertices(clean))
+  {
+    feature_move = std::max(feature_move, std::sqrt(CGAL::squared_distance(clean.point(v), feature.point(v))));
+    mean_move = std::max(mean_move, std::sqrt(CGAL::squared_distance(clean.point(v), mean.point(v))));
+  }
+  EXPECT_LT(feature_move, 1e-12);
+  EXPECT_GT(mean_move, 0.01); // the mean rounds the edges and the corner
+}

@@ -6,6 +6,7 @@
 
 #include <CGAL/Polygon_mesh_processing/denoising_parameters.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compressed_rows.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/index_maps.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -169,7 +170,7 @@ compute_face_neighborhoods(const FaceRange& faces, const TriangleMesh& tmesh,
 
   auto ecm = choose_parameter(get_parameter(np, internal_np::edge_is_constrained),
                               Static_boolean_property_map<edge_descriptor, false>());
-  const auto fim = CGAL::get_initialized_face_index_map(tmesh, np);
+  const auto fim = face_index_map_of(tmesh, np);
 
   std::vector<face_descriptor> triangles;
   for(face_descriptor f : faces)

@@ -15,6 +15,7 @@
 #include <CGAL/Polygon_mesh_processing/face_normal_filters.h>
 #include <CGAL/Polygon_mesh_processing/fit_vertices_to_face_normals.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/smoothing_loop.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/index_maps.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/working_mesh.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -166,8 +167,8 @@ feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
                               Static_boolean_property_map<vertex_descriptor, false>());
   auto ecm = choose_parameter(get_parameter(np, internal_np::edge_is_constrained),
                               Static_boolean_property_map<edge_descriptor, false>());
-  const auto vim = CGAL::get_initialized_vertex_index_map(tmesh, np);
-  const auto fim = CGAL::get_initialized_face_index_map(tmesh, np);
+  const auto vim = fps::vertex_index_map_of(tmesh, np);
+  const auto fim = fps::face_index_map_of(tmesh, np);
 
   fps::Smoothing_settings settings;
   settings.iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 30);

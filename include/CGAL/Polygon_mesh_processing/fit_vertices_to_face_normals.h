@@ -8,6 +8,7 @@
 #include <CGAL/Polygon_mesh_processing/face_neighborhoods.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/property_map_bridge.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vertex_update.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/index_maps.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/working_mesh.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -90,8 +91,8 @@ double fit_vertices_to_face_normals(const FaceRange& faces, TriangleMesh& tmesh,
   auto vcm = choose_parameter(get_parameter(np, internal_np::vertex_is_constrained),
                               Static_boolean_property_map<vertex_descriptor, false>());
   const unsigned int steps = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 1);
-  const auto vim = CGAL::get_initialized_vertex_index_map(tmesh, np);
-  const auto fim = CGAL::get_initialized_face_index_map(tmesh, np);
+  const auto vim = fps::vertex_index_map_of(tmesh, np);
+  const auto fim = fps::face_index_map_of(tmesh, np);
 
   const auto neighborhoods = compute_face_neighborhoods(faces, tmesh, parameters::face_index_map(fim));
   fps::Working_mesh<TriangleMesh> wm = fps::make_working_mesh(tmesh, neighborhoods.faces(), vpm, vcm, vim, fim);
