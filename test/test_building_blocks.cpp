@@ -42,6 +42,25 @@ void expect_vector_near(const Vector& actual, const Vector& expected, double tol
 
 Vector unit(const Vector& v) { return v / std::sqrt(v.squared_length()); }
 
+// The mesh's own face normals, its neighbourhoods and the feature measures from them.
+struct Measured_mesh
+{
+  Mesh mesh;
+  Mesh::Property_map<face_descriptor, Vector> normals;
+  Mesh::Property_map<face_descriptor, double> s;
+  PMP::Face_neighborhoods<Mesh> n;
+
+  explicit Measured_mesh(const Soup& soup)
+    : mesh(to_mesh<Mesh>(soup)),
+      normals(vector_map(mesh, "f:n")),
+      s(mesh.add_property_map<face_descriptor, double>("f:s", -1).first),
+      n(PMP::compute_face_neighborhoods(mesh))
+  {
+    PMP::compute_face_normals(mesh, normals);
+    PMP::compute_face_feature_measures(n, normals, s);
+  }
+};
+
 } // namespace
 
 // N(T): the faces sharing at least one vertex with T, T excluded.
@@ -188,15 +207,10 @@ TEST(FeatureMeasureEq7Eq8, EvenCountUsesTheLowerMiddleDistance)
 
 TEST(FeatureMeasureEq7Eq8, FlatSurfaceHasZeroMeasure)
 {
-  Mesh mesh = to_mesh<Mesh>(grid(4));
-  auto normals = vector_map(mesh, "f:n");
-  auto s = mesh.add_property_map<face_descriptor, double>("f:s", -1).first;
-  PMP::compute_face_normals(mesh, normals);
-  const auto n = PMP::compute_face_neighborhoods(mesh);
-  PMP::compute_face_feature_measures(n, normals, s);
-  for(auto f : faces(mesh))
-    EXPECT_EQ(s[f], 0.0);
-  EXPECT_EQ(PMP::automatic_feature_sigma(n, s, normals), 0.0);
+  const Measured_mesh flat(grid(4));
+  for(auto f : faces(flat.mesh))
+    EXPECT_EQ(flat.s[f], 0.0);
+  EXPECT_EQ(PMP::automatic_feature_sigma(flat.n, flat.s, flat.normals), 0.0);
 }
 
 TEST(AutomaticSigma, IsThreeQuartersOfTheMedianMeasure)
@@ -332,12 +346,9 @@ TEST(VertexUpdateEq4Eq5Eq6, DegenerateFacesTakeNoPart)
 // s = 2 b / N; otherwise it is sqrt 2 and s = 2 a / N.
 TEST(FeatureMeasureEq7Eq8, CubeCornerByHand)
 {
-  Mesh mesh = to_mesh<Mesh>(cube_corner(3));
-  auto normals = vector_map(mesh, "f:n");
-  auto s = mesh.add_property_map<face_descriptor, double>("f:s", -1).first;
-  PMP::compute_face_normals(mesh, normals);
-  const auto n = PMP::compute_face_neighborhoods(mesh);
-  PMP::compute_face_feature_measures(n, normals, s);
+  const Measured_mesh corner(cube_corner(3));
+  const auto& n = corner.n;
+  const auto& normals = corner.normals;
   std::size_t at_features = 0;
   for(std::size_t i = 0; i < n.size(); ++i)
   {
@@ -347,7 +358,7 @@ TEST(FeatureMeasureEq7Eq8, CubeCornerByHand)
       ((normals[n.face(j)] - own).squared_length() < 1e-20 ? a : b) += 1;
     const std::size_t count = a + b;
     const double expected = 2.0 * double(a > (count - 1) / 2 ? b : a) / double(count);
-    EXPECT_NEAR(s[n.face(i)], expected, 1e-12) << "face " << i;
+    EXPECT_NEAR(corner.s[n.face(i)], expected, 1e-12) << "face " << i;
     at_features += (b > 0);
   }
   EXPECT_GT(at_features, 0u);

@@ -12,7 +12,6 @@
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
 
 #include <CGAL/boost/graph/iterator.h>
-#include <CGAL/number_utils.h>
 
 #include <boost/property_map/property_map.hpp>
 
@@ -23,12 +22,6 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Feature_preserving_smoothing {
 
-template <typename Vector>
-Vec3 vector_to_vec3(const Vector& v)
-{
-  return {CGAL::to_double(v.x()), CGAL::to_double(v.y()), CGAL::to_double(v.z())};
-}
-
 // The normals of the faces of `neighborhoods`, normalised (zero if null).
 template <typename TriangleMesh, typename FaceNormalMap>
 std::vector<Vec3> read_face_normals(const Face_neighborhoods<TriangleMesh>& neighborhoods,
@@ -36,7 +29,7 @@ std::vector<Vec3> read_face_normals(const Face_neighborhoods<TriangleMesh>& neig
 {
   std::vector<Vec3> normals(neighborhoods.size());
   for(std::size_t i = 0; i < neighborhoods.size(); ++i)
-    normals[i] = normalized_or_zero(vector_to_vec3(get(face_normals, neighborhoods.face(i))), 0.0);
+    normals[i] = normalized_or_zero(to_vec3(get(face_normals, neighborhoods.face(i))), 0.0);
   return normals;
 }
 
@@ -52,7 +45,7 @@ Face_geometry read_face_geometry(const Face_neighborhoods<TriangleMesh>& neighbo
     Vec3 p[3];
     int k = 0;
     for(auto v : vertices_around_face(halfedge(neighborhoods.face(i), tmesh), tmesh))
-      p[k++] = vector_to_vec3(get(vpm, v));
+      p[k++] = to_vec3(get(vpm, v));
     triangle_geometry(p[0], p[1], p[2], geometry.normals[i], geometry.areas[i], geometry.centroids[i]);
   }
   return geometry;

@@ -4,6 +4,8 @@
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_VEC3_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_VEC3_H
 
+#include <CGAL/number_utils.h>
+
 #include <cmath>
 
 namespace CGAL {
@@ -30,6 +32,13 @@ inline Vec3 cross(const Vec3& a, const Vec3& b)
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
 inline bool is_zero(const Vec3& a) { return a.x == 0 && a.y == 0 && a.z == 0; }
+
+// A CGAL point or vector (anything with x(), y(), z()) as a Vec3.
+template <typename PointOrVector>
+Vec3 to_vec3(const PointOrVector& p)
+{
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+}
 
 // Returns `v / |v|`, or the zero vector when `|v| <= min_length`: callers test
 // `is_zero()` instead of dividing by a vanishing length.

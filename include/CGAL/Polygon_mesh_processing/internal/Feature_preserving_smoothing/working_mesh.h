@@ -10,7 +10,6 @@
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
 
 #include <CGAL/boost/graph/iterator.h>
-#include <CGAL/number_utils.h>
 
 #include <algorithm>
 #include <vector>
@@ -34,12 +33,6 @@ struct Working_mesh
   Compressed_rows vertex_faces;              // local vertex -> its local faces
   double mean_edge_length = 0;               // over the distinct edges of the set
 };
-
-template <typename Point>
-Vec3 to_vec3(const Point& p)
-{
-  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
-}
 
 // Fills `vertex_faces` from `triangles` by a counting sort: faces around each vertex in
 // increasing order.
