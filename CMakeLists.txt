@@ -66,3 +66,12 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/FeaturePreservingSm
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/FeaturePreservingSmoothingConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/FeaturePreservingSmoothingConfigVersion.cmake
         DESTINATION ${FPS_CMAKE_DIR})
+
+# The libFuzzer target (clang only): cmake -DCMAKE_CXX_COMPILER=clang++ -DFPSMOOTH_FUZZ=ON
+option(FPSMOOTH_FUZZ "Build the libFuzzer target fuzz_read_smooth" OFF)
+if(FPSMOOTH_FUZZ)
+  add_executable(fuzz_read_smooth fuzz/fuzz_read_smooth.cpp)
+  target_link_libraries(fuzz_read_smooth PRIVATE fpsmooth_tools)
+  target_compile_options(fuzz_read_smooth PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_read_smooth PRIVATE -fsanitize=fuzzer)
+endif()

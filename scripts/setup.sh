@@ -13,18 +13,7 @@ jobs=${JOBS:-2}
 
 packages=(g++ make cmake libcgal-dev libcgal-demo libboost-dev libgmp-dev libmpfr-dev
           libeigen3-dev libtbb-dev libcli11-dev libgtest-dev)
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "== installing: ${missing[*]}"
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  $sudo apt-get update -q
-  # --no-install-recommends: libcgal-demo would otherwise pull in all of Qt
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
-fi
+bash "$root/scripts/install_missing.sh" "${packages[@]}"
 
 echo "== configuring and building (Release) in $build"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=$([ "$mode" = test ] && echo ON || echo OFF)

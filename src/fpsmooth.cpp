@@ -108,6 +108,15 @@ PMP::Feature_preserving_smoothing_result smooth_mesh(Mesh& mesh, const Smooth_op
   return result;
 }
 
+// Reading options that tell the user, on stderr, what had to be repaired in `path`.
+Read_options reading(const std::string& path, bool triangulate)
+{
+  Read_options options;
+  options.triangulate = triangulate;
+  options.report_repair = [path](const std::string& what) { std::cerr << "fpsmooth: " << path << ": " << what << "\n"; };
+  return options;
+}
+
 bool same_file(const std::string& a, const std::string& b)
 {
   std::error_code ec;
@@ -116,12 +125,13 @@ bool same_file(const std::string& a, const std::string& b)
   return fs::weakly_canonical(a, ec) == fs::weakly_canonical(b, ec);
 }
 
-int run_smooth(const std::string& in, const std::string& out, bool in_place, const Smooth_options& o)
+int run_smooth(const std::string& in, const std::string& out, bool in_place, bool triangulate,
+               const Smooth_options& o)
 {
   if(same_file(in, out) && !in_place)
     throw Usage_error(out + ": is the input file; pass --in-place to overwrite it");
   check_output_path(out);
-  Mesh mesh = read_triangle_mesh(in);
+  Mesh mesh = read_triangle_mesh(in, reading(in, triangulate));
   const auto result = smooth_mesh(mesh, o);
   write_mesh_atomically(mesh, out);
   if(!o.quiet)
@@ -135,12 +145,12 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, con
 }
 
 int run_noise(const std::string& in, const std::string& out, double level, std::uint64_t seed,
-              const std::string& direction)
+              const std::string& direction, bool triangulate)
 {
   if(same_file(in, out))
     throw Usage_error(out + ": is the input file; write the noisy mesh elsewhere");
   check_output_path(out);
-  Mesh mesh = read_triangle_mesh(in);
+  Mesh mesh = read_triangle_mesh(in, reading(in, triangulate));
   add_gaussian_noise(mesh, level, mean_edge_length(mesh), seed,
                      direction == "random" ? Noise_direction::RANDOM : Noise_direction::NORMAL);
   write_mesh_atomically(mesh, out);
@@ -149,8 +159,8 @@ int run_noise(const std::string& in, const std::string& out, double level, std::
 
 int run_compare(const std::string& reference, const std::string& result, bool json)
 {
-  const Mesh a = read_triangle_mesh(reference);
-  const Mesh b = read_triangle_mesh(result);
+  const Mesh a = read_triangle_mesh(reference, reading(reference, false));
+  const Mesh b = read_triangle_mesh(result, reading(result, false));
   Comparison c;
   try
   {
@@ -208,6 +218,7 @@ int run_demo(const std::string& dir)
 
 int main(int argc, char** argv)
 {
+  install_interrupt_cleanup();
   CLI::App app{"fpsmooth: feature-preserving smoothing (denoising) of triangle meshes"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("fpsmooth ") + FPSMOOTH_VERSION);
@@ -215,7 +226,7 @@ int main(int argc, char** argv)
 
   Smooth_options so;
   std::string in, out, filter = "feature";
-  bool in_place = false;
+  bool in_place = false, triangulate = false;
   auto* smooth = app.add_subcommand("smooth", "smooth a mesh, keeping its sharp features");
   smooth->add_option("IN", in, "input mesh (.off, .obj, .ply, .stl)")->required();
   smooth->add_option("OUT", out, "output mesh; its extension sets the format")->required();
@@ -234,10 +245,11 @@ int main(int argc, char** argv)
   smooth->add_option("--threads", so.threads, "worker threads (0: all cores, 1: sequential)")
     ->check(CLI::Range(0, 1024))->capture_default_str();
   smooth->add_flag("--in-place", in_place, "allow OUT to be IN");
+  smooth->add_flag("--triangulate", triangulate, "split polygons into triangles instead of refusing them");
   smooth->add_flag("--quiet", so.quiet, "no progress or summary on stderr");
   smooth->callback([&] {
     so.filter = filter_names.at(filter);
-    command = [&] { return run_smooth(in, out, in_place, so); };
+    command = [&] { return run_smooth(in, out, in_place, triangulate, so); };
   });
 
   double level = 0;
@@ -251,7 +263,8 @@ int main(int argc, char** argv)
   noise->add_option("--seed", seed, "random seed")->capture_default_str();
   noise->add_option("--direction", direction, "along the vertex normal or in a random direction")
     ->check(CLI::IsMember({"normal", "random"}))->capture_default_str();
-  noise->callback([&] { command = [&] { return run_noise(in, out, level, seed, direction); }; });
+  noise->add_flag("--triangulate", triangulate, "split polygons into triangles instead of refusing them");
+  noise->callback([&] { command = [&] { return run_noise(in, out, level, seed, direction, triangulate); }; });
 
   bool json = false;
   auto* compare = app.add_subcommand("compare", "error metrics of RESULT against REFERENCE (faces matched by index)");

@@ -7,15 +7,20 @@
 #include <CGAL/IO/PLY.h>
 #include <CGAL/IO/STL.h>
 #include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
 #include <algorithm>
-#include <array>
+#include <csignal>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sstream>
 #include <vector>
 
 #include <unistd.h>
@@ -48,8 +53,140 @@ void check_readable_file(const std::string& path)
     throw File_error(path, "is empty");
 }
 
-void check_soup(const std::string& path, const std::vector<Point>& points,
-                const std::vector<std::vector<std::size_t>>& polygons)
+using Polygons = std::vector<std::vector<std::size_t>>;
+
+// A count read as a double from a header, printed as an integer when it is one.
+std::string token_count(double count)
+{
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.15g", count);
+  return buffer;
+}
+
+// Headers CGAL 5.5's PLY reader does not survive, all found by fuzzing, are refused before
+// CGAL sees them: a "property" before any "element" (it indexes the last element of an
+// empty list), vertex coordinates x, y, z of a type other than float or double (it
+// dereferences a failed cast), and an element count that is not a plain number or
+// belongs to an element without properties (it reads "-5" as 2^64 - 5 and loops over
+// items that consume no input).
+void check_ply_header(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string line, element;
+  bool has_element = false;
+  std::size_t element_properties = 0, element_count = 0;
+  auto check_element_end = [&] {
+    if(has_element && element_properties == 0 && element_count > 0)
+      throw File_error(path, "is malformed: its PLY element '" + element + "' has items but no properties");
+  };
+  for(std::size_t number = 0; std::getline(in, line) && number < 10000; ++number)
+  {
+    std::istringstream words(line);
+    std::string keyword, type, name, count;
+    words >> keyword;
+    if(keyword == "end_header")
+    {
+      check_element_end();
+      return;
+    }
+    if(keyword == "element")
+    {
+      check_element_end();
+      words >> element >> count;
+      if(count.empty() || count.size() > 19 || count.find_first_not_of("0123456789") != std::string::npos)
+        throw File_error(path, "is malformed: its PLY element '" + element + "' has the count '" + count + "'");
+      has_element = true;
+      element_properties = 0;
+      element_count = std::stoull(count);
+    }
+    else if(keyword == "property")
+    {
+      if(!has_element)
+        throw File_error(path, "is malformed: its PLY header has a property before any element");
+      ++element_properties;
+      words >> type >> name;
+      if(type == "list") // property list <count type> <item type> <name>
+      {
+        std::string item_type;
+        words >> item_type >> name;
+      }
+      const bool coordinate = (element == "vertex" || element == "vertices") && (name == "x" || name == "y" || name == "z");
+      const bool real = type == "float" || type == "float32" || type == "double" || type == "float64";
+      if(coordinate && !real)
+        throw File_error(path, "has vertex coordinates of type '" + type + "'; only float and double are read");
+    }
+  }
+  throw File_error(path, "is malformed or truncated: its PLY header does not end");
+}
+
+// Skips blank lines and '#' comment lines, then reads the next line without its comment:
+// how CGAL's OFF scanner reads each vertex and face record.
+bool next_off_record(std::istream& in, std::string& record)
+{
+  while(std::getline(in, record))
+  {
+    record = record.substr(0, record.find('#'));
+    if(record.find_first_not_of(" \t\r") != std::string::npos)
+      return true;
+  }
+  return false;
+}
+
+// CGAL 5.5's OFF reader allocates what the file's counts promise before reading it: one
+// face list per announced face, one index per announced face size (measured: a 60-byte
+// header promising 10^9 faces took 23 GB and 89 s). Every count must fit in the file: the
+// vertex and face counts, and each face's size in the indices its line actually holds.
+void check_off_counts(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  const auto file_size = std::uintmax_t(fs::file_size(path));
+  std::string magic;
+  while(in >> magic && magic[0] == '#')
+    std::getline(in, magic);
+  if(magic.size() < 3 || magic.compare(magic.size() - 3, 3, "OFF") != 0)
+    return; // not an OFF header: CGAL's reader refuses it
+  if(magic[0] == 'n')
+  {
+    std::string dimension;
+    in >> dimension;
+  }
+  std::string token;
+  double counts[3] = {0, 0, 0};
+  for(double& count : counts)
+  {
+    if(!(in >> token))
+      return;
+    if(token == "BINARY")
+      return; // binary counts are checked by CGAL's reader reading past the end
+    count = std::strtod(token.c_str(), nullptr);
+  }
+  const double bound = double(file_size);
+  if(!(counts[0] >= 0 && counts[0] <= bound && counts[1] >= 0 && counts[1] <= bound))
+    throw File_error(path, "is malformed: its OFF header promises " + token_count(counts[0]) + " vertices and " +
+                             token_count(counts[1]) + " faces, more than a file of " + std::to_string(file_size) +
+                             " bytes can hold");
+  std::string record;
+  for(double v = 0; v < counts[0]; ++v)
+    if(!next_off_record(in, record))
+      return; // truncated: CGAL's reader says so
+  for(std::size_t f = 0; double(f) < counts[1]; ++f)
+  {
+    if(!next_off_record(in, record))
+      return;
+    std::istringstream numbers(record);
+    double size = 0, value = 0;
+    numbers >> size;
+    std::size_t listed = 0;
+    while(numbers >> value)
+      ++listed;
+    if(!(size >= 0 && size <= double(listed)))
+      throw File_error(path, "is malformed: OFF face " + std::to_string(f) + " promises " + token_count(size) +
+                               " vertices and lists " + std::to_string(listed));
+  }
+}
+
+void check_soup(const std::string& path, const std::vector<Point>& points, const Polygons& polygons,
+                bool triangulate)
 {
   if(polygons.empty())
     throw File_error(path, "contains no faces");
@@ -58,18 +195,74 @@ void check_soup(const std::string& path, const std::vector<Point>& points,
       throw File_error(path, "has a vertex with a NaN or infinite coordinate");
   for(std::size_t f = 0; f < polygons.size(); ++f)
   {
-    if(polygons[f].size() != 3)
+    if(polygons[f].size() > 3 && !triangulate)
       throw File_error(path, "face " + std::to_string(f) + " has " + std::to_string(polygons[f].size()) +
-                               " vertices; only triangle meshes are supported");
+                               " vertices; only triangle meshes are supported (--triangulate splits polygons)");
     for(std::size_t v : polygons[f])
       if(v >= points.size())
         throw File_error(path, "face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
                                  " but there are only " + std::to_string(points.size()));
   }
-  if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
-    throw File_error(path, "is not an oriented manifold triangle mesh (non-manifold edges or vertices, "
-                           "inconsistent orientation or repeated vertices in a face)");
 }
+
+// "3 points removed, ": `n` with the singular or plural noun, or nothing when n = 0.
+std::string count_of(std::size_t n, const std::string& one, const std::string& many, const std::string& verb)
+{
+  return n == 0 ? std::string() : std::to_string(n) + " " + (n == 1 ? one : many) + " " + verb + ", ";
+}
+
+// CGAL's soup repair (merges duplicate points, drops degenerate and duplicate faces and
+// unreferenced points) and orientation (flips faces, splits non-manifold vertices).
+void repair_soup(const std::string& path, std::vector<Point>& points, Polygons& polygons,
+                 const Read_options& options)
+{
+  const std::size_t points_before = points.size(), polygons_before = polygons.size();
+  PMP::repair_polygon_soup(points, polygons);
+  const std::size_t points_repaired = points.size(), polygons_repaired = polygons.size();
+  const bool oriented = PMP::orient_polygon_soup(points, polygons);
+  if(polygons.empty() || !PMP::is_polygon_soup_a_polygon_mesh(polygons))
+    throw File_error(path, "is not a manifold surface and could not be repaired into one");
+  if(!options.report_repair)
+    return;
+  std::string what = "not a clean oriented manifold mesh, repaired with CGAL's polygon-soup repair: ";
+  what += count_of(points_before - points_repaired, "duplicate or unreferenced point", "duplicate or unreferenced points",
+                   "removed");
+  what += count_of(polygons_before - polygons_repaired, "degenerate or duplicate face", "degenerate or duplicate faces",
+                   "removed");
+  if(!oriented)
+    what += count_of(points.size() - points_repaired, "point", "points", "added to split non-manifold vertices");
+  what += "faces oriented consistently";
+  options.report_repair(what);
+}
+
+// The temporary output being written, for the signal handler to remove: a fixed buffer
+// and a flag, since a handler may touch nothing else.
+char pending_temporary[4096];
+volatile std::sig_atomic_t has_pending_temporary = 0;
+
+extern "C" void remove_temporary_and_die(int signal_number)
+{
+  if(has_pending_temporary)
+    ::unlink(pending_temporary);
+  std::signal(signal_number, SIG_DFL);
+  std::raise(signal_number);
+}
+
+// Registers `path` as the temporary to remove if the process is interrupted.
+class Pending_temporary
+{
+public:
+  explicit Pending_temporary(const std::string& path)
+  {
+    const std::size_t n = std::min(path.size(), sizeof pending_temporary - 1);
+    std::memcpy(pending_temporary, path.data(), n);
+    pending_temporary[n] = '\0';
+    has_pending_temporary = 1;
+  }
+  ~Pending_temporary() { has_pending_temporary = 0; }
+  Pending_temporary(const Pending_temporary&) = delete;
+  Pending_temporary& operator=(const Pending_temporary&) = delete;
+};
 
 // A name in the folder of `path`, hidden and unlikely to exist, with the same extension
 // so that CGAL picks the same format.
@@ -111,20 +304,47 @@ bool has_mesh_extension(const std::string& path)
   return ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl";
 }
 
-Mesh read_triangle_mesh(const std::string& path)
+Mesh read_triangle_mesh(const std::string& path, const Read_options& options)
 {
   if(!has_mesh_extension(path))
     throw File_error(path, "unknown extension '" + fs::path(path).extension().string() +
                              "' (expected .off, .obj, .ply or .stl)");
   check_readable_file(path);
+  if(lower_extension(path) == ".ply")
+    check_ply_header(path);
+  if(lower_extension(path) == ".off")
+    check_off_counts(path);
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons;
-  if(!CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false)))
-    throw File_error(path, "is malformed or truncated: the " + lower_extension(path).substr(1) +
-                             " reader could not parse it");
-  check_soup(path, points, polygons);
+  const std::string malformed = "is malformed or truncated: the " + lower_extension(path).substr(1) + " reader";
+  try
+  {
+    if(!CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false)))
+      throw File_error(path, malformed + " could not parse it");
+  }
+  catch(const std::bad_alloc&)
+  {
+    throw File_error(path, "is too large to read into memory (or its counts are absurd)");
+  }
+  catch(const std::length_error&)
+  {
+    // CGAL's readers size vectors from the file's counts: a negative count does this
+    throw File_error(path, malformed + " met an impossible count");
+  }
+  check_soup(path, points, polygons, options.triangulate);
+  if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
+    repair_soup(path, points, polygons, options);
   Mesh mesh;
   PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
+  if(!CGAL::is_triangle_mesh(mesh))
+  {
+    const std::size_t faces_before = mesh.num_faces();
+    if(!PMP::triangulate_faces(mesh))
+      throw File_error(path, "has polygons that could not be triangulated");
+    if(options.report_repair)
+      options.report_repair("triangulated its polygons: " + std::to_string(faces_before) + " faces became " +
+                            std::to_string(mesh.num_faces()) + " triangles");
+  }
   return mesh;
 }
 
@@ -145,10 +365,18 @@ void check_output_path(const std::string& path)
     throw File_error(path, "is a folder");
 }
 
+void install_interrupt_cleanup()
+{
+  for(int signal_number : {SIGINT, SIGTERM, SIGHUP})
+    std::signal(signal_number, remove_temporary_and_die);
+  std::signal(SIGXFSZ, SIG_IGN);
+}
+
 void write_mesh_atomically(const Mesh& mesh, const std::string& path)
 {
   check_output_path(path);
   const std::string temporary = temporary_sibling(path);
+  const Pending_temporary pending(temporary);
   if(!write_mesh_stream(mesh, temporary, lower_extension(path)))
   {
     std::remove(temporary.c_str());

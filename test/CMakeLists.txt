@@ -12,7 +12,8 @@ endif()
 add_executable(fpsmooth_tests
   test_building_blocks.cpp
   test_smoothing.cpp
-  test_tool.cpp)
+  test_tool.cpp
+  test_robustness.cpp)
 target_link_libraries(fpsmooth_tests PRIVATE fpsmooth_tools GTest::gtest_main)
 target_compile_options(fpsmooth_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(fpsmooth_tests PRIVATE

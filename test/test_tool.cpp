@@ -19,7 +19,10 @@
 #include <sstream>
 #include <string>
 
+#include <csignal>
+
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using fpsmooth::Mesh;
@@ -192,10 +195,120 @@ TEST_F(Tool, QuadFace)
   write("quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
   expect_refused("quad.off", "only triangle meshes");
 }
-TEST_F(Tool, NonManifoldEdge)
+TEST_F(Tool, NonManifoldEdgeIsRepairedAndSaidSo)
 {
   write("fin.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
-  expect_refused("fin.off", "not an oriented manifold");
+  const Tool_run r = run("smooth " + path("fin.off") + " " + path("out.off"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("fin.off: not a clean oriented manifold mesh, repaired"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("points added to split non-manifold vertices"), std::string::npos) << r.err;
+  EXPECT_EQ(fpsmooth::read_triangle_mesh(path("out.off")).num_faces(), 3u);
+}
+TEST_F(Tool, InconsistentOrientationIsRepaired)
+{
+  write("flip.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 2 3\n");
+  const Tool_run r = run("smooth " + path("flip.off") + " " + path("out.off"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("faces oriented consistently"), std::string::npos) << r.err;
+}
+TEST_F(Tool, UnrepairableInputIsRefused)
+{
+  write("degenerate.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 0 1\n3 2 2 2\n");
+  expect_refused("degenerate.off", "could not be repaired");
+}
+TEST_F(Tool, PolygonsAreTriangulatedOnRequest)
+{
+  write("quads.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0.2\nf 1 2 3 4\nf 2 5 6 3\n");
+  const Tool_run r = run("smooth " + path("quads.obj") + " " + path("out.off") + " --triangulate");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("triangulated its polygons: 2 faces became 4 triangles"), std::string::npos) << r.err;
+  EXPECT_EQ(fpsmooth::read_triangle_mesh(path("out.off")).num_faces(), 4u);
+}
+TEST_F(Tool, ValidMeshKeepsCoincidentAndUnreferencedVertices)
+{
+  // vertex 4 sits on vertex 0 (a seam), vertex 5 is referenced by no face
+  write("seam.off", "OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 0\n9 9 9\n3 0 1 2\n3 2 1 4\n");
+  const Tool_run r = run("smooth " + path("seam.off") + " " + path("out.off"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err.find("repaired"), std::string::npos) << r.err;
+  const Mesh out = fpsmooth::read_triangle_mesh(path("out.off"));
+  EXPECT_EQ(out.num_vertices(), 6u);
+  EXPECT_EQ(out.point(Mesh::Vertex_index(5)), Point(9, 9, 9));
+}
+TEST_F(Tool, MixedLineEndingsAreRead)
+{
+  write("crlf.off", "OFF\r\n3 1 0\r\n0 0 0\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n");
+  EXPECT_EQ(run("smooth " + path("crlf.off") + " " + path("out.off") + " --quiet").code, 0);
+}
+TEST_F(Tool, AbsurdCountsAreRefusedWithoutAllocating)
+{
+  // CGAL's OFF reader would allocate what these promise (10^9 faces: 23 GB)
+  write("huge.off", "OFF\n1000000000000 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  expect_refused("huge.off", "more than a file of 48 bytes can hold");
+  write("faces.off", "OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  expect_refused("faces.off", "promises 3 vertices and 1000000000 faces");
+  write("face_size.off", "OFF\n3 1 0\n0 0 0 # a comment\n\n1 0 0\n0 1 0\n1000000000 0 1 2\n");
+  expect_refused("face_size.off", "OFF face 0 promises 1000000000 vertices and lists 3");
+  write("negative.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n");
+  expect_refused("negative.off", "negative.off: is malformed");
+  write("huge.ply", "ply\nformat ascii 1.0\nelement vertex 1000000000000\nproperty float x\nproperty float y\n"
+                    "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                    "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  expect_refused("huge.ply", "huge.ply: ");
+  std::string stl(80, '\0');
+  stl += std::string("\xff\xff\xff\x7f", 4) + std::string(50, '\0');
+  write("huge.stl", stl);
+  expect_refused("huge.stl", "huge.stl: ");
+}
+TEST_F(Tool, HugeIndexIsRefused)
+{
+  write("index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 123456789012345678\n");
+  expect_refused("index.obj", "index.obj: ");
+}
+TEST_F(Tool, WriteFailureLeavesNothingBehind)
+{
+  // a 1 KiB file-size limit makes the write fail part-way, as a full disk would
+  ASSERT_EQ(run("noise " + path("cube.off") + " " + path("noisy.off") + " --level 0.2").code, 0);
+  write("out.off", "precious");
+  const std::size_t before = file_count();
+  const std::string command = "ulimit -f 1; " + std::string(FPSMOOTH_BINARY) + " smooth " + path("noisy.off") + " " +
+                              path("out.off") + " --quiet 2>" + path("err.txt");
+  const int status = std::system(("bash -c '" + command + "'").c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_NE(slurp(path("err.txt")).find("could not be written"), std::string::npos) << slurp(path("err.txt"));
+  fs::remove(path("err.txt"));
+  EXPECT_EQ(slurp(path("out.off")), "precious");
+  EXPECT_EQ(file_count(), before);
+}
+TEST_F(Tool, UnwritableFolderIsAClearError)
+{
+  const Tool_run r = run("smooth " + path("cube.off") + " /proc/fpsmooth_out.off");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("/proc/fpsmooth_out.off"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+TEST_F(Tool, InterruptLeavesNoOutput)
+{
+  fpsmooth::write_mesh_atomically(fpsmooth::make_grid_cube(100), path("big.off"));
+  for(int signal_number : {SIGINT, SIGTERM})
+  {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if(pid == 0)
+    {
+      const std::string in = path("big.off"), out = path("out.off");
+      ::execl(FPSMOOTH_BINARY, FPSMOOTH_BINARY, "smooth", in.c_str(), out.c_str(), "--iterations", "100000",
+              "--quiet", static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    ::usleep(800 * 1000); // well into the smoothing
+    ::kill(pid, signal_number);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal_number) << status;
+    EXPECT_FALSE(fs::exists(path("out.off")));
+    EXPECT_EQ(file_count(), 2u); // cube.off and big.off, no temporary
+  }
 }
 TEST_F(Tool, UnknownInputExtension)
 {

@@ -28,7 +28,8 @@ struct Working_mesh
 
   std::vector<vertex_descriptor> vertices;   // local vertex -> mesh vertex
   std::vector<Triangle> triangles;           // local face -> its three local vertices
-  std::vector<Vec3> positions;               // local vertex -> position
+  Vec3 origin;                               // positions are relative to this point of the mesh
+  std::vector<Vec3> positions;               // local vertex -> position - origin
   std::vector<unsigned char> is_fixed;       // constrained, or touching a face outside the set
   Compressed_rows vertex_faces;              // local vertex -> its local faces
   double mean_edge_length = 0;               // over the distinct edges of the set
@@ -110,11 +111,15 @@ make_working_mesh(const TriangleMesh& tmesh,
     }
   }
 
+  // Working relative to a vertex of the mesh keeps the digits that matter for a mesh far
+  // from the origin: differences of nearby positions lose nothing to a large offset.
+  if(!wm.vertices.empty())
+    wm.origin = to_vec3(get(vpm, wm.vertices.front()));
   wm.positions.reserve(wm.vertices.size());
   wm.is_fixed.reserve(wm.vertices.size());
   for(auto v : wm.vertices)
   {
-    wm.positions.push_back(to_vec3(get(vpm, v)));
+    wm.positions.push_back(to_vec3(get(vpm, v)) - wm.origin);
     bool fixed = get(vcm, v);
     for(auto h : halfedges_around_target(halfedge(v, tmesh), tmesh))
       if(!is_border(h, tmesh) && face_position(face(h, tmesh)) == no_index)
@@ -132,7 +137,10 @@ void write_positions(const Working_mesh<TriangleMesh>& wm, VertexPointMap vpm)
 {
   for(std::size_t v = 0; v < wm.vertices.size(); ++v)
     if(!wm.is_fixed[v])
-      put(vpm, wm.vertices[v], Point(wm.positions[v].x, wm.positions[v].y, wm.positions[v].z));
+    {
+      const Vec3 p = wm.positions[v] + wm.origin;
+      put(vpm, wm.vertices[v], Point(p.x, p.y, p.z));
+    }
 }
 
 } // namespace Feature_preserving_smoothing
