@@ -204,6 +204,15 @@ TEST_F(Tool, NonManifoldEdgeIsRepairedAndSaidSo)
   EXPECT_NE(r.err.find("points added to split non-manifold vertices"), std::string::npos) << r.err;
   EXPECT_EQ(fpsmooth::read_triangle_mesh(path("out.off")).num_faces(), 3u);
 }
+TEST_F(Tool, NonManifoldVertexIsSplit)
+{
+  // a bow tie: two triangles sharing vertex 0 only
+  write("bowtie.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n3 0 1 2\n3 0 3 4\n");
+  const Tool_run r = run("smooth " + path("bowtie.off") + " " + path("out.off"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("1 point added to split non-manifold vertices"), std::string::npos) << r.err;
+  EXPECT_EQ(fpsmooth::read_triangle_mesh(path("out.off")).num_vertices(), 6u);
+}
 TEST_F(Tool, InconsistentOrientationIsRepaired)
 {
   write("flip.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 2 3\n");
@@ -279,6 +288,21 @@ TEST_F(Tool, WriteFailureLeavesNothingBehind)
   fs::remove(path("err.txt"));
   EXPECT_EQ(slurp(path("out.off")), "precious");
   EXPECT_EQ(file_count(), before);
+}
+TEST_F(Tool, FullDiskIsAClearError)
+{
+  const fs::path small = dir / "small_disk";
+  fs::create_directories(small);
+  if(std::system(("mount -t tmpfs -o size=4k tmpfs " + small.string() + " 2>/dev/null").c_str()) != 0)
+    GTEST_SKIP() << "cannot mount a small tmpfs here (needs root); WriteFailureLeavesNothingBehind covers the path";
+  ASSERT_EQ(run("noise " + path("cube.off") + " " + path("noisy.off") + " --level 0.2").code, 0);
+  const std::string out = (small / "out.off").string();
+  const Tool_run r = run("smooth " + path("noisy.off") + " " + out + " --quiet");
+  const bool left_empty = fs::is_empty(small);
+  std::system(("umount " + small.string()).c_str());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("could not be written"), std::string::npos) << r.err;
+  EXPECT_TRUE(left_empty);
 }
 TEST_F(Tool, UnwritableFolderIsAClearError)
 {
