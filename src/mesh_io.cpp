@@ -11,6 +11,7 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
 #include <csignal>
@@ -339,8 +340,10 @@ Mesh read_triangle_mesh(const std::string& path, const Read_options& options)
   if(!CGAL::is_triangle_mesh(mesh))
   {
     const std::size_t faces_before = mesh.num_faces();
-    if(!PMP::triangulate_faces(mesh))
-      throw File_error(path, "has polygons that could not be triangulated");
+    // CGAL 5.5's triangulate_faces can add a diagonal that already exists (two polygons
+    // sharing two edges), which breaks the halfedge structure (found by fuzzing)
+    if(!PMP::triangulate_faces(mesh) || !CGAL::is_valid_polygon_mesh(mesh))
+      throw File_error(path, "has polygons that could not be triangulated into a valid mesh");
     if(options.report_repair)
       options.report_repair("triangulated its polygons: " + std::to_string(faces_before) + " faces became " +
                             std::to_string(mesh.num_faces()) + " triangles");

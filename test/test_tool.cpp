@@ -233,6 +233,14 @@ TEST_F(Tool, PolygonsAreTriangulatedOnRequest)
   EXPECT_NE(r.err.find("triangulated its polygons: 2 faces became 4 triangles"), std::string::npos) << r.err;
   EXPECT_EQ(fpsmooth::read_triangle_mesh(path("out.off")).num_faces(), 4u);
 }
+TEST_F(Tool, PolygonsThatCannotBeTriangulatedAreRefused)
+{
+  // a quad and a pentagon sharing two edges, where CGAL's triangulation gives both the
+  // same diagonal (reduced from a fuzzer find)
+  write("shared.obj", "v 1 1 1\nv 1 -1 -24\nv -1 1 1\nv -1 -1 1\nv 1 -1 -2\nv 1 -1 -24\n"
+                      "f 1 2 3 4\nf 1 4 3 5 6\n");
+  expect_refused("shared.obj", "could not be triangulated into a valid mesh", 2, "--triangulate");
+}
 TEST_F(Tool, ValidMeshKeepsCoincidentAndUnreferencedVertices)
 {
   // vertex 4 sits on vertex 0 (a seam), vertex 5 is referenced by no face
