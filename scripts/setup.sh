@@ -25,7 +25,7 @@ if [ "$mode" = demo ]; then
 fi
 
 echo "== running the tests"
-ctest --test-dir "$build" --output-on-failure -j"$jobs"
+ctest --test-dir "$build" --output-on-failure --timeout 600 -j"$jobs"
 
 echo "== installing into a prefix and building a consumer project with find_package"
 prefix="$build/install"
