@@ -297,6 +297,67 @@ bool write_mesh_stream(const Mesh& mesh, const std::string& path, const std::str
   return ok && !os.fail();
 }
 
+// Whether polygon `f`, projected along the dominant axis of its Newell normal (twice its
+// vector area), is a simple polygon: it has an area, no two edges meet except
+// consecutive ones at their shared corner, and no edge folds back onto the previous one.
+bool is_simple_polygon(const Mesh& mesh, Mesh::Face_index f)
+{
+  using Point_2 = Kernel::Point_2;
+  using Segment_2 = Kernel::Segment_2;
+  std::vector<Point> corners;
+  Vector newell = CGAL::NULL_VECTOR;
+  double extent = 0;
+  for(auto h : halfedges_around_face(mesh.halfedge(f), mesh))
+  {
+    const Point& a = mesh.point(mesh.source(h));
+    const Point& b = mesh.point(mesh.target(h));
+    corners.push_back(a);
+    newell = newell + CGAL::cross_product(a - CGAL::ORIGIN, b - CGAL::ORIGIN);
+    extent = std::max(extent, (b - a).squared_length());
+  }
+  if(!(std::sqrt(newell.squared_length()) > 1e-12 * extent))
+    return false;
+  const double n[3] = {std::abs(newell.x()), std::abs(newell.y()), std::abs(newell.z())};
+  const int drop = n[0] >= n[1] && n[0] >= n[2] ? 0 : (n[1] >= n[2] ? 1 : 2);
+  std::vector<Point_2> q;
+  for(const Point& p : corners)
+    q.emplace_back(p[(drop + 1) % 3], p[(drop + 2) % 3]);
+  const std::size_t k = q.size();
+  for(std::size_t i = 0; i < k; ++i)
+  {
+    const Point_2 &p0 = q[i], &p1 = q[(i + 1) % k], &p2 = q[(i + 2) % k];
+    if(p0 == p1 || (CGAL::collinear(p0, p1, p2) && !CGAL::collinear_are_ordered_along_line(p0, p1, p2)))
+      return false;
+    for(std::size_t j = i + 2; j < k; ++j)
+      if((j + 1) % k != i && CGAL::do_intersect(Segment_2(p0, p1), Segment_2(q[j], q[(j + 1) % k])))
+        return false;
+  }
+  return true;
+}
+
+// Splits the polygons of `mesh` into triangles with CGAL's triangulate_faces, after
+// refusing what it does not survive (all found by fuzzing): a polygon that is not simple
+// in its own plane (no area, or edges crossing) breaks or throws in its projected
+// triangulation; two polygons sharing two edges can both get the same diagonal, which
+// leaves an invalid halfedge structure.
+void triangulate_polygons(const std::string& path, Mesh& mesh)
+{
+  for(auto f : mesh.faces())
+    if(mesh.degree(f) > 3 && !is_simple_polygon(mesh, f))
+      throw File_error(path, "face " + std::to_string(std::size_t(f)) +
+                               " is not a simple polygon (no area, or crossing edges) and cannot be triangulated");
+  bool triangulated = false;
+  try
+  {
+    triangulated = PMP::triangulate_faces(mesh);
+  }
+  catch(const std::exception&)
+  {
+  }
+  if(!triangulated || !CGAL::is_valid_polygon_mesh(mesh))
+    throw File_error(path, "has polygons that could not be triangulated into a valid mesh");
+}
+
 } // namespace
 
 bool has_mesh_extension(const std::string& path)
@@ -340,10 +401,7 @@ Mesh read_triangle_mesh(const std::string& path, const Read_options& options)
   if(!CGAL::is_triangle_mesh(mesh))
   {
     const std::size_t faces_before = mesh.num_faces();
-    // CGAL 5.5's triangulate_faces can add a diagonal that already exists (two polygons
-    // sharing two edges), which breaks the halfedge structure (found by fuzzing)
-    if(!PMP::triangulate_faces(mesh) || !CGAL::is_valid_polygon_mesh(mesh))
-      throw File_error(path, "has polygons that could not be triangulated into a valid mesh");
+    triangulate_polygons(path, mesh);
     if(options.report_repair)
       options.report_repair("triangulated its polygons: " + std::to_string(faces_before) + " faces became " +
                             std::to_string(mesh.num_faces()) + " triangles");

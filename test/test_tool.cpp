@@ -235,11 +235,13 @@ TEST_F(Tool, PolygonsAreTriangulatedOnRequest)
 }
 TEST_F(Tool, PolygonsThatCannotBeTriangulatedAreRefused)
 {
-  // a quad and a pentagon sharing two edges, where CGAL's triangulation gives both the
-  // same diagonal (reduced from a fuzzer find)
-  write("shared.obj", "v 1 1 1\nv 1 -1 -24\nv -1 1 1\nv -1 -1 1\nv 1 -1 -2\nv 1 -1 -24\n"
-                      "f 1 2 3 4\nf 1 4 3 5 6\n");
-  expect_refused("shared.obj", "could not be triangulated into a valid mesh", 2, "--triangulate");
+  // reduced from fuzzer finds that CGAL's triangulate_faces does not survive: polygons
+  // whose projection crosses itself, and a polygon with collinear corners (no area)
+  write("crossing.obj", "v 1 1 1\nv 1 -1 -24\nv -1 1 1\nv -1 -1 1\nv 1 -1 -2\nv 1 -1 -24\n"
+                        "f 1 2 3 4\nf 1 4 3 5 6\n");
+  expect_refused("crossing.obj", "is not a simple polygon", 2, "--triangulate");
+  write("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nv 0 1 0\nf 1 2 3 4\nf 1 4 5\n");
+  expect_refused("flat.obj", "is not a simple polygon (no area", 2, "--triangulate");
 }
 TEST_F(Tool, ValidMeshKeepsCoincidentAndUnreferencedVertices)
 {
