@@ -358,27 +358,17 @@ void triangulate_polygons(const std::string& path, Mesh& mesh)
     throw File_error(path, "has polygons that could not be triangulated into a valid mesh");
 }
 
-} // namespace
-
-bool has_mesh_extension(const std::string& path)
+// Reads the file as a polygon soup with CGAL's reader for its extension, after the
+// checks that keep CGAL's readers from misbehaving on hostile input.
+void read_soup(const std::string& path, std::vector<Point>& points, Polygons& polygons)
 {
-  const std::string ext = lower_extension(path);
-  return ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl";
-}
-
-Mesh read_triangle_mesh(const std::string& path, const Read_options& options)
-{
-  if(!has_mesh_extension(path))
-    throw File_error(path, "unknown extension '" + fs::path(path).extension().string() +
-                             "' (expected .off, .obj, .ply or .stl)");
   check_readable_file(path);
-  if(lower_extension(path) == ".ply")
+  const std::string extension = lower_extension(path);
+  if(extension == ".ply")
     check_ply_header(path);
-  if(lower_extension(path) == ".off")
+  if(extension == ".off")
     check_off_counts(path);
-  std::vector<Point> points;
-  std::vector<std::vector<std::size_t>> polygons;
-  const std::string malformed = "is malformed or truncated: the " + lower_extension(path).substr(1) + " reader";
+  const std::string malformed = "is malformed or truncated: the " + extension.substr(1) + " reader";
   try
   {
     if(!CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false)))
@@ -393,6 +383,24 @@ Mesh read_triangle_mesh(const std::string& path, const Read_options& options)
     // CGAL's readers size vectors from the file's counts: a negative count does this
     throw File_error(path, malformed + " met an impossible count");
   }
+}
+
+} // namespace
+
+bool has_mesh_extension(const std::string& path)
+{
+  const std::string ext = lower_extension(path);
+  return ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl";
+}
+
+Mesh read_triangle_mesh(const std::string& path, const Read_options& options)
+{
+  if(!has_mesh_extension(path))
+    throw File_error(path, "unknown extension '" + fs::path(path).extension().string() +
+                             "' (expected .off, .obj, .ply or .stl)");
+  std::vector<Point> points;
+  Polygons polygons;
+  read_soup(path, points, polygons);
   check_soup(path, points, polygons, options.triangulate);
   if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
     repair_soup(path, points, polygons, options);
