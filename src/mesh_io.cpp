@@ -20,6 +20,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 #include <vector>
@@ -133,6 +134,43 @@ bool next_off_record(std::istream& in, std::string& record)
   return false;
 }
 
+std::int64_t read_big_endian_int32(std::istream& in)
+{
+  unsigned char b[4] = {0, 0, 0, 0};
+  in.read(reinterpret_cast<char*>(b), 4);
+  return std::int32_t(std::uint32_t(b[0]) << 24 | std::uint32_t(b[1]) << 16 | std::uint32_t(b[2]) << 8 | b[3]);
+}
+
+// The counts of a binary OFF file (big-endian int32 after the "BINARY" line) against its
+// size; for plain "OFF" vertices (three float32 each) every face record is walked too.
+void check_binary_off_counts(const std::string& path, std::istream& in, bool plain, std::uintmax_t file_size)
+{
+  in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  const std::int64_t vertices = read_big_endian_int32(in), faces = read_big_endian_int32(in);
+  read_big_endian_int32(in);
+  const auto fits = [&](std::int64_t bytes) { return bytes >= 0 && std::uintmax_t(bytes) <= file_size; };
+  if(!in || vertices < 0 || faces < 0 || !fits(12 * vertices) || !fits(4 * faces))
+    throw File_error(path, "is malformed: its binary OFF header promises " + std::to_string(vertices) +
+                             " vertices and " + std::to_string(faces) + " faces, more than a file of " +
+                             std::to_string(file_size) + " bytes can hold");
+  if(!plain)
+    return;
+  in.seekg(std::streamoff(12 * vertices), std::ios::cur);
+  for(std::int64_t f = 0; f < faces && in; ++f)
+  {
+    const std::int64_t size = read_big_endian_int32(in);
+    if(size < 0 || !fits(4 * size))
+      throw File_error(path, "is malformed: binary OFF face " + std::to_string(f) + " promises " +
+                               std::to_string(size) + " vertices");
+    in.seekg(std::streamoff(4 * size), std::ios::cur);
+    const std::int64_t colors = read_big_endian_int32(in);
+    if(colors < 0 || !fits(4 * colors))
+      throw File_error(path, "is malformed: binary OFF face " + std::to_string(f) + " promises " +
+                               std::to_string(colors) + " colour components");
+    in.seekg(std::streamoff(4 * colors), std::ios::cur);
+  }
+}
+
 // CGAL 5.5's OFF reader allocates what the file's counts promise before reading it: one
 // face list per announced face, one index per announced face size (measured: a 60-byte
 // header promising 10^9 faces took 23 GB and 89 s). Every count must fit in the file: the
@@ -158,7 +196,7 @@ void check_off_counts(const std::string& path)
     if(!(in >> token))
       return;
     if(token == "BINARY")
-      return; // binary counts are checked by CGAL's reader reading past the end
+      return check_binary_off_counts(path, in, magic == "OFF", file_size);
     count = std::strtod(token.c_str(), nullptr);
   }
   const double bound = double(file_size);

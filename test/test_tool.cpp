@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -278,6 +279,39 @@ TEST_F(Tool, AbsurdCountsAreRefusedWithoutAllocating)
   stl += std::string("\xff\xff\xff\x7f", 4) + std::string(50, '\0');
   write("huge.stl", stl);
   expect_refused("huge.stl", "huge.stl: ");
+}
+namespace {
+std::string big_endian(std::int32_t value)
+{
+  const auto u = std::uint32_t(value);
+  return {char(u >> 24), char(u >> 16), char(u >> 8), char(u)};
+}
+std::string big_endian_float(float value)
+{
+  std::int32_t bits;
+  std::memcpy(&bits, &value, 4);
+  return big_endian(bits);
+}
+// a binary OFF triangle whose face claims `face_size` indices
+std::string binary_off_triangle(std::int32_t vertices, std::int32_t faces, std::int32_t face_size)
+{
+  std::string s = "OFF BINARY\n" + big_endian(vertices) + big_endian(faces) + big_endian(0);
+  for(float c : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f})
+    s += big_endian_float(c);
+  return s + big_endian(face_size) + big_endian(0) + big_endian(1) + big_endian(2) + big_endian(0);
+}
+} // namespace
+
+TEST_F(Tool, BinaryOffCountsAreChecked)
+{
+  write("ok.off", binary_off_triangle(3, 1, 3));
+  EXPECT_EQ(run("smooth " + path("ok.off") + " " + path("out.off") + " --quiet").code, 0);
+  fs::remove(path("out.off"));
+  // a face promising 2 * 10^9 indices made CGAL's reader fill 16 GB
+  write("face.off", binary_off_triangle(3, 1, 2000000000));
+  expect_refused("face.off", "binary OFF face 0 promises 2000000000 vertices");
+  write("vertices.off", binary_off_triangle(2000000000, 1, 3));
+  expect_refused("vertices.off", "promises 2000000000 vertices and 1 faces");
 }
 TEST_F(Tool, HugeIndexIsRefused)
 {
