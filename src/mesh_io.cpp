@@ -68,9 +68,9 @@ std::string token_count(double count)
 // Headers CGAL 5.5's PLY reader does not survive, all found by fuzzing, are refused before
 // CGAL sees them: a "property" before any "element" (it indexes the last element of an
 // empty list), vertex coordinates x, y, z of a type other than float or double (it
-// dereferences a failed cast), and an element count that is not a plain number or
-// belongs to an element without properties (it reads "-5" as 2^64 - 5 and loops over
-// items that consume no input).
+// dereferences a failed cast), an element count that is not a plain number or belongs to
+// an element without properties (it reads "-5" as 2^64 - 5 and loops over items that
+// consume no input), and lists with 32-bit counts (it allocates what each count claims).
 void check_ply_header(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
@@ -109,8 +109,15 @@ void check_ply_header(const std::string& path)
       words >> type >> name;
       if(type == "list") // property list <count type> <item type> <name>
       {
+        const std::string count_type = name;
         std::string item_type;
         words >> item_type >> name;
+        // CGAL sizes each list from its count before reading it: a 32-bit count lets one
+        // item claim 2^32 entries (16 GB); 8- and 16-bit counts keep a list under 256 KB
+        static const char* const small_counts[] = {"char", "uchar", "int8", "uint8", "short", "ushort", "int16", "uint16"};
+        if(std::find(std::begin(small_counts), std::end(small_counts), count_type) == std::end(small_counts))
+          throw File_error(path, "has a PLY list property '" + name + "' with a count of type '" + count_type +
+                                   "'; only 8- and 16-bit list counts are read");
       }
       const bool coordinate = (element == "vertex" || element == "vertices") && (name == "x" || name == "y" || name == "z");
       const bool real = type == "float" || type == "float32" || type == "double" || type == "float64";

@@ -302,6 +302,14 @@ std::string binary_off_triangle(std::int32_t vertices, std::int32_t faces, std::
 }
 } // namespace
 
+TEST_F(Tool, PlyListsWith32BitCountsAreRefused)
+{
+  // one list claiming 4 x 10^9 entries made CGAL's reader fill 16 GB (a fuzzer find)
+  write("uint.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                    "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n"
+                    "0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n");
+  expect_refused("uint.ply", "with a count of type 'uint'");
+}
 TEST_F(Tool, BinaryOffCountsAreChecked)
 {
   write("ok.off", binary_off_triangle(3, 1, 3));
