@@ -70,9 +70,11 @@ std::string token_count(double count)
 // empty list), vertex coordinates x, y, z of a type other than float or double (it
 // dereferences a failed cast), an element count that is not a plain number or belongs to
 // an element without properties (it reads "-5" as 2^64 - 5 and loops over items that
-// consume no input), and lists with 32-bit counts (it allocates what each count claims).
+// consume no input, and properties of unknown types, which it drops silently), and lists
+// with 32-bit counts (it allocates what each count claims).
 void check_ply_header(const std::string& path)
 {
+  const auto file_size = std::uintmax_t(fs::file_size(path));
   std::ifstream in(path, std::ios::binary);
   std::string line, element;
   bool has_element = false;
@@ -100,6 +102,9 @@ void check_ply_header(const std::string& path)
       has_element = true;
       element_properties = 0;
       element_count = std::stoull(count);
+      if(element_count > file_size) // every item takes at least a byte
+        throw File_error(path, "is malformed: its PLY header promises " + count + " " + element +
+                                 " items, more than a file of " + std::to_string(file_size) + " bytes can hold");
     }
     else if(keyword == "property")
     {
@@ -107,11 +112,17 @@ void check_ply_header(const std::string& path)
         throw File_error(path, "is malformed: its PLY header has a property before any element");
       ++element_properties;
       words >> type >> name;
+      static const char* const types[] = {"char",  "uchar",  "short", "ushort", "int",   "uint",
+                                          "float", "double", "int8",  "uint8",  "int16", "uint16",
+                                          "int32", "uint32", "float32", "float64"};
+      const auto known = [](const std::string& t) { return std::find(std::begin(types), std::end(types), t) != std::end(types); };
       if(type == "list") // property list <count type> <item type> <name>
       {
         const std::string count_type = name;
         std::string item_type;
         words >> item_type >> name;
+        if(!known(item_type))
+          throw File_error(path, "is malformed: its PLY list property '" + name + "' has the unknown type '" + item_type + "'");
         // CGAL sizes each list from its count before reading it: a 32-bit count lets one
         // item claim 2^32 entries (16 GB); 8- and 16-bit counts keep a list under 256 KB
         static const char* const small_counts[] = {"char", "uchar", "int8", "uint8", "short", "ushort", "int16", "uint16"};
@@ -119,6 +130,8 @@ void check_ply_header(const std::string& path)
           throw File_error(path, "has a PLY list property '" + name + "' with a count of type '" + count_type +
                                    "'; only 8- and 16-bit list counts are read");
       }
+      else if(!known(type))
+        throw File_error(path, "is malformed: its PLY property '" + name + "' has the unknown type '" + type + "'");
       const bool coordinate = (element == "vertex" || element == "vertices") && (name == "x" || name == "y" || name == "z");
       const bool real = type == "float" || type == "float32" || type == "double" || type == "float64";
       if(coordinate && !real)
