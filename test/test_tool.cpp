@@ -315,7 +315,7 @@ TEST_F(Tool, PlyPropertiesOfUnknownTypeAreRefused)
   // CGAL drops such a property silently; an element left without properties then loops
   // over its count without reading (a fuzzer find)
   write("unknown.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                       "property float z\nelement junk 900\nproperty doubl w\nelement face 1\n"
+                       "property float z\nelement junk 9\nproperty doubl w\nelement face 1\n"
                        "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   expect_refused("unknown.ply", "has the unknown type 'doubl'");
 }
