@@ -196,10 +196,10 @@ TEST(Robustness, ConstrainedBorderAndCornerVertices)
     fixed[v] = grid_mesh.is_border(v);
   PMP::feature_preserving_smoothing(grid_mesh, CGAL::parameters::vertex_is_constrained_map(fixed));
   for(auto v : grid_mesh.vertices())
-  {
     if(fixed[v])
+    {
       EXPECT_EQ(grid_mesh.point(v), before.point(v));
-  }
+    }
 
   // the cube's corners held, its sharp edges as edge constraints
   const Mesh cube = fpsmooth::make_grid_cube(8);
@@ -222,10 +222,10 @@ TEST(Robustness, ConstrainedBorderAndCornerVertices)
   PMP::feature_preserving_smoothing(constrained, CGAL::parameters::edge_is_constrained_map(sharp)
                                                    .vertex_is_constrained_map(corner));
   for(auto v : constrained.vertices())
-  {
     if(corner[v])
+    {
       EXPECT_EQ(constrained.point(v), noisy.point(v));
-  }
+    }
   Mesh free = noisy;
   PMP::feature_preserving_smoothing(free);
   EXPECT_LE(fpsmooth::compare_meshes(cube, constrained).mean_normal_angle_degrees,
