@@ -199,9 +199,17 @@ void check_off_counts(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
   const auto file_size = std::uintmax_t(fs::file_size(path));
+  // CGAL reads its keywords as runs of letters and digits: "OFF" or "BINARY" followed by
+  // any other byte still count
+  const auto keyword = [](const std::string& token) {
+    return token.substr(0, std::size_t(std::find_if(token.begin(), token.end(), [](unsigned char c) {
+                                         return !std::isalnum(c);
+                                       }) - token.begin()));
+  };
   std::string magic;
   while(in >> magic && magic[0] == '#')
     std::getline(in, magic);
+  magic = keyword(magic);
   if(magic.size() < 3 || magic.compare(magic.size() - 3, 3, "OFF") != 0)
     return; // not an OFF header: CGAL's reader refuses it
   if(magic[0] == 'n')
@@ -215,7 +223,7 @@ void check_off_counts(const std::string& path)
   {
     if(!(in >> token))
       return;
-    if(token == "BINARY")
+    if(keyword(token) == "BINARY")
       return check_binary_off_counts(path, in, magic == "OFF", file_size);
     count = std::strtod(token.c_str(), nullptr);
   }
