@@ -167,9 +167,9 @@ void check_binary_off_counts(const std::string& path, std::istream& in, bool pla
 {
   in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
   const std::int64_t vertices = read_big_endian_int32(in), faces = read_big_endian_int32(in);
-  read_big_endian_int32(in);
+  const std::int64_t edges = read_big_endian_int32(in); // CGAL doubles it in an int
   const auto fits = [&](std::int64_t bytes) { return bytes >= 0 && std::uintmax_t(bytes) <= file_size; };
-  if(!in || vertices < 0 || faces < 0 || !fits(12 * vertices) || !fits(4 * faces))
+  if(!in || vertices < 0 || faces < 0 || !fits(12 * vertices) || !fits(4 * faces) || !fits(edges))
     throw File_error(path, "is malformed: its binary OFF header promises " + std::to_string(vertices) +
                              " vertices and " + std::to_string(faces) + " faces, more than a file of " +
                              std::to_string(file_size) + " bytes can hold");
@@ -228,7 +228,8 @@ void check_off_counts(const std::string& path)
     count = std::strtod(token.c_str(), nullptr);
   }
   const double bound = double(file_size);
-  if(!(counts[0] >= 0 && counts[0] <= bound && counts[1] >= 0 && counts[1] <= bound))
+  if(!(counts[0] >= 0 && counts[0] <= bound && counts[1] >= 0 && counts[1] <= bound && counts[2] >= 0 &&
+       counts[2] <= bound)) // CGAL doubles the edge count in an int
     throw File_error(path, "is malformed: its OFF header promises " + token_count(counts[0]) + " vertices and " +
                              token_count(counts[1]) + " faces, more than a file of " + std::to_string(file_size) +
                              " bytes can hold");
