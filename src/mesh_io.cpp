@@ -161,19 +161,93 @@ std::int64_t read_big_endian_int32(std::istream& in)
   return std::int32_t(std::uint32_t(b[0]) << 24 | std::uint32_t(b[1]) << 16 | std::uint32_t(b[2]) << 8 | b[3]);
 }
 
+// What the header of an OFF file announces, scanned as CGAL 5.5's File_header_OFF scans
+// it: character by character, not word by word (a fuzzer find: "OFF\0BINARY\0..." is a
+// binary header to CGAL, one word to a word reader).
+struct Off_header
+{
+  bool recognised = false; // an OFF or SKEL keyword: CGAL goes on to read counts
+  bool binary = false;
+  bool edges = false;      // OFF (not SKEL) headers carry an edge count
+  bool plain = false;      // no ST, C, N, 4 or n prefix: three coordinates per vertex
+  bool textures = false, colors = false, normals = false, homogeneous = false, dimensional = false;
+};
+
+// The next run of letters and digits starting with `first`; like CGAL, consumes the byte
+// that ends it and puts it in `ending`.
+std::string read_off_keyword(std::istream& in, char first, char& ending)
+{
+  std::string word(1, first);
+  while(word.size() < 41 && in.get(ending) && std::isalnum(static_cast<unsigned char>(ending)))
+    word += ending;
+  return word;
+}
+
+// Skips white space and '#' comment lines; returns the next byte without consuming it.
+int peek_after_off_comments(std::istream& in)
+{
+  char c;
+  while((in >> c) && c == '#')
+    in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  if(!in)
+    return std::char_traits<char>::eof();
+  in.putback(c);
+  return static_cast<unsigned char>(c);
+}
+
+Off_header scan_off_header(std::istream& in)
+{
+  Off_header header;
+  if(peek_after_off_comments(in) == std::char_traits<char>::eof())
+    return header;
+  char ending = '\0';
+  const std::string keyword = read_off_keyword(in, char(in.get()), ending);
+  std::size_t j = 0;
+  const auto prefix = [&](const char* letters) {
+    const bool found = keyword.compare(j, std::strlen(letters), letters) == 0;
+    j += found ? std::strlen(letters) : 0;
+    return found;
+  };
+  header.textures = prefix("ST");
+  header.colors = prefix("C");
+  header.normals = prefix("N");
+  header.homogeneous = prefix("4");
+  header.dimensional = prefix("n");
+  const std::string kind = keyword.substr(j);
+  if(kind != "OFF" && kind != "SKEL")
+    return header;
+  header.edges = kind == "OFF";
+  header.plain = j == 0;
+  const int next = peek_after_off_comments(in);
+  if(next == std::char_traits<char>::eof())
+    return header;
+  if(!std::isdigit(next))
+  {
+    if(read_off_keyword(in, char(in.get()), ending) != "BINARY")
+      return header;
+    if(ending != '\n')
+      in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+    header.binary = true;
+  }
+  header.recognised = true;
+  return header;
+}
+
 // The counts of a binary OFF file (big-endian int32 after the "BINARY" line) against its
 // size; for plain "OFF" vertices (three float32 each) every face record is walked too.
-void check_binary_off_counts(const std::string& path, std::istream& in, bool plain, std::uintmax_t file_size)
+void check_binary_off_counts(const std::string& path, std::istream& in, const Off_header& header,
+                             std::uintmax_t file_size)
 {
-  in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+  if(header.dimensional)
+    read_big_endian_int32(in);
   const std::int64_t vertices = read_big_endian_int32(in), faces = read_big_endian_int32(in);
-  const std::int64_t edges = read_big_endian_int32(in); // CGAL doubles it in an int
+  const std::int64_t edges = header.edges ? read_big_endian_int32(in) : 0; // CGAL doubles it in an int
   const auto fits = [&](std::int64_t bytes) { return bytes >= 0 && std::uintmax_t(bytes) <= file_size; };
   if(!in || vertices < 0 || faces < 0 || !fits(12 * vertices) || !fits(4 * faces) || !fits(edges))
     throw File_error(path, "is malformed: its binary OFF header promises " + std::to_string(vertices) +
                              " vertices and " + std::to_string(faces) + " faces, more than a file of " +
                              std::to_string(file_size) + " bytes can hold");
-  if(!plain)
+  if(!header.plain || !header.edges)
     return;
   in.seekg(std::streamoff(12 * vertices), std::ios::cur);
   for(std::int64_t f = 0; f < faces && in; ++f)
@@ -191,6 +265,68 @@ void check_binary_off_counts(const std::string& path, std::istream& in, bool pla
   }
 }
 
+// The numbers of an OFF record, read as CGAL reads them: up to the first word that is not one.
+std::vector<double> off_record_numbers(const std::string& record)
+{
+  std::istringstream words(record);
+  std::vector<double> numbers;
+  for(double value; words >> value;)
+    numbers.push_back(value);
+  return numbers;
+}
+
+// CGAL 5.5 reads the colour of a COFF record from the numbers left after the coordinates
+// (or the indices) without checking how many there are, and once one record has a colour
+// it reads one from every later record (fuzzer finds): the colour must be 3 or 4
+// components, or one index into its 149-entry colour map, on every record after the first
+// coloured one.
+void check_off_color(const std::string& path, const std::string& what, const std::vector<double>& numbers,
+                     std::size_t first, bool& colored)
+{
+  const std::size_t components = numbers.size() - first;
+  const bool index = components == 1 && numbers[first] >= 0 && numbers[first] < 149;
+  if(components == 0 && !colored)
+    return;
+  if(components != 3 && components != 4 && !index)
+    throw File_error(path, "is malformed: " + what + " has " + std::to_string(components) +
+                             " colour components (a COFF colour is 3 or 4 numbers, or one colour-map index 0 to 148)");
+  colored = true;
+}
+
+// Walks the vertex and face records of an ASCII OFF file: each face's size must fit in the
+// indices its line holds, and a COFF record must hold its coordinates, normal and colour.
+void check_off_records(const std::string& path, std::istream& in, const Off_header& header, std::size_t vertices,
+                       std::size_t faces)
+{
+  const std::size_t coordinates = (header.homogeneous ? 4 : 3) * (header.normals ? 2 : 1);
+  bool vertex_colored = false, face_colored = false;
+  std::string record;
+  for(std::size_t v = 0; v < vertices; ++v)
+  {
+    if(!next_off_record(in, record))
+      return; // truncated: CGAL's reader says so
+    const std::vector<double> numbers = off_record_numbers(record);
+    if(header.colors && numbers.size() < coordinates)
+      throw File_error(path, "is malformed: OFF vertex " + std::to_string(v) + " has " +
+                               std::to_string(numbers.size()) + " numbers, fewer than its header promises");
+    if(header.colors)
+      check_off_color(path, "OFF vertex " + std::to_string(v), numbers, coordinates, vertex_colored);
+  }
+  for(std::size_t f = 0; f < faces; ++f)
+  {
+    if(!next_off_record(in, record))
+      return;
+    const std::vector<double> numbers = off_record_numbers(record);
+    const double size = numbers.empty() ? 0 : numbers[0];
+    const std::size_t listed = numbers.empty() ? 0 : numbers.size() - 1;
+    if(!(size >= 0 && size <= double(listed)))
+      throw File_error(path, "is malformed: OFF face " + std::to_string(f) + " promises " + token_count(size) +
+                               " vertices and lists " + std::to_string(listed));
+    if(header.colors)
+      check_off_color(path, "OFF face " + std::to_string(f), numbers, std::size_t(size) + 1, face_colored);
+  }
+}
+
 // CGAL 5.5's OFF reader allocates what the file's counts promise before reading it: one
 // face list per announced face, one index per announced face size (measured: a 60-byte
 // header promising 10^9 faces took 23 GB and 89 s). Every count must fit in the file: the
@@ -199,33 +335,19 @@ void check_off_counts(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
   const auto file_size = std::uintmax_t(fs::file_size(path));
-  // CGAL reads its keywords as runs of letters and digits: "OFF" or "BINARY" followed by
-  // any other byte still count
-  const auto keyword = [](const std::string& token) {
-    return token.substr(0, std::size_t(std::find_if(token.begin(), token.end(), [](unsigned char c) {
-                                         return !std::isalnum(c);
-                                       }) - token.begin()));
-  };
-  std::string magic;
-  while(in >> magic && magic[0] == '#')
-    std::getline(in, magic);
-  magic = keyword(magic);
-  if(magic.size() < 3 || magic.compare(magic.size() - 3, 3, "OFF") != 0)
+  const Off_header header = scan_off_header(in);
+  if(!header.recognised)
     return; // not an OFF header: CGAL's reader refuses it
-  if(magic[0] == 'n')
-  {
-    std::string dimension;
-    in >> dimension;
-  }
+  if(header.binary)
+    return check_binary_off_counts(path, in, header, file_size);
   std::string token;
   double counts[3] = {0, 0, 0};
-  for(double& count : counts)
+  for(int k = header.dimensional ? -1 : 0; k < (header.edges ? 3 : 2); ++k)
   {
     if(!(in >> token))
       return;
-    if(keyword(token) == "BINARY")
-      return check_binary_off_counts(path, in, magic == "OFF", file_size);
-    count = std::strtod(token.c_str(), nullptr);
+    if(k >= 0)
+      counts[k] = std::strtod(token.c_str(), nullptr);
   }
   const double bound = double(file_size);
   if(!(counts[0] >= 0 && counts[0] <= bound && counts[1] >= 0 && counts[1] <= bound && counts[2] >= 0 &&
@@ -233,26 +355,11 @@ void check_off_counts(const std::string& path)
     throw File_error(path, "is malformed: its OFF header promises " + token_count(counts[0]) + " vertices and " +
                              token_count(counts[1]) + " faces, more than a file of " + std::to_string(file_size) +
                              " bytes can hold");
-  std::string record;
-  for(double v = 0; v < counts[0]; ++v)
-    if(!next_off_record(in, record))
-      return; // truncated: CGAL's reader says so
-  for(std::size_t f = 0; double(f) < counts[1]; ++f)
-  {
-    if(!next_off_record(in, record))
-      return;
-    std::istringstream numbers(record);
-    double size = 0, value = 0;
-    numbers >> size;
-    std::size_t listed = 0;
-    while(numbers >> value)
-      ++listed;
-    if(!(size >= 0 && size <= double(listed)))
-      throw File_error(path, "is malformed: OFF face " + std::to_string(f) + " promises " + token_count(size) +
-                               " vertices and lists " + std::to_string(listed));
-  }
+  if(header.textures)
+    throw File_error(path, "has texture coordinates (an ST header), which CGAL 5.5's OFF reader reads from "
+                           "uninitialised indices; remove the ST prefix and the texture columns");
+  check_off_records(path, in, header, std::size_t(counts[0]), std::size_t(counts[1]));
 }
-
 void check_soup(const std::string& path, const std::vector<Point>& points, const Polygons& polygons,
                 bool triangulate)
 {

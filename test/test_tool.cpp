@@ -329,6 +329,36 @@ TEST_F(Tool, BinaryOffCountsAreChecked)
   expect_refused("face.off", "binary OFF face 0 promises 2000000000 vertices");
   write("vertices.off", binary_off_triangle(2000000000, 1, 3));
   expect_refused("vertices.off", "promises 2000000000 vertices and 1 faces");
+  // CGAL scans keywords byte by byte: a NUL ends "OFF" and "BINARY" as a space would, and
+  // the rest of the BINARY line is skipped (a fuzzer find: 117 million vertices, 2.8 GB)
+  write("nul.off", std::string("OFF\0BINARY\0junk\n", 16) + big_endian(0x07070707) + big_endian(1) + big_endian(0));
+  expect_refused("nul.off", "promises 117901063 vertices and 1 faces");
+  write("nul_ok.off", std::string("OFF\0BINARY\0junk\n", 16) + binary_off_triangle(3, 1, 3).substr(11));
+  EXPECT_EQ(run("smooth " + path("nul_ok.off") + " " + path("out.off") + " --quiet").code, 0);
+  fs::remove(path("out.off"));
+  // the dimension of an nOFF header comes before the counts
+  write("dimension.off", "nOFF\n3\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  expect_refused("dimension.off", "promises 3 vertices and 1000000000 faces");
+}
+TEST_F(Tool, OffColoursAndTexturesAreChecked)
+{
+  // CGAL 5.5 reads COFF colours and STOFF textures past the end of a short record (fuzzer finds)
+  const std::string faces = "3 0 1 2\n";
+  write("colors.off", "COFF\n3 1 0\n0 0 0 255 0 0\n1 0 0 0 255 0 255\n0 1 0 7\n" + faces);
+  EXPECT_EQ(run("smooth " + path("colors.off") + " " + path("out.off") + " --quiet").code, 0);
+  fs::remove(path("out.off"));
+  write("two.off", "COFF\n3 1 0\n0 0 0 255 0\n1 0 0\n0 1 0\n" + faces);
+  expect_refused("two.off", "OFF vertex 0 has 2 colour components");
+  write("short.off", "COFF\n3 1 0\n0 0\n1 0 0\n0 1 0\n" + faces);
+  expect_refused("short.off", "OFF vertex 0 has 2 numbers, fewer than its header promises");
+  write("later.off", "COFF\n3 1 0\n0 0 0 1 1 1\n1 0 0\n0 1 0\n" + faces);
+  expect_refused("later.off", "OFF vertex 1 has 0 colour components");
+  write("index.off", "COFF\n3 1 0\n0 0 0 -4\n1 0 0 -4\n0 1 0 -4\n" + faces);
+  expect_refused("index.off", "OFF vertex 0 has 1 colour components");
+  write("face.off", "COFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 9 9\n");
+  expect_refused("face.off", "OFF face 0 has 2 colour components");
+  write("texture.off", "STOFF\n 5 0\n1\x07\x1f""char\x07\x07""3d\n");
+  expect_refused("texture.off", "has texture coordinates (an ST header)");
 }
 TEST_F(Tool, HugeIndexIsRefused)
 {
