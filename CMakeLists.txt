@@ -48,8 +48,19 @@ if(TARGET CLI11::CLI11)
 endif()
 
 include(CTest)
+option(FPSMOOTH_EXAMPLES "Build the examples and run them as tests" ON)
 if(BUILD_TESTING)
+  # CGAL's data meshes come from Debian's libcgal-demo; extract the ones tests and examples use.
+  set(CGAL_DATA_ARCHIVE /usr/share/doc/libcgal-dev/data.tar.gz)
+  set(FPS_TEST_DATA ${CMAKE_BINARY_DIR}/data)
+  if(EXISTS ${CGAL_DATA_ARCHIVE} AND NOT EXISTS ${FPS_TEST_DATA}/data/meshes/fandisk.off)
+    file(ARCHIVE_EXTRACT INPUT ${CGAL_DATA_ARCHIVE} DESTINATION ${FPS_TEST_DATA}
+         PATTERNS data/meshes/fandisk.off data/meshes/anchor_dense.off data/meshes/joint.off)
+  endif()
   add_subdirectory(test)
+  if(FPSMOOTH_EXAMPLES)
+    add_subdirectory(examples)
+  endif()
 endif()
 
 # Installation and the package config for find_package(FeaturePreservingSmoothing).

@@ -12,7 +12,7 @@ build="$root/build"
 jobs=${JOBS:-2}
 
 packages=(g++ make cmake libcgal-dev libcgal-demo libboost-dev libgmp-dev libmpfr-dev
-          libeigen3-dev libtbb-dev libcli11-dev libgtest-dev)
+          libeigen3-dev libtbb-dev libcli11-dev libgtest-dev libopenmesh-dev)
 bash "$root/scripts/install_missing.sh" "${packages[@]}"
 
 echo "== configuring and building (Release) in $build"

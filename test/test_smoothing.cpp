@@ -11,6 +11,11 @@
 #include "test_meshes.h"
 
 #include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
+#include <CGAL/boost/graph/properties.h>
+#ifdef FPSMOOTH_TEST_OPENMESH
+#include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#endif
 
 #include <gtest/gtest.h>
 
@@ -190,6 +195,73 @@ TEST(FeaturePreservingSmoothing, SurfaceMeshAndPolyhedronGiveIdenticalResults)
 {
   expect_identical_results<Surface_mesh, Polyhedron>();
 }
+
+#ifdef FPSMOOTH_TEST_OPENMESH
+// OpenMesh through CGAL's graph traits for it; double points, so that nothing is rounded
+struct Double_traits : public OpenMesh::DefaultTraits
+{
+  typedef OpenMesh::Vec3d Point;
+  typedef OpenMesh::Vec3d Normal;
+};
+using Open_trimesh = OpenMesh::TriMesh_ArrayKernelT<Double_traits>;
+
+// The vertex points of an Open_trimesh as Epick points, read and written in double
+// precision (CGAL's own point map for OpenMesh rounds every point it writes to float).
+struct Open_trimesh_point_map
+{
+  using key_type = boost::graph_traits<Open_trimesh>::vertex_descriptor;
+  using value_type = Point;
+  using reference = Point;
+  using category = boost::read_write_property_map_tag;
+  Open_trimesh* mesh;
+  friend Point get(const Open_trimesh_point_map& map, key_type v)
+  {
+    const OpenMesh::Vec3d& p = map.mesh->point(v);
+    return Point(p[0], p[1], p[2]);
+  }
+  friend void put(const Open_trimesh_point_map& map, key_type v, const Point& p)
+  {
+    map.mesh->set_point(v, OpenMesh::Vec3d(p.x(), p.y(), p.z()));
+  }
+};
+
+TEST(FeaturePreservingSmoothing, OpenMeshTriMeshGivesTheSurfaceMeshResult)
+{
+  const Noisy_cube cube(6);
+  Open_trimesh open_mesh = to_mesh<Open_trimesh>(soup_of(cube.noisy)); // points rounded to float
+  Soup rounded = soup_of(cube.noisy);
+  rounded.points = positions(open_mesh);
+  Surface_mesh surface_mesh = to_mesh<Surface_mesh>(rounded);
+  PMP::feature_preserving_smoothing(surface_mesh);
+  // with a double-precision point map: the very same result
+  Open_trimesh exact = open_mesh;
+  PMP::feature_preserving_smoothing(exact, CGAL::parameters::vertex_point_map(Open_trimesh_point_map{&exact}));
+  EXPECT_EQ(positions(exact), positions(surface_mesh));
+  // with CGAL's point map for OpenMesh, which stores every new position as floats
+  PMP::feature_preserving_smoothing(open_mesh);
+  const auto expected = positions(surface_mesh), found = positions(open_mesh);
+  for(std::size_t i = 0; i < expected.size(); ++i)
+    for(int k = 0; k < 3; ++k)
+      EXPECT_NEAR(found[i][k], expected[i][k], 1e-6);
+}
+TEST(FeaturePreservingSmoothing, OpenMeshTriMeshParallelAndConstrained)
+{
+  const Noisy_cube cube(6);
+  Open_trimesh sequential = to_mesh<Open_trimesh>(soup_of(cube.noisy));
+  Open_trimesh parallel = sequential;
+  using vertex_descriptor = boost::graph_traits<Open_trimesh>::vertex_descriptor;
+  const vertex_descriptor first = *vertices(sequential).begin();
+  const std::set<vertex_descriptor> constrained{first};
+  const auto fixed = CGAL::make_boolean_property_map(constrained);
+  const auto before = get(CGAL::vertex_point, sequential, first);
+  PMP::feature_preserving_smoothing(sequential, CGAL::parameters::vertex_is_constrained_map(fixed));
+  PMP::feature_preserving_smoothing<CGAL::Parallel_if_available_tag>(
+    parallel, CGAL::parameters::vertex_is_constrained_map(fixed));
+  EXPECT_EQ(positions(sequential), positions(parallel));
+  EXPECT_EQ(get(CGAL::vertex_point, sequential, first), before);
+  EXPECT_NE(positions(sequential), positions(to_mesh<Open_trimesh>(soup_of(cube.noisy))));
+}
+#endif
 
 TEST(FeaturePreservingSmoothing, SimpleCartesianGivesTheSameResultAsEpick)
 {

@@ -63,18 +63,18 @@ namespace Feature_preserving_smoothing {
 
 constexpr std::size_t no_index = (std::numeric_limits<std::size_t>::max)();
 
-// Maps the index of every face of `tmesh` (through `fim`) to its position in `faces`,
-// or to `no_index` for a face outside `faces`.
+// Maps the index of every face of `tmesh` (through `fim`) to its position in `face_list`,
+// or to `no_index` for a face outside `face_list`.
 template <typename TriangleMesh, typename FaceIndexMap, typename FaceList>
 std::vector<std::size_t> positions_in_list(const TriangleMesh& tmesh, FaceIndexMap fim,
-                                           const FaceList& faces)
+                                           const FaceList& face_list)
 {
   std::size_t size = 0;
-  for(auto f : CGAL::faces(tmesh))
+  for(auto f : faces(tmesh))
     size = (std::max)(size, std::size_t(get(fim, f)) + 1);
   std::vector<std::size_t> position(size, no_index);
-  for(std::size_t i = 0; i < faces.size(); ++i)
-    position[get(fim, faces[i])] = i;
+  for(std::size_t i = 0; i < face_list.size(); ++i)
+    position[get(fim, face_list[i])] = i;
   return position;
 }
 
@@ -204,7 +204,7 @@ Face_neighborhoods<TriangleMesh>
 compute_face_neighborhoods(const TriangleMesh& tmesh,
                            const NamedParameters& np = parameters::default_values())
 {
-  return compute_face_neighborhoods(CGAL::faces(tmesh), tmesh, np);
+  return compute_face_neighborhoods(faces(tmesh), tmesh, np);
 }
 
 } // namespace Polygon_mesh_processing

@@ -209,7 +209,7 @@ template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
 Feature_preserving_smoothing_result
 feature_preserving_smoothing(TriangleMesh& tmesh, const NamedParameters& np = parameters::default_values())
 {
-  return feature_preserving_smoothing<ConcurrencyTag>(CGAL::faces(tmesh), tmesh, np);
+  return feature_preserving_smoothing<ConcurrencyTag>(faces(tmesh), tmesh, np);
 }
 
 } // namespace Polygon_mesh_processing

@@ -120,7 +120,7 @@ template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
 double fit_vertices_to_face_normals(TriangleMesh& tmesh, TargetNormalMap target_normals,
                                     const NamedParameters& np = parameters::default_values())
 {
-  return fit_vertices_to_face_normals<ConcurrencyTag>(CGAL::faces(tmesh), tmesh, target_normals, np);
+  return fit_vertices_to_face_normals<ConcurrencyTag>(faces(tmesh), tmesh, target_normals, np);
 }
 
 } // namespace Polygon_mesh_processing

@@ -91,7 +91,7 @@ make_working_mesh(const TriangleMesh& tmesh,
   auto face_position = [&](auto f) { return face_position_of[get(fim, f)]; };
 
   std::size_t vertex_index_bound = 0;
-  for(auto v : CGAL::vertices(tmesh))
+  for(auto v : vertices(tmesh))
     vertex_index_bound = (std::max)(vertex_index_bound, std::size_t(get(vim, v)) + 1);
   std::vector<std::size_t> local_vertex(vertex_index_bound, no_index);
 
