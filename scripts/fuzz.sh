@@ -8,8 +8,8 @@ seconds=${1:-60}
 root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build-fuzz"
 jobs=${JOBS:-2}
-bash "$root/scripts/install_missing.sh" clang-14 libclang-rt-14-dev make cmake libcgal-dev libboost-dev \
-  libgmp-dev libmpfr-dev libeigen3-dev libtbb-dev libcli11-dev
+source "$root/scripts/packages.sh"
+bash "$root/scripts/install_missing.sh" clang-14 libclang-rt-14-dev "${build_packages[@]}"
 # CGAL 5.5's OFF scanner casts a negative face index (a double) to std::size_t, which
 # clang's float-cast-overflow check reports; the huge value it yields is then refused by
 # our index range check, so that one check is off (found by this fuzzer).

@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Builds the tool and the whole test suite with AddressSanitizer and
-# UndefinedBehaviorSanitizer (any finding fails) and runs the tests.
+# UndefinedBehaviorSanitizer (any finding fails) and runs the tests (the examples, thin
+# callers of what the tests cover, are left to the other builds to save CI time).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build-sanitize"
 jobs=${JOBS:-2}
-bash "$root/scripts/install_missing.sh" g++ make cmake libcgal-dev libcgal-demo libboost-dev libgmp-dev \
-  libmpfr-dev libeigen3-dev libtbb-dev libcli11-dev libgtest-dev
+source "$root/scripts/packages.sh"
+bash "$root/scripts/install_missing.sh" "${test_packages[@]}"
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=ON \
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=ON -DFPSMOOTH_EXAMPLES=OFF \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
 cmake --build "$build" -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \

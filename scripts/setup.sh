@@ -11,9 +11,12 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build"
 jobs=${JOBS:-2}
 
-packages=(g++ make cmake libcgal-dev libcgal-demo libboost-dev libgmp-dev libmpfr-dev
-          libeigen3-dev libtbb-dev libcli11-dev libgtest-dev libopenmesh-dev)
-bash "$root/scripts/install_missing.sh" "${packages[@]}"
+source "$root/scripts/packages.sh"
+if [ "$mode" = test ]; then
+  bash "$root/scripts/install_missing.sh" "${test_packages[@]}"
+else
+  bash "$root/scripts/install_missing.sh" "${build_packages[@]}"
+fi
 
 echo "== configuring and building (Release) in $build"
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=$([ "$mode" = test ] && echo ON || echo OFF)

@@ -3,7 +3,12 @@
 #include "metrics.h"
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/version.h>
+#if CGAL_VERSION_NR >= 1060000000 // CGAL 6 renamed the traits and deprecated the old header
+#include <CGAL/AABB_traits_3.h>
+#else
 #include <CGAL/AABB_traits.h>
+#endif
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
@@ -22,7 +27,11 @@ namespace fpsmooth {
 namespace {
 
 using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+#if CGAL_VERSION_NR >= 1060000000
+using Tree = CGAL::AABB_tree<CGAL::AABB_traits_3<Kernel, Primitive>>;
+#else
 using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+#endif
 
 std::vector<double> edge_lengths(const Mesh& mesh)
 {
