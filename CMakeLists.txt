@@ -47,6 +47,20 @@ if(TARGET CLI11::CLI11)
   target_link_libraries(fpsmooth PRIVATE CLI11::CLI11)
 endif()
 
+# The man page, generated from the tool's own help by help2man (Debian help2man)
+find_program(HELP2MAN help2man)
+if(HELP2MAN)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/fpsmooth.1
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cmake/make_manpage.sh $<TARGET_FILE:fpsmooth>
+            ${CMAKE_CURRENT_BINARY_DIR}/fpsmooth.1
+    DEPENDS fpsmooth ${CMAKE_CURRENT_SOURCE_DIR}/cmake/make_manpage.sh
+    COMMENT "Generating the fpsmooth man page")
+  add_custom_target(fpsmooth_manpage ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/fpsmooth.1)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/fpsmooth.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+else()
+  message(STATUS "help2man not found: no man page for fpsmooth")
+endif()
+
 include(CTest)
 option(FPSMOOTH_EXAMPLES "Build the examples and run them as tests" ON)
 if(BUILD_TESTING)

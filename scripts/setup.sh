@@ -32,10 +32,18 @@ ctest --test-dir "$build" --output-on-failure --timeout 600 -j"$jobs"
 
 echo "== installing into a prefix and building a consumer project with find_package"
 prefix="$build/install"
-rm -rf "$prefix" "$build/consumer"
+rm -rf "$prefix" "$build/consumer" "$build/consumer-wrong-version"
 cmake --install "$build" --prefix "$prefix"
 cmake -S "$root/test/consumer" -B "$build/consumer" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix"
 cmake --build "$build/consumer" -j"$jobs"
 "$build/consumer/consumer"
+# the version file must refuse a version the package is not compatible with
+if cmake -S "$root/test/consumer" -B "$build/consumer-wrong-version" -DCMAKE_PREFIX_PATH="$prefix" \
+     -DFPS_REQUIRED_VERSION=9.0 >/dev/null 2>&1; then
+  echo "error: find_package accepted version 9.0 of the installed package" >&2
+  exit 1
+fi
 "$prefix/bin/fpsmooth" --version
+test -s "$prefix/share/man/man1/fpsmooth.1" || { echo "error: the man page was not installed" >&2; exit 1; }
+echo "installed: $(cd "$prefix" && find . -type f | grep -v '^./include' | sort | tr '\n' ' ')"
 echo "== all tests passed"

@@ -219,7 +219,7 @@ int run_demo(const std::string& dir)
 int main(int argc, char** argv)
 {
   install_interrupt_cleanup();
-  CLI::App app{"fpsmooth: feature-preserving smoothing (denoising) of triangle meshes"};
+  CLI::App app{"fpsmooth: feature-preserving smoothing (denoising) of triangle meshes", "fpsmooth"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("fpsmooth ") + FPSMOOTH_VERSION);
   std::function<int()> command;

@@ -29,11 +29,16 @@ enum class Normal_filter
 /// Tags of the package's own named parameters. They live here, not in
 /// `CGAL::internal_np`, so that they never collide with CGAL's list.
 namespace denoising_np {
-enum sigma_t { sigma };
-enum normal_filter_t { normal_filter };
-enum vertex_update_iterations_t { vertex_update_iterations };
-enum convergence_tolerance_t { convergence_tolerance };
-enum face_feature_measure_map_t { face_feature_measure_map };
+/// tag of the named parameter `sigma`
+enum sigma_t { sigma /**< the tag's only value */ };
+/// tag of the named parameter `normal_filter`
+enum normal_filter_t { normal_filter /**< the tag's only value */ };
+/// tag of the named parameter `vertex_update_iterations`
+enum vertex_update_iterations_t { vertex_update_iterations /**< the tag's only value */ };
+/// tag of the named parameter `convergence_tolerance`
+enum convergence_tolerance_t { convergence_tolerance /**< the tag's only value */ };
+/// tag of the named parameter `face_feature_measure_map`
+enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only value */ };
 } // namespace denoising_np
 
 // Every entry a `Denoising_parameters` pack can chain: the package's tags and the CGAL
@@ -64,9 +69,22 @@ enum face_feature_measure_map_t { face_feature_measure_map };
 /// the package's parameters and the CGAL parameters of `feature_preserving_smoothing()`.
 /// Users never name this type: they start a chain with a free function of
 /// `denoising_parameters` or with `denoising_parameters::combine()`.
+///
+/// Its members, each taking the parameter's value and returning the longer chain, are
+/// the package's `sigma()`, `normal_filter()`, `vertex_update_iterations()`,
+/// `convergence_tolerance()` and `face_feature_measure_map()`, and CGAL's
+/// `number_of_iterations()`, `vertex_point_map()`, `geom_traits()`,
+/// `vertex_is_constrained_map()`, `edge_is_constrained_map()`, `face_index_map()`,
+/// `vertex_index_map()` and `callback()`; `feature_preserving_smoothing()` documents
+/// what each one means.
+///
+/// \tparam T the type of the value of the last entry
+/// \tparam Tag the tag of the last entry
+/// \tparam Base the pack of the entries before it
 template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
 struct Denoising_parameters : CGAL::Named_function_parameters<T, Tag, Base>
 {
+  /// \cond SKIP_IN_MANUAL
   using Cgal_pack = CGAL::Named_function_parameters<T, Tag, Base>;
   using self = Denoising_parameters<T, Tag, Base>;
 
@@ -82,12 +100,16 @@ struct Denoising_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_PMP_DENOISING_PACKAGE_PARAMETERS(CGAL_PMP_DENOISING_MEMBER)
   CGAL_PMP_DENOISING_CGAL_PARAMETERS(CGAL_PMP_DENOISING_MEMBER)
 #undef CGAL_PMP_DENOISING_MEMBER
+  /// \endcond
 };
 
 /// \ingroup PkgFeaturePreservingSmoothingRef
 /// Free functions that start a chain of named parameters, e.g.
 /// `denoising_parameters::sigma(0.05).normal_filter(Normal_filter::MEAN).number_of_iterations(10)`.
+/// There is one starter per member of `Denoising_parameters`, with the same name.
 namespace denoising_parameters {
+
+/// \cond SKIP_IN_MANUAL
 
 #define CGAL_PMP_DENOISING_STARTER(TagType, name)                                       \
   template <typename K>                                                                  \
@@ -99,17 +121,27 @@ CGAL_PMP_DENOISING_PACKAGE_PARAMETERS(CGAL_PMP_DENOISING_STARTER)
 CGAL_PMP_DENOISING_CGAL_PARAMETERS(CGAL_PMP_DENOISING_STARTER)
 #undef CGAL_PMP_DENOISING_STARTER
 
-/// returns `pack` itself: the end of the recursion of the variadic `combine()`.
+// the end of the recursion of the variadic `combine()`
 template <typename Pack>
 Pack combine(const Pack& pack)
 {
   return pack;
 }
+/// \endcond
 
 /// appends single-entry packs (as made by the free functions of this namespace) to
 /// `pack`, typically one built with `CGAL::parameters`:
 /// `combine(CGAL::parameters::number_of_iterations(5), denoising_parameters::sigma(0.1))`.
 /// The result chains further with the members of `Denoising_parameters`.
+///
+/// \tparam Pack a `CGAL::Named_function_parameters` or `Denoising_parameters` pack
+/// \tparam T the value type of the first entry to append
+/// \tparam Tag the tag of the first entry to append
+/// \tparam Rest further single-entry packs
+/// \param pack the pack to extend
+/// \param entry the first entry to append
+/// \param rest the further entries, appended in order
+/// \returns a pack holding the entries of `pack`, then `entry`, then `rest`
 template <typename Pack, typename T, typename Tag, typename... Rest>
 auto combine(const Pack& pack,
              const Denoising_parameters<T, Tag, CGAL::internal_np::No_property>& entry,

@@ -49,9 +49,15 @@ void compute_face_feature_measures(const Face_neighborhoods<TriangleMesh>& neigh
 /// This is the rule `feature_preserving_smoothing()` applies to the input mesh when no
 /// `sigma` is given; doc/algorithm.md shows the measurements behind it.
 ///
+/// \tparam TriangleMesh a model of `FaceGraph`
+/// \tparam FeatureMeasureMap a model of `ReadablePropertyMap`, `face_descriptor` to `double`
+/// \tparam FaceNormalMap a model of `ReadablePropertyMap`, `face_descriptor` to `Vector_3`
+///
 /// \param neighborhoods the faces, from `compute_face_neighborhoods()`
 /// \param feature_measures s, from `compute_face_feature_measures()`
 /// \param face_normals the normals the measures were computed from
+///
+/// \returns sigma; 0 when no face has a normal
 ///
 /// Complexity: linear in the number of faces.
 template <typename TriangleMesh, typename FeatureMeasureMap, typename FaceNormalMap>

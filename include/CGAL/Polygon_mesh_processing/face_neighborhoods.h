@@ -33,15 +33,20 @@ template <typename TriangleMesh>
 class Face_neighborhoods
 {
 public:
+  /// the face type of `TriangleMesh`
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  /// the number of a face in the set (an unsigned integer)
   using Index = internal::Feature_preserving_smoothing::Index;
+  /// a contiguous range of `Index`, with `begin()`, `end()`, `size()` and `operator[]`
   using Index_range = internal::Feature_preserving_smoothing::Index_span;
 
-  /// the number of faces in the set
+  /// \returns the number of faces in the set
   std::size_t size() const { return faces_.size(); }
-  /// the face numbered `i`
+  /// \param i a face number, less than `size()`
+  /// \returns the face numbered `i`
   face_descriptor face(std::size_t i) const { return faces_[i]; }
-  /// the numbers of the faces of N(T) for T = `face(i)`, T excluded, in increasing order
+  /// \param i a face number, less than `size()`
+  /// \returns the numbers of the faces of N(T) for T = `face(i)`, T excluded, in increasing order
   Index_range neighbors(std::size_t i) const { return rows_.row(i); }
 
   /// \cond SKIP_IN_MANUAL
@@ -196,8 +201,15 @@ compute_face_neighborhoods(const FaceRange& faces, const TriangleMesh& tmesh,
 }
 
 /// \ingroup PkgFeaturePreservingSmoothingRef
-/// computes the 1-ring face neighbourhoods of all faces of `tmesh`; see the overload
-/// with a face range.
+/// \brief computes the 1-ring face neighbourhoods of all faces of `tmesh`; see the
+/// overload with a face range for the details.
+///
+/// \tparam TriangleMesh a model of `FaceGraph`
+/// \tparam NamedParameters a sequence of named parameters
+/// \param tmesh the mesh
+/// \param np optional named parameters: `edge_is_constrained_map`, `face_index_map`, as
+///        in the overload with a face range
+/// \returns the neighbourhoods of every triangle of `tmesh`, in the order of `faces(tmesh)`
 template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters,
           typename = std::enable_if_t<internal::is_named_function_parameters<NamedParameters>>>
 Face_neighborhoods<TriangleMesh>

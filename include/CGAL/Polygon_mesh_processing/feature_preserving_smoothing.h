@@ -202,7 +202,19 @@ feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
 }
 
 /// \ingroup PkgFeaturePreservingSmoothingRef
-/// smooths all faces of `tmesh`; see the overload with a face range for the parameters.
+/// \brief smooths all faces of `tmesh`; see the overload with a face range for the
+/// method and its named parameters.
+///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), `CGAL::Parallel_tag` or
+///         `CGAL::Parallel_if_available_tag`
+/// \tparam TriangleMesh a model of `MutableFaceGraph`, of triangles
+/// \tparam NamedParameters a sequence of named parameters
+/// \param tmesh the mesh to smooth
+/// \param np optional named parameters, those of the overload with a face range
+/// \returns the number of iterations run and the sigma used
+///
+/// `PMP::feature_preserving_smoothing(mesh)` is the whole method with its defaults: 30
+/// iterations of the feature-weighted filter with the automatic sigma.
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
           typename NamedParameters = parameters::Default_named_parameters,
           typename = std::enable_if_t<internal::is_named_function_parameters<NamedParameters>>>

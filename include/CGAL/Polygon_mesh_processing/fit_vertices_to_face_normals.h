@@ -113,7 +113,18 @@ double fit_vertices_to_face_normals(const FaceRange& faces, TriangleMesh& tmesh,
 }
 
 /// \ingroup PkgFeaturePreservingSmoothingRef
-/// moves the vertices of all faces of `tmesh`; see the overload with a face range.
+/// \brief moves the vertices of all faces of `tmesh` to fit target normals; see the
+/// overload with a face range for the details.
+///
+/// \tparam ConcurrencyTag `CGAL::Sequential_tag` (default), `CGAL::Parallel_tag` or
+///         `CGAL::Parallel_if_available_tag`
+/// \tparam TriangleMesh a model of `MutableFaceGraph`
+/// \tparam TargetNormalMap a model of `ReadablePropertyMap`, `face_descriptor` to `Vector_3`
+/// \tparam NamedParameters a sequence of named parameters
+/// \param tmesh the mesh
+/// \param target_normals the target normal of every face
+/// \param np optional named parameters, those of the overload with a face range
+/// \returns the largest distance a vertex moved in the last step
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh, typename TargetNormalMap,
           typename NamedParameters = parameters::Default_named_parameters,
           typename = std::enable_if_t<internal::is_named_function_parameters<NamedParameters>>>
