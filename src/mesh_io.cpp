@@ -10,7 +10,9 @@
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Projection_traits_3.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
@@ -471,40 +473,44 @@ bool write_mesh_stream(const Mesh& mesh, const std::string& path, const std::str
   return ok && !os.fail();
 }
 
-// Whether polygon `f`, projected along the dominant axis of its Newell normal (twice its
-// vector area), is a simple polygon: it has an area, no two edges meet except
-// consecutive ones at their shared corner, and no edge folds back onto the previous one.
+// Whether face `f` is a simple polygon as CGAL's triangulate_faces sees it: projected
+// along its compute_face_normal(), with the orientation predicate of
+// Projection_traits_3 that the constrained triangulation uses (a fuzzer find: a
+// non-planar pentagon simple when seen along a coordinate axis crosses itself along its
+// normal, and the triangulation dereferences a null face). Edges that touch, overlap or
+// cross, and corners that fold back, make it not simple; so does a null normal.
 bool is_simple_polygon(const Mesh& mesh, Mesh::Face_index f)
 {
-  using Point_2 = Kernel::Point_2;
-  using Segment_2 = Kernel::Segment_2;
-  std::vector<Point> corners;
-  Vector newell = CGAL::NULL_VECTOR;
-  double extent = 0;
-  for(auto h : halfedges_around_face(mesh.halfedge(f), mesh))
-  {
-    const Point& a = mesh.point(mesh.source(h));
-    const Point& b = mesh.point(mesh.target(h));
-    corners.push_back(a);
-    newell = newell + CGAL::cross_product(a - CGAL::ORIGIN, b - CGAL::ORIGIN);
-    extent = std::max(extent, (b - a).squared_length());
-  }
-  if(!(std::sqrt(newell.squared_length()) > 1e-12 * extent))
+  const Vector normal = PMP::compute_face_normal(f, mesh);
+  if(normal == CGAL::NULL_VECTOR)
     return false;
-  const double n[3] = {std::abs(newell.x()), std::abs(newell.y()), std::abs(newell.z())};
-  const int drop = n[0] >= n[1] && n[0] >= n[2] ? 0 : (n[1] >= n[2] ? 1 : 2);
-  std::vector<Point_2> q;
-  for(const Point& p : corners)
-    q.emplace_back(p[(drop + 1) % 3], p[(drop + 2) % 3]);
+  const auto orientation = CGAL::Projection_traits_3<Kernel>(normal).orientation_2_object();
+  const auto in_plane = [&](const Vector& w) { return w - ((w * normal) / (normal * normal)) * normal; };
+  // p, collinear with the segment ab in the projection, lies on it
+  const auto on_segment = [&](const Point& a, const Point& b, const Point& p) {
+    const double t = in_plane(p - a) * in_plane(b - a);
+    return t >= 0 && t <= in_plane(b - a).squared_length();
+  };
+  const auto segments_meet = [&](const Point& a, const Point& b, const Point& d, const Point& e) {
+    const CGAL::Orientation o[4] = {orientation(a, b, d), orientation(a, b, e), orientation(d, e, a),
+                                    orientation(d, e, b)};
+    if(o[0] != o[1] && o[2] != o[3] && std::find(std::begin(o), std::end(o), CGAL::COLLINEAR) == std::end(o))
+      return true;
+    return (o[0] == CGAL::COLLINEAR && on_segment(a, b, d)) || (o[1] == CGAL::COLLINEAR && on_segment(a, b, e)) ||
+           (o[2] == CGAL::COLLINEAR && on_segment(d, e, a)) || (o[3] == CGAL::COLLINEAR && on_segment(d, e, b));
+  };
+  std::vector<Point> q;
+  for(auto h : halfedges_around_face(mesh.halfedge(f), mesh))
+    q.push_back(mesh.point(mesh.target(h)));
   const std::size_t k = q.size();
   for(std::size_t i = 0; i < k; ++i)
   {
-    const Point_2 &p0 = q[i], &p1 = q[(i + 1) % k], &p2 = q[(i + 2) % k];
-    if(p0 == p1 || (CGAL::collinear(p0, p1, p2) && !CGAL::collinear_are_ordered_along_line(p0, p1, p2)))
-      return false;
+    const Point &a = q[i], &b = q[(i + 1) % k], &c = q[(i + 2) % k];
+    if(orientation(a, b, c) == CGAL::COLLINEAR && !(in_plane(b - a) * in_plane(c - b) > 0))
+      return false; // folds back, or repeats a point
     for(std::size_t j = i + 2; j < k; ++j)
-      if((j + 1) % k != i && CGAL::do_intersect(Segment_2(p0, p1), Segment_2(q[j], q[(j + 1) % k])))
-        return false;
+      if((j + 1) % k != i && segments_meet(a, b, q[j], q[(j + 1) % k]))
+        return false; // the edge before a, which shares a, is skipped
   }
   return true;
 }

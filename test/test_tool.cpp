@@ -233,6 +233,11 @@ TEST_F(Tool, PolygonsAreTriangulatedOnRequest)
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("triangulated its polygons: 2 faces became 4 triangles"), std::string::npos) << r.err;
   EXPECT_EQ(fpsmooth::read_triangle_mesh(path("out.off")).num_faces(), 4u);
+  fs::remove(path("out.off"));
+  // a corner on a straight side (collinear with its neighbours) is still a simple polygon
+  write("side.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 2 1 0\nv 0 1 0\nf 1 2 3 4 5\n");
+  EXPECT_EQ(run("smooth " + path("side.obj") + " " + path("out.off") + " --triangulate --quiet").code, 0);
+  EXPECT_EQ(fpsmooth::read_triangle_mesh(path("out.off")).num_faces(), 3u);
 }
 TEST_F(Tool, PolygonsThatCannotBeTriangulatedAreRefused)
 {
@@ -243,6 +248,10 @@ TEST_F(Tool, PolygonsThatCannotBeTriangulatedAreRefused)
   expect_refused("crossing.obj", "is not a simple polygon", 2, "--triangulate");
   write("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nv 0 1 0\nf 1 2 3 4\nf 1 4 5\n");
   expect_refused("flat.obj", "is not a simple polygon (no area", 2, "--triangulate");
+  // simple when seen along the y axis, crossing itself along its normal, as
+  // triangulate_faces projects it (a campaign find: a null face in the triangulation)
+  write("skew.obj", "v 1 1 1\nv -1 -1 1\nv 0 1 0\nv -3 3 -1\nv 1 -1 -1\nf 1 2 3 4 5\n");
+  expect_refused("skew.obj", "face 0 is not a simple polygon", 2, "--triangulate");
 }
 TEST_F(Tool, ValidMeshKeepsCoincidentAndUnreferencedVertices)
 {
