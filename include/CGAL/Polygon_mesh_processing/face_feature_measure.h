@@ -30,6 +30,10 @@ namespace Polygon_mesh_processing {
 /// \param feature_measures receives s for every face of `neighborhoods`
 ///
 /// Complexity: linear in the total size of the neighbourhoods.
+///
+/// \pre `face_normals` holds a normal (null or not) for every face of `neighborhoods`
+///
+/// \sa `automatic_feature_sigma()`, `feature_weighted_filter_face_normals()`
 template <typename TriangleMesh, typename FaceNormalMap, typename FeatureMeasureMap>
 void compute_face_feature_measures(const Face_neighborhoods<TriangleMesh>& neighborhoods,
                                    FaceNormalMap face_normals, FeatureMeasureMap feature_measures)
@@ -60,6 +64,10 @@ void compute_face_feature_measures(const Face_neighborhoods<TriangleMesh>& neigh
 /// \returns sigma; 0 when no face has a normal
 ///
 /// Complexity: linear in the number of faces.
+///
+/// \pre `feature_measures` and `face_normals` hold a value for every face of `neighborhoods`
+///
+/// \sa `compute_face_feature_measures()`, `feature_preserving_smoothing()`
 template <typename TriangleMesh, typename FeatureMeasureMap, typename FaceNormalMap>
 double automatic_feature_sigma(const Face_neighborhoods<TriangleMesh>& neighborhoods,
                                FeatureMeasureMap feature_measures, FaceNormalMap face_normals)

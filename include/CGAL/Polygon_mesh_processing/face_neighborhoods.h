@@ -159,7 +159,9 @@ void collect_fan_around_target(typename boost::graph_traits<TriangleMesh>::halfe
 /// Complexity: linear in the sum over faces of the neighbourhood sizes (about 13 per
 /// face on a regular mesh), plus a sort of each neighbourhood.
 ///
-/// \sa `feature_preserving_smoothing()`
+/// \pre the faces of `faces` are faces of `tmesh`
+///
+/// \sa `feature_preserving_smoothing()`, `mean_filter_face_normals()`, `compute_face_feature_measures()`
 template <typename FaceRange, typename TriangleMesh,
           typename NamedParameters = parameters::Default_named_parameters,
           typename = std::enable_if_t<!internal::is_named_function_parameters<TriangleMesh>>>

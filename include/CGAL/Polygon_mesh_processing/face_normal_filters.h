@@ -46,6 +46,8 @@ namespace Polygon_mesh_processing {
 ///
 /// Complexity: linear in the total size of the neighbourhoods.
 ///
+/// \pre `neighborhoods` was computed from `tmesh`; `face_normals` holds a normal for each of its faces
+///
 /// \sa `feature_preserving_smoothing()`, `feature_weighted_filter_face_normals()`
 template <typename TriangleMesh, typename FaceNormalMap, typename FilteredNormalMap,
           typename NamedParameters = parameters::Default_named_parameters>
@@ -78,6 +80,10 @@ void mean_filter_face_normals(const TriangleMesh& tmesh, const Face_neighborhood
 /// \param filtered_normals receives e(T) for every face of `neighborhoods`
 ///
 /// Complexity: linear in the total size of the neighbourhoods.
+///
+/// \pre `face_normals` holds a normal for every face of `neighborhoods`
+///
+/// \sa `mean_filter_face_normals()`, `feature_weighted_filter_face_normals()`
 template <typename TriangleMesh, typename FaceNormalMap, typename FilteredNormalMap>
 void nearest_filter_face_normals(const Face_neighborhoods<TriangleMesh>& neighborhoods,
                                  FaceNormalMap face_normals, FilteredNormalMap filtered_normals)
@@ -99,6 +105,10 @@ void nearest_filter_face_normals(const Face_neighborhoods<TriangleMesh>& neighbo
 /// \param filtered_normals receives the median normal of every face of `neighborhoods`
 ///
 /// Complexity: O(k^2) per face for neighbourhoods of k faces.
+///
+/// \pre `face_normals` holds a normal for every face of `neighborhoods`
+///
+/// \sa `mean_filter_face_normals()`, `feature_preserving_smoothing()` with `Normal_filter::ANGLE_MEDIAN`
 template <typename TriangleMesh, typename FaceNormalMap, typename FilteredNormalMap>
 void angle_median_filter_face_normals(const Face_neighborhoods<TriangleMesh>& neighborhoods,
                                       FaceNormalMap face_normals, FilteredNormalMap filtered_normals)
@@ -131,6 +141,11 @@ void angle_median_filter_face_normals(const Face_neighborhoods<TriangleMesh>& ne
 /// \param filtered_normals receives the blended normal of every face
 ///
 /// Complexity: linear in the number of faces.
+///
+/// \pre `sigma` >= 0; the maps hold a value for every face of `neighborhoods`
+///
+/// \sa `mean_filter_face_normals()`, `nearest_filter_face_normals()`,
+///     `compute_face_feature_measures()`, `automatic_feature_sigma()`
 template <typename TriangleMesh, typename MeanNormalMap, typename NearestNormalMap,
           typename FeatureMeasureMap, typename FilteredNormalMap>
 void feature_weighted_filter_face_normals(const Face_neighborhoods<TriangleMesh>& neighborhoods,

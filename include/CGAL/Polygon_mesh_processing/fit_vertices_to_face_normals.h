@@ -73,6 +73,8 @@ namespace Polygon_mesh_processing {
 ///
 /// Complexity: linear in the number of faces per step.
 ///
+/// \pre the faces of `faces` are triangles of `tmesh`, and `target_normals` holds a normal for each
+///
 /// \sa `feature_preserving_smoothing()`, `feature_weighted_filter_face_normals()`
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename FaceRange, typename TriangleMesh,
           typename TargetNormalMap, typename NamedParameters = parameters::Default_named_parameters,
