@@ -100,3 +100,21 @@ if(FPSMOOTH_FUZZ)
   target_compile_options(fuzz_read_smooth PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_read_smooth PRIVATE -fsanitize=fuzzer)
 endif()
+
+# Benchmarks (not tests): Google Benchmark of the building blocks, and the timing program
+# behind bench/performance.py. With BUILD_TESTING, CI runs the first once as a smoke run.
+option(FPSMOOTH_BENCHMARKS "Build the benchmarks" ON)
+find_package(benchmark QUIET)
+if(FPSMOOTH_BENCHMARKS AND TARGET benchmark::benchmark AND TARGET CGAL::TBB_support)
+  add_executable(benchmark_blocks bench/benchmark_blocks.cpp)
+  target_link_libraries(benchmark_blocks PRIVATE fpsmooth_tools benchmark::benchmark)
+  add_executable(fpsmooth_perf bench/fpsmooth_perf.cpp)
+  target_link_libraries(fpsmooth_perf PRIVATE fpsmooth_tools)
+  foreach(bench benchmark_blocks fpsmooth_perf)
+    target_compile_options(${bench} PRIVATE -Wall -Wextra)
+  endforeach()
+  if(BUILD_TESTING)
+    add_test(NAME benchmark_smoke
+             COMMAND benchmark_blocks --benchmark_filter=/5 --benchmark_min_time=0.001)
+  endif()
+endif()

@@ -26,8 +26,9 @@ if [ ! -f "$cgal_dir/usr/include/CGAL/version.h" ]; then
   dpkg -x "$apt_dir"/debs/libcgal-dev_*.deb "$cgal_dir"
 fi
 grep -m1 'define CGAL_VERSION ' "$cgal_dir/usr/include/CGAL/version.h"
-# the tests' data meshes still come from bookworm's libcgal-demo (installed by setup.sh)
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release \
+# the tests' data meshes still come from bookworm's libcgal-demo; the examples and the
+# benchmarks are built against CGAL 5.5 only, to keep CI short
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DFPSMOOTH_EXAMPLES=OFF -DFPSMOOTH_BENCHMARKS=OFF \
   -DCGAL_DIR="$cgal_dir/usr/lib/x86_64-linux-gnu/cmake/CGAL"
 cmake --build "$build" -j"$jobs"
 ctest --test-dir "$build" -j"$jobs" --output-on-failure --timeout 600

@@ -2,4 +2,4 @@
 build_packages=(g++ make cmake libcgal-dev libboost-dev libgmp-dev libmpfr-dev libeigen3-dev libtbb-dev
                 libcli11-dev help2man)
 # libcgal-demo holds CGAL's data meshes; OpenMesh is a test dependency only
-test_packages=("${build_packages[@]}" libcgal-demo libgtest-dev libopenmesh-dev)
+test_packages=("${build_packages[@]}" libcgal-demo libgtest-dev libopenmesh-dev libbenchmark-dev)

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -175,6 +176,49 @@ TEST(AngleMedianFilterEq1, PicksTheCentralNormal)
 }
 
 // eqs. 7-8: s = mean of (d_j - median d)^2 over the neighbour distances d_j = |n_i - n_j|.
+TEST(FeatureMeasureEq7Eq8, SortingNetworksSortLikeStdSort)
+{
+  namespace fps = PMP::internal::Feature_preserving_smoothing;
+  std::mt19937 engine(7);
+  std::uniform_int_distribution<int> value(0, 9); // many ties
+  for(int trial = 0; trial < 200; ++trial)
+  {
+    std::vector<double> a(16), b(32);
+    for(double& x : a)
+      x = value(engine);
+    for(double& x : b)
+      x = value(engine) * 0.5;
+    std::vector<double> sorted_a = a, sorted_b = b;
+    std::sort(sorted_a.begin(), sorted_a.end());
+    std::sort(sorted_b.begin(), sorted_b.end());
+    fps::sort_with_network<16>(a.data());
+    fps::sort_with_network<32>(b.data());
+    EXPECT_EQ(a, sorted_a);
+    EXPECT_EQ(b, sorted_b);
+  }
+}
+TEST(FeatureMeasureEq7Eq8, MedianDeviationIsEq7ForEverySize)
+{
+  // sizes on both sides of the networks' 16 and 32 and of the nth_element fallback
+  namespace fps = PMP::internal::Feature_preserving_smoothing;
+  std::mt19937 engine(11);
+  std::uniform_real_distribution<double> value(0.0, 2.0);
+  for(std::size_t n = 1; n <= 40; ++n)
+  {
+    std::vector<double> distances(n);
+    for(double& d : distances)
+      d = value(engine);
+    std::vector<double> sorted = distances;
+    std::sort(sorted.begin(), sorted.end());
+    const double median = sorted[(n - 1) / 2]; // x_((N+1)/2), the lower middle one
+    double expected = 0;
+    for(double d : sorted)
+      expected += (d - median) * (d - median);
+    expected /= double(n);
+    EXPECT_NEAR(fps::median_deviation(distances), expected, 1e-15) << n;
+    EXPECT_EQ(distances.size(), n);
+  }
+}
 TEST(FeatureMeasureEq7Eq8, OddCountUsesTheMiddleDistance)
 {
   Mesh mesh = to_mesh<Mesh>(tetrahedron());

@@ -53,18 +53,22 @@ inline double automatic_sigma(const std::vector<double>& measures, const std::ve
   return automatic_sigma_factor * *middle;
 }
 
-// The filtered normal of every face by `filter`; `measures` and `sigma` are read by
-// the feature-weighted filter only. Degenerate faces get a zero target.
+// The filtered normal of every face by `filter`. The feature-weighted filter reads
+// `sigma`, and writes the feature measure of every face into `measures` as it goes: one
+// walk over each neighbourhood gives m, e and s (face_statistics()). Degenerate faces
+// get a zero target.
 template <typename ConcurrencyTag>
 void filter_face_normals_pass(Normal_filter filter, const Compressed_rows& neighbors,
-                              const Face_geometry& geometry, const std::vector<double>& measures,
-                              double sigma, std::vector<Vec3>& targets)
+                              const Face_geometry& geometry, double sigma,
+                              std::vector<double>& measures, std::vector<Vec3>& targets)
 {
   const std::vector<Vec3>& normals = geometry.normals;
   targets.resize(normals.size());
+  if(filter == Normal_filter::FEATURE_WEIGHTED)
+    measures.resize(normals.size());
   parallel_for<ConcurrencyTag>(normals.size(), [&](std::size_t first, std::size_t last) {
     std::vector<Index> window;
-    std::vector<double> angle_sums;
+    std::vector<double> scratch;
     for(std::size_t i = first; i < last; ++i)
     {
       const Index_span nb = neighbors.row(i);
@@ -77,12 +81,15 @@ void filter_face_normals_pass(Normal_filter filter, const Compressed_rows& neigh
           targets[i] = nearest_normal(i, nb, normals);
           break;
         case Normal_filter::ANGLE_MEDIAN:
-          targets[i] = angle_median_normal(i, nb, normals, window, angle_sums);
+          targets[i] = angle_median_normal(i, nb, normals, window, scratch);
           break;
         case Normal_filter::FEATURE_WEIGHTED:
-          targets[i] = feature_weighted_normal(mean_normal(i, nb, normals, geometry.areas),
-                                               nearest_normal(i, nb, normals), measures[i], sigma);
+        {
+          const Face_statistics statistics = face_statistics(i, nb, normals, geometry.areas, scratch);
+          measures[i] = statistics.measure;
+          targets[i] = feature_weighted_normal(statistics.mean, statistics.nearest, statistics.measure, sigma);
           break;
+        }
       }
     }
   });

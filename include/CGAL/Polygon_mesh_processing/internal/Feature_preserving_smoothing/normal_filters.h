@@ -9,6 +9,7 @@
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_NORMAL_FILTERS_H
 
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compressed_rows.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/sorting_network.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
 
 #include <algorithm>
@@ -95,10 +96,40 @@ inline Vec3 angle_median_normal(std::size_t i, Index_span neighbors,
   return normals[window[best]];
 }
 
+// eq. 7 from the distances d_j of eq. 8: their mean squared deviation from their median
+// n_MED (for an even count, the lower of the two middle values, x_((N+1)/2)); zero for
+// no distance. Reorders `distances`.
+inline double median_deviation(std::vector<double>& distances)
+{
+  const std::size_t n = distances.size();
+  if(n == 0)
+    return 0.0;
+  double median;
+  if(n <= 32) // the usual case: sorted by a network, padded with +infinity
+  {
+    distances.resize(n <= 16 ? 16 : 32, std::numeric_limits<double>::infinity());
+    if(n <= 16)
+      sort_with_network<16>(distances.data());
+    else
+      sort_with_network<32>(distances.data());
+    distances.resize(n);
+    median = distances[(n - 1) / 2];
+  }
+  else
+  {
+    const auto median_position = distances.begin() + (n - 1) / 2;
+    std::nth_element(distances.begin(), median_position, distances.end());
+    median = *median_position;
+  }
+  double sum = 0.0;
+  for(double d : distances)
+    sum += (d - median) * (d - median);
+  return sum / double(n);
+}
+
 // eqs. 7-8: the feature measure s_i, the mean squared deviation of the normal
-// distances d_j = ||n_i - n_j||, j in N(T) \ {T}, from their median n_MED (eq. 8; for
-// an even count, the lower of the two middle values, x_((N+1)/2)). Zero when T has no
-// usable neighbour. `distances` is scratch.
+// distances d_j = ||n_i - n_j||, j in N(T) \ {T}, from their median. Zero when T has
+// no usable neighbour. `distances` is scratch.
 inline double feature_measure(std::size_t i, Index_span neighbors,
                               const std::vector<Vec3>& normals, std::vector<double>& distances)
 {
@@ -109,16 +140,50 @@ inline double feature_measure(std::size_t i, Index_span neighbors,
   for(Index j : neighbors)
     if(!is_zero(normals[j]))
       distances.push_back(length(ni - normals[j]));
-  if(distances.empty())
-    return 0.0;
-  const std::size_t n = distances.size();
-  const auto median_position = distances.begin() + (n - 1) / 2;
-  std::nth_element(distances.begin(), median_position, distances.end());
-  const double median = *median_position;
-  double sum = 0.0;
-  for(double d : distances)
-    sum += (d - median) * (d - median);
-  return sum / double(n);
+  return median_deviation(distances);
+}
+
+// What the feature-weighted filter needs of face i, from one walk over N(T): the mean
+// m (eqs. 2-3), the nearest normal e (eq. 9) and the feature measure s (eqs. 7-8),
+// each bit for bit what mean_normal(), nearest_normal() and feature_measure() give (a
+// degenerate neighbour has a zero area and normal: skipping it changes no sum).
+struct Face_statistics
+{
+  Vec3 mean, nearest;
+  double measure = 0;
+};
+
+inline Face_statistics face_statistics(std::size_t i, Index_span neighbors, const std::vector<Vec3>& normals,
+                                       const std::vector<double>& areas, std::vector<double>& distances)
+{
+  const Vec3& ni = normals[i];
+  Face_statistics result;
+  if(is_zero(ni))
+    return result;
+  Vec3 sum = areas[i] * ni;
+  double total_area = areas[i];
+  double best = (std::numeric_limits<double>::max)();
+  result.nearest = ni;
+  distances.clear();
+  for(Index j : neighbors)
+  {
+    const Vec3& nj = normals[j];
+    if(is_zero(nj))
+      continue;
+    sum += areas[j] * nj;
+    total_area += areas[j];
+    const double d = squared_length(ni - nj);
+    if(d < best)
+    {
+      best = d;
+      result.nearest = nj;
+    }
+    distances.push_back(std::sqrt(d));
+  }
+  const Vec3 m = normalized_or_zero(sum, min_normal_length * total_area);
+  result.mean = is_zero(m) ? ni : m;
+  result.measure = median_deviation(distances);
+  return result;
 }
 
 // eq. 11: W(s) = exp(-s^2 / (2 sigma^2)); with sigma = 0, 1 for s = 0 and 0 otherwise.

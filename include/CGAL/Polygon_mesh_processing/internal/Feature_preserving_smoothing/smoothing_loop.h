@@ -47,7 +47,7 @@ Smoothing_outcome run_smoothing(Working_mesh<TriangleMesh>& wm, const Compressed
 {
   Smoothing_outcome outcome;
   outcome.sigma = settings.sigma;
-  const bool need_measures = settings.want_measures || settings.filter == Normal_filter::FEATURE_WEIGHTED;
+  const bool feature_weighted = settings.filter == Normal_filter::FEATURE_WEIGHTED;
   const double move_tolerance = settings.tolerance * wm.mean_edge_length;
 
   Face_geometry geometry;
@@ -55,12 +55,15 @@ Smoothing_outcome run_smoothing(Working_mesh<TriangleMesh>& wm, const Compressed
   for(unsigned int it = 0; it < settings.iterations; ++it)
   {
     compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry);
-    if(need_measures)
+    // the feature-weighted pass computes the measures itself; they are needed before it
+    // only to choose sigma, once, and for other filters only when the caller wants them
+    const bool choose_sigma = it == 0 && settings.automatic_sigma && feature_weighted;
+    if(choose_sigma || (settings.want_measures && !feature_weighted))
       compute_feature_measures<ConcurrencyTag>(neighbors, geometry.normals, measures);
-    if(it == 0 && settings.automatic_sigma && need_measures)
+    if(choose_sigma)
       outcome.sigma = automatic_sigma(measures, geometry.normals);
-    filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, measures,
-                                             outcome.sigma, targets);
+    filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, outcome.sigma, measures,
+                                             targets);
     double largest_move = 0;
     for(unsigned int step = 0; step < settings.vertex_steps; ++step)
     {

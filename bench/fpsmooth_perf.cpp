@@ -1,0 +1,88 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// fpsmooth_perf: the timing half of bench/performance.py, one measurement per process
+// so that the driver reads each one's peak memory on its own.
+//   fpsmooth_perf subdivide IN OUT LEVELS   Loop-subdivides IN LEVELS times (CGAL's
+//                                           Subdivision_method_3), writes OUT
+//   fpsmooth_perf run MESH METHOD N THREADS reads MESH, runs METHOD for N iterations
+//                                           with THREADS TBB threads, writes it next to
+//                                           MESH, prints one JSON line of seconds
+// METHOD: feature (this package's default call) or smooth_shape (CGAL's
+// mean-curvature flow, time step 1e-4, as a reference point).
+#include "mesh_io.h"
+
+#include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
+#include <CGAL/Polygon_mesh_processing/smooth_shape.h>
+#include <CGAL/Real_timer.h>
+#include <CGAL/subdivision_method_3.h>
+
+#include <tbb/global_control.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+namespace {
+
+int subdivide(const std::string& in, const std::string& out, unsigned int levels)
+{
+  fpsmooth::Mesh mesh = fpsmooth::read_triangle_mesh(in);
+  CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(levels));
+  fpsmooth::write_mesh_atomically(mesh, out);
+  std::cout << "{\"faces\": " << mesh.number_of_faces() << "}" << std::endl;
+  return 0;
+}
+
+int run(const std::string& path, const std::string& method, unsigned int iterations, int threads)
+{
+  tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+  CGAL::Real_timer timer;
+  timer.start();
+  fpsmooth::Mesh mesh = fpsmooth::read_triangle_mesh(path);
+  const double read = timer.time();
+  timer.reset();
+  if(method == "feature")
+    PMP::feature_preserving_smoothing<CGAL::Parallel_if_available_tag>(
+      mesh, CGAL::parameters::number_of_iterations(iterations));
+  else if(method == "smooth_shape")
+    PMP::smooth_shape(mesh, 1e-4, CGAL::parameters::number_of_iterations(iterations));
+  else
+  {
+    std::cerr << "unknown method " << method << std::endl;
+    return 1;
+  }
+  const double smooth = timer.time();
+  timer.reset();
+  const std::string out = path + "." + method + ".ply";
+  fpsmooth::write_mesh_atomically(mesh, out);
+  const double write = timer.time();
+  std::remove(out.c_str());
+  std::printf("{\"faces\": %zu, \"read\": %.6f, \"smooth\": %.6f, \"write\": %.6f}\n", std::size_t(mesh.number_of_faces()),
+              read, smooth, write);
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  try
+  {
+    const std::string command = argc > 1 ? argv[1] : "";
+    if(command == "subdivide" && argc == 5)
+      return subdivide(argv[2], argv[3], unsigned(std::stoul(argv[4])));
+    if(command == "run" && argc == 6)
+      return run(argv[2], argv[3], unsigned(std::stoul(argv[4])), std::stoi(argv[5]));
+  }
+  catch(const std::exception& e)
+  {
+    std::cerr << "fpsmooth_perf: " << e.what() << std::endl;
+    return 2;
+  }
+  std::cerr << "usage: fpsmooth_perf subdivide IN OUT LEVELS | run MESH feature|smooth_shape N THREADS" << std::endl;
+  return 1;
+}
