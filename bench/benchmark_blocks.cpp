@@ -142,6 +142,22 @@ void BM_feature_preserving_smoothing_10(benchmark::State& state)
   set_counters(state, input.number_of_faces());
 }
 
+// The memory bandwidth one thread gets here, as the yardstick for the blocks: STREAM's
+// triad a = b + s c over three arrays of 32 M doubles (768 MB of traffic per pass).
+void BM_stream_triad(benchmark::State& state)
+{
+  const std::size_t n = std::size_t(32) << 20;
+  std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
+  for(auto _ : state)
+  {
+    for(std::size_t i = 0; i < n; ++i)
+      a[i] = b[i] + 0.5 * c[i];
+    benchmark::ClobberMemory();
+  }
+  state.SetBytesProcessed(std::int64_t(state.iterations()) * std::int64_t(3 * n * sizeof(double)));
+}
+BENCHMARK(BM_stream_triad)->Unit(benchmark::kMillisecond);
+
 using Seq = CGAL::Sequential_tag;
 using Par = CGAL::Parallel_if_available_tag;
 constexpr auto FW = PMP::Normal_filter::FEATURE_WEIGHTED;

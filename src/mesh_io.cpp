@@ -1,6 +1,7 @@
 // Copyright (c) 2026 The fpsmooth developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mesh_io.h"
+#include "soup_check.h"
 
 #include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/OFF.h>
@@ -582,7 +583,7 @@ Mesh read_triangle_mesh(const std::string& path, const Read_options& options)
   Polygons polygons;
   read_soup(path, points, polygons);
   check_soup(path, points, polygons, options.triangulate);
-  if(!PMP::is_polygon_soup_a_polygon_mesh(polygons))
+  if(!is_polygon_soup_a_polygon_mesh(polygons, points.size()))
     repair_soup(path, points, polygons, options);
   Mesh mesh;
   PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);

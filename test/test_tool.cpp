@@ -7,7 +7,10 @@
 #include "demo_cube.h"
 #include "mesh_io.h"
 #include "metrics.h"
+#include "soup_check.h"
 #include "test_meshes.h"
+
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <gtest/gtest.h>
 
@@ -18,6 +21,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <random>
 #include <string>
 
 #include <csignal>
@@ -252,6 +256,67 @@ TEST_F(Tool, PolygonsThatCannotBeTriangulatedAreRefused)
   // triangulate_faces projects it (a campaign find: a null face in the triangulation)
   write("skew.obj", "v 1 1 1\nv -1 -1 1\nv 0 1 0\nv -3 3 -1\nv 1 -1 -1\nf 1 2 3 4 5\n");
   expect_refused("skew.obj", "face 0 is not a simple polygon", 2, "--triangulate");
+}
+TEST(SoupCheck, AgreesWithCgalOnRandomAndStructuredSoups)
+{
+  // the flat check must answer as PMP::is_polygon_soup_a_polygon_mesh() does, or
+  // polygon_soup_to_polygon_mesh() would be fed a soup it cannot build
+  using Polygons = std::vector<std::vector<std::size_t>>;
+  std::mt19937 engine(5);
+  std::size_t meshes = 0;
+  const auto expect_agreement = [&](const Polygons& polygons, std::size_t points) {
+    const bool cgal = CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons);
+    EXPECT_EQ(fpsmooth::is_polygon_soup_a_polygon_mesh(polygons, points), cgal);
+    meshes += cgal ? 1 : 0;
+  };
+  // pieces of an octahedron (a closed manifold), possibly flipped, doubled or glued at a vertex
+  const Polygons octahedron = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  for(int trial = 0; trial < 4000; ++trial)
+  {
+    Polygons soup;
+    for(const auto& f : octahedron)
+      if(engine() % 4 != 0 || trial % 2 == 0)
+        soup.push_back(f);
+    if(engine() % 3 == 0 && !soup.empty())
+    {
+      auto& flipped = soup[engine() % soup.size()];
+      std::reverse(flipped.begin(), flipped.end());
+    }
+    if(engine() % 4 == 0 && !soup.empty())
+    {
+      const std::vector<std::size_t> doubled = soup[engine() % soup.size()];
+      soup.push_back(doubled);
+    }
+    if(engine() % 4 == 0) // a second octahedron sharing vertex 4 (a bowtie) or not
+    {
+      const std::size_t shift = engine() % 2 == 0 ? 5 : 6;
+      for(const auto& f : octahedron)
+      {
+        std::vector<std::size_t> g;
+        for(std::size_t v : f)
+          g.push_back(v == 4 && shift == 5 ? 4 : v + 6);
+        soup.push_back(g);
+      }
+    }
+    if(engine() % 5 == 0) // a random polygon, maybe a quad, maybe with a repeated vertex
+    {
+      std::vector<std::size_t> g(3 + engine() % 2);
+      for(auto& v : g)
+        v = engine() % 12;
+      soup.push_back(g);
+    }
+    expect_agreement(soup, 12);
+  }
+  EXPECT_GT(meshes, 500u); // both answers occur often
+  // a fan of 200 triangles around vertex 0 (the sorted path of the check), then cut open
+  Polygons fan;
+  for(std::size_t k = 0; k < 200; ++k)
+    fan.push_back({0, 1 + k, 1 + (k + 1) % 200});
+  expect_agreement(fan, 201);
+  fan.erase(fan.begin() + 50);
+  expect_agreement(fan, 201);
+  fan.erase(fan.begin() + 120);
+  expect_agreement(fan, 201);
 }
 TEST_F(Tool, ValidMeshKeepsCoincidentAndUnreferencedVertices)
 {

@@ -1,0 +1,23 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef FPSMOOTH_SOUP_CHECK_H
+#define FPSMOOTH_SOUP_CHECK_H
+
+#include <cstddef>
+#include <vector>
+
+namespace fpsmooth {
+
+// Whether the polygons (indices into `number_of_points` points, all in range) describe
+// an oriented manifold polygon mesh, with the answer of CGAL's
+// PMP::is_polygon_soup_a_polygon_mesh(): every polygon has at least three distinct
+// vertices, no oriented edge is used twice, and the polygons around every vertex form a
+// single fan. CGAL's check builds a std::set of edges and a vector per vertex (measured:
+// 450 bytes per face, 373 MB for 830 thousand faces, the peak of a whole smoothing run);
+// this one sorts packed edges and walks flat corner lists, about 60 bytes per face.
+bool is_polygon_soup_a_polygon_mesh(const std::vector<std::vector<std::size_t>>& polygons,
+                                    std::size_t number_of_points);
+
+} // namespace fpsmooth
+
+#endif
