@@ -14,6 +14,8 @@ each size measures, each in its own process (so that each peak memory is its own
   * CGAL's smooth_shape, one iteration's marginal time (up to --smooth-shape-max faces);
   * the time to read and to write the mesh, and each process's peak memory.
 
+Every timing is the least of --repeats runs (default 3): the machine is shared and noisy.
+
 Prints a table and, with --json FILE, writes every figure. Ratios are of one run on one
 machine; rerun rather than compare figures from different runs.
 """
@@ -53,11 +55,20 @@ def peak_mb_of(cmd):
     return wall, usage.ru_maxrss / 1024.0, out
 
 
+REPEATS = 3  # every timing is the least of this many runs: the machine is shared and noisy
+
+
 def fpsmooth_run(perf, mesh, method, iterations, threads):
-    _, peak, out = peak_mb_of([perf, "run", mesh, method, str(iterations), str(threads)])
-    figures = json.loads(out.strip().splitlines()[-1])
-    figures["peak_mb"] = peak
-    return figures
+    """The least time of REPEATS runs of each phase, and the largest peak memory."""
+    runs = []
+    for _ in range(REPEATS):
+        _, peak, out = peak_mb_of([perf, "run", mesh, method, str(iterations), str(threads)])
+        figures = json.loads(out.strip().splitlines()[-1])
+        figures["peak_mb"] = peak
+        runs.append(figures)
+    best = {key: min(run[key] for run in runs) for key in ("read", "smooth", "write")}
+    best.update(faces=runs[0]["faces"], peak_mb=max(run["peak_mb"] for run in runs))
+    return best
 
 
 def marginal_fpsmooth(perf, mesh, base, threads):
@@ -73,8 +84,9 @@ def meshlab_marginal(mesh_ply, base, workdir):
         with open(script, "w") as f:
             f.write(MESHLAB_SCRIPT.format(steps=steps))
         out = os.path.join(workdir, "meshlab_out.ply")
-        wall, peak, _ = peak_mb_of(["xvfb-run", "-a", "meshlabserver", "-i", mesh_ply, "-o", out, "-s", script])
-        return wall, peak
+        runs = [peak_mb_of(["xvfb-run", "-a", "meshlabserver", "-i", mesh_ply, "-o", out, "-s", script])
+                for _ in range(REPEATS)]
+        return min(run[0] for run in runs), max(run[1] for run in runs)
     short, _ = one(base)
     long, peak = one(base + 10)
     return (long - short) / 10.0, peak
@@ -88,7 +100,10 @@ def main():
     p.add_argument("--iterations", type=int, default=5, help="N of the marginal time (N + 10) - N")
     p.add_argument("--smooth-shape-max", type=int, default=2_100_000, help="largest mesh for smooth_shape")
     p.add_argument("--json", help="write every figure to this file")
+    p.add_argument("--repeats", type=int, default=3, help="runs per timing (the least is kept)")
     args = p.parse_args()
+    global REPEATS
+    REPEATS = args.repeats
 
     tool = os.path.join(args.build, "fpsmooth")
     perf = os.path.join(args.build, "fpsmooth_perf")
