@@ -343,24 +343,27 @@ void check_off_counts(const std::string& path)
     return; // not an OFF header: CGAL's reader refuses it
   if(header.binary)
     return check_binary_off_counts(path, in, header, file_size);
-  std::string token;
-  double counts[3] = {0, 0, 0};
-  for(int k = header.dimensional ? -1 : 0; k < (header.edges ? 3 : 2); ++k)
-  {
-    if(!(in >> token))
-      return;
-    if(k >= 0)
-      counts[k] = std::strtod(token.c_str(), nullptr);
-  }
-  const double bound = double(file_size);
-  if(!(counts[0] >= 0 && counts[0] <= bound && counts[1] >= 0 && counts[1] <= bound && counts[2] >= 0 &&
-       counts[2] <= bound)) // CGAL doubles the edge count in an int
-    throw File_error(path, "is malformed: its OFF header promises " + token_count(counts[0]) + " vertices and " +
-                             token_count(counts[1]) + " faces, more than a file of " + std::to_string(file_size) +
-                             " bytes can hold");
-  if(header.textures)
+  if(header.textures) // before the counts: a truncated header must not skip this (a fuzzer find)
     throw File_error(path, "has texture coordinates (an ST header), which CGAL 5.5's OFF reader reads from "
                            "uninitialised indices; remove the ST prefix and the texture columns");
+  // the counts as CGAL reads them, one integer at a time ("5 0+1" is 5, 0 and +1; a fuzzer
+  // find: read as words, it looked like two counts); wider than CGAL's int, so that a
+  // count past its range gets the message below
+  long long counts[3] = {0, 0, 0};
+  for(int k = header.dimensional ? -1 : 0; k < (header.edges ? 3 : 2); ++k)
+  {
+    long long n = 0;
+    if(!(in >> n))
+      return; // CGAL's header reader fails here too
+    if(k >= 0)
+      counts[k] = n;
+  }
+  const auto bound = static_cast<long long>(file_size);
+  if(!(counts[0] >= 0 && counts[0] <= bound && counts[1] >= 0 && counts[1] <= bound && counts[2] >= 0 &&
+       counts[2] <= bound)) // CGAL doubles the edge count in an int
+    throw File_error(path, "is malformed: its OFF header promises " + std::to_string(counts[0]) + " vertices and " +
+                             std::to_string(counts[1]) + " faces, more than a file of " + std::to_string(file_size) +
+                             " bytes can hold");
   check_off_records(path, in, header, std::size_t(counts[0]), std::size_t(counts[1]));
 }
 void check_soup(const std::string& path, const std::vector<Point>& points, const Polygons& polygons,

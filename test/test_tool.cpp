@@ -433,6 +433,11 @@ TEST_F(Tool, OffColoursAndTexturesAreChecked)
   expect_refused("face.off", "OFF face 0 has 2 colour components");
   write("texture.off", "STOFF\n 5 0\n1\x07\x1f""char\x07\x07""3d\n");
   expect_refused("texture.off", "has texture coordinates (an ST header)");
+  // CGAL reads the counts as integers: "0+1" is two of them, so this header is complete
+  write("texture_counts.off", "STOFF\n 5 0+1\x07\x1f""char\x07\x07""3d");
+  expect_refused("texture_counts.off", "has texture coordinates (an ST header)");
+  write("counts.off", "OFF\n3 1+0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(run("smooth " + path("counts.off") + " " + path("out.off") + " --quiet").code, 0);
 }
 TEST_F(Tool, HugeIndexIsRefused)
 {
