@@ -296,6 +296,16 @@ void check_off_color(const std::string& path, const std::string& what, const std
   colored = true;
 }
 
+// CGAL 5.5 reads a missing COFF record as one with a huge number of colour entries and
+// reads them past the end (a fuzzer find): a file that ends before its records do is
+// refused here, whatever its header.
+[[noreturn]] void throw_truncated(const std::string& path, const std::string& what, std::size_t promised,
+                                  std::size_t found)
+{
+  throw File_error(path, "is malformed or truncated: its OFF header promises " + std::to_string(promised) + " " +
+                           what + " and the file ends after " + std::to_string(found));
+}
+
 // Walks the vertex and face records of an ASCII OFF file: each face's size must fit in the
 // indices its line holds, and a COFF record must hold its coordinates, normal and colour.
 void check_off_records(const std::string& path, std::istream& in, const Off_header& header, std::size_t vertices,
@@ -307,7 +317,7 @@ void check_off_records(const std::string& path, std::istream& in, const Off_head
   for(std::size_t v = 0; v < vertices; ++v)
   {
     if(!next_off_record(in, record))
-      return; // truncated: CGAL's reader says so
+      throw_truncated(path, "vertices", vertices, v);
     const std::vector<double> numbers = off_record_numbers(record);
     if(header.colors && numbers.size() < coordinates)
       throw File_error(path, "is malformed: OFF vertex " + std::to_string(v) + " has " +
@@ -318,7 +328,7 @@ void check_off_records(const std::string& path, std::istream& in, const Off_head
   for(std::size_t f = 0; f < faces; ++f)
   {
     if(!next_off_record(in, record))
-      return;
+      throw_truncated(path, "faces", faces, f);
     const std::vector<double> numbers = off_record_numbers(record);
     const double size = numbers.empty() ? 0 : numbers[0];
     const std::size_t listed = numbers.empty() ? 0 : numbers.size() - 1;
@@ -601,11 +611,8 @@ Mesh read_triangle_mesh(const std::string& path, const Read_options& options)
   return mesh;
 }
 
-void check_output_path(const std::string& path)
+void check_output_folder(const std::string& path)
 {
-  if(!has_mesh_extension(path))
-    throw File_error(path, "unknown output extension '" + fs::path(path).extension().string() +
-                             "' (expected .off, .obj, .ply or .stl)");
   fs::path folder = fs::path(path).parent_path();
   if(folder.empty())
     folder = ".";
@@ -618,6 +625,14 @@ void check_output_path(const std::string& path)
     throw File_error(path, "is a folder");
 }
 
+void check_output_path(const std::string& path)
+{
+  if(!has_mesh_extension(path))
+    throw File_error(path, "unknown output extension '" + fs::path(path).extension().string() +
+                             "' (expected .off, .obj, .ply or .stl)");
+  check_output_folder(path);
+}
+
 void install_interrupt_cleanup()
 {
   for(int signal_number : {SIGINT, SIGTERM, SIGHUP})
@@ -625,12 +640,12 @@ void install_interrupt_cleanup()
   std::signal(SIGXFSZ, SIG_IGN);
 }
 
-void write_mesh_atomically(const Mesh& mesh, const std::string& path)
+void write_file_atomically(const std::string& path, const std::function<bool(const std::string&)>& write)
 {
-  check_output_path(path);
+  check_output_folder(path);
   const std::string temporary = temporary_sibling(path);
   const Pending_temporary pending(temporary);
-  if(!write_mesh_stream(mesh, temporary, lower_extension(path)))
+  if(!write(temporary))
   {
     std::remove(temporary.c_str());
     throw File_error(path, "could not be written (disk full or write error)");
@@ -642,6 +657,13 @@ void write_mesh_atomically(const Mesh& mesh, const std::string& path)
     std::remove(temporary.c_str());
     throw File_error(path, "could not be put in place: " + ec.message());
   }
+}
+
+void write_mesh_atomically(const Mesh& mesh, const std::string& path)
+{
+  check_output_path(path);
+  const std::string ext = lower_extension(path);
+  write_file_atomically(path, [&](const std::string& temporary) { return write_mesh_stream(mesh, temporary, ext); });
 }
 
 } // namespace fpsmooth

@@ -155,6 +155,17 @@ protected:
     EXPECT_FALSE(fs::exists(path("out.off")));
     EXPECT_EQ(file_count(), before);
   }
+
+  // the command must fail with exit code 2, say why in one line and create nothing
+  void expect_refused_with_args(const std::string& args, const std::string& reason)
+  {
+    const std::size_t before = file_count();
+    const Tool_run r = run(args);
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find(reason), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_EQ(file_count(), before);
+  }
 };
 
 } // namespace
@@ -179,6 +190,11 @@ TEST_F(Tool, TruncatedFile)
 {
   write("truncated.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n");
   expect_refused("truncated.off", "malformed or truncated");
+  // a COFF file that ends early made CGAL read colours past the end (a fuzzer find)
+  write("colors.off", "COFF!2 2 0\n");
+  expect_refused("colors.off", "promises 2 vertices and the file ends after 0");
+  write("faces.off", "COFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  expect_refused("faces.off", "promises 2 faces and the file ends after 1");
 }
 TEST_F(Tool, NanCoordinate)
 {
@@ -627,4 +643,58 @@ TEST_F(Tool, HelpAndVersion)
   const Tool_run r = run("--version");
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find("fpsmooth"), std::string::npos);
+}
+TEST_F(Tool, FeatureOutWritesFaceColoursAndCellData)
+{
+  // a clean cube (fine enough for its faces to be mostly flat ones): s is 0 on faces
+  // away from the cube's edges and large beside them
+  fpsmooth::write_mesh_atomically(fpsmooth::make_grid_cube(12), path("cube12.off"));
+  ASSERT_EQ(run("smooth " + path("cube12.off") + " " + path("out.off") + " --quiet --feature-out " + path("s.ply")).code,
+            0);
+  const Mesh colored = fpsmooth::read_triangle_mesh(path("s.ply"));
+  EXPECT_EQ(colored.num_faces(), fpsmooth::make_grid_cube(12).num_faces());
+  std::istringstream ply(slurp(path("s.ply")));
+  std::string line;
+  while(std::getline(ply, line) && line != "end_header")
+    ;
+  for(std::size_t v = 0; v < colored.num_vertices(); ++v)
+    std::getline(ply, line);
+  std::size_t zero = 0, large = 0;
+  for(std::size_t f = 0; f < colored.num_faces(); ++f)
+  {
+    int n, a, b, c, red, green, blue;
+    double s;
+    ASSERT_TRUE(ply >> n >> a >> b >> c >> red >> green >> blue >> s);
+    zero += (s == 0 && blue == 255 && red == 0);
+    large += (s > 0.5);
+  }
+  EXPECT_GT(zero, 0u);
+  EXPECT_GT(large, 0u);
+  ASSERT_EQ(run("smooth " + path("cube12.off") + " " + path("out.off") + " --quiet --feature-out " + path("s.vtk")).code,
+            0);
+  const std::string vtk = slurp(path("s.vtk"));
+  EXPECT_NE(vtk.find("CELL_DATA " + std::to_string(colored.num_faces()) + "\nSCALARS feature_measure double 1"),
+            std::string::npos);
+}
+TEST_F(Tool, FeatureOutIsCheckedBeforeAnyWork)
+{
+  expect_refused_with_args("smooth " + path("cube.off") + " " + path("out.off") + " --feature-out " + path("s.txt"),
+                           "expected .ply or .vtk");
+  EXPECT_FALSE(fs::exists(path("out.off")));
+  EXPECT_EQ(run("smooth " + path("cube.off") + " " + path("out.ply") + " --feature-out " + path("out.ply")).code, 1);
+  EXPECT_FALSE(fs::exists(path("out.ply")));
+}
+TEST_F(Tool, HistogramDrawsFiftyBinsAndTheAutomaticSigma)
+{
+  ASSERT_EQ(run("noise " + path("cube.off") + " " + path("noisy.off") + " --level 0.2").code, 0);
+  ASSERT_EQ(run("histogram " + path("noisy.off") + " " + path("s.svg")).code, 0);
+  const std::string svg = slurp(path("s.svg"));
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  std::size_t bars = 0;
+  for(std::size_t at = svg.find("fill=\"#4a78b5\""); at != std::string::npos; at = svg.find("fill=\"#4a78b5\"", at + 1))
+    ++bars;
+  EXPECT_EQ(bars, 50u);
+  EXPECT_NE(svg.find("automatic sigma = "), std::string::npos);
+  EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  expect_refused_with_args("histogram " + path("noisy.off") + " " + path("s.png"), "give a .svg file");
 }
