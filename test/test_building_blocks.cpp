@@ -155,6 +155,57 @@ TEST(NearestFilterEq9, PicksTheClosestNeighbourNormal)
   expect_vector_near(nearest[face_descriptor(3)], unit(Vector(0, 1, 1)));
 }
 
+// Zheng et al. 2011: A(S) times the Gaussians of the centroid distance and of the
+// normal distance, normalised; worked out by hand on two triangles.
+TEST(BilateralFilterZheng2011, WeighsByAreaCentroidDistanceAndNormalDistance)
+{
+  Mesh mesh = to_mesh<Mesh>(two_triangles(1.0));
+  auto normals = vector_map(mesh, "f:n");
+  auto filtered = vector_map(mesh, "f:b");
+  PMP::compute_face_normals(mesh, normals);
+  const auto n = PMP::compute_face_neighborhoods(mesh);
+  const double spatial = 0.4, range = 0.3;
+  PMP::bilateral_filter_face_normals(mesh, n, normals, filtered, spatial, range);
+  // face 0: (0,0,0) (1,0,0) (0,1,0); face 1: (0,0,0) (1,-1,1) (1,0,0)
+  const Vector n0(0, 0, 1), n1 = unit(CGAL::cross_product(Vector(1, -1, 1), Vector(1, 0, 0)));
+  const double a0 = 0.5, a1 = 0.5 * std::sqrt(CGAL::cross_product(Vector(1, -1, 1), Vector(1, 0, 0)).squared_length());
+  const Vector c0(1.0 / 3, 1.0 / 3, 0), c1(2.0 / 3, -1.0 / 3, 1.0 / 3);
+  const double spatial_weight = std::exp(-(c1 - c0).squared_length() / (2 * spatial * spatial));
+  const double range_weight = std::exp(-(n1 - n0).squared_length() / (2 * range * range));
+  expect_vector_near(filtered[face_descriptor(0)], unit(a0 * n0 + a1 * spatial_weight * range_weight * n1));
+  expect_vector_near(filtered[face_descriptor(1)], unit(a1 * n1 + a0 * spatial_weight * range_weight * n0));
+}
+
+TEST(BilateralFilterZheng2011, IsTheMeanFilterWhenBothSigmasAreHuge)
+{
+  Soup soup = cube_corner(4);
+  perturb(soup, 0.05, 1, false);
+  Measured_mesh noisy(soup);
+  auto mean = vector_map(noisy.mesh, "f:m");
+  auto bilateral = vector_map(noisy.mesh, "f:b");
+  PMP::mean_filter_face_normals(noisy.mesh, noisy.n, noisy.normals, mean);
+  PMP::bilateral_filter_face_normals(noisy.mesh, noisy.n, noisy.normals, bilateral, 1e9, 1e9);
+  for(auto f : faces(noisy.mesh))
+    expect_vector_near(bilateral[f], mean[f], 1e-9);
+}
+
+TEST(BilateralFilterZheng2011, KeepsTheCleanCubeCornerWhereTheMeanRoundsIt)
+{
+  Measured_mesh corner(cube_corner(4));
+  auto bilateral = vector_map(corner.mesh, "f:b");
+  auto mean = vector_map(corner.mesh, "f:m");
+  // normals 90 degrees apart are sqrt(2) apart: exp(-2 / (2 0.1^2)) = e^-100
+  PMP::bilateral_filter_face_normals(corner.mesh, corner.n, corner.normals, bilateral, 1.0, 0.1);
+  PMP::mean_filter_face_normals(corner.mesh, corner.n, corner.normals, mean);
+  double mean_change = 0;
+  for(auto f : faces(corner.mesh))
+  {
+    expect_vector_near(bilateral[f], corner.normals[f], 1e-12);
+    mean_change = std::max(mean_change, std::sqrt((mean[f] - corner.normals[f]).squared_length()));
+  }
+  EXPECT_GT(mean_change, 0.1);
+}
+
 // eq. 1: the member of {T} u N(T) with the least sum of angles to the others.
 TEST(AngleMedianFilterEq1, PicksTheCentralNormal)
 {
@@ -408,18 +459,22 @@ TEST(FeatureMeasureEq7Eq8, CubeCornerByHand)
   EXPECT_GT(at_features, 0u);
 }
 
-TEST(FeaturePreservingFilters, CleanCubeCornerIsAFixedPointOfTheFeatureFilterNotOfTheMean)
+TEST(FeaturePreservingFilters, CleanCubeCornerIsAFixedPointOfTheFeatureAndBilateralFiltersNotOfTheMean)
 {
   const Mesh clean = to_mesh<Mesh>(cube_corner(4));
-  Mesh feature = clean, mean = clean;
+  Mesh feature = clean, mean = clean, bilateral = clean;
   PMP::feature_preserving_smoothing(feature);
+  // the automatic range sigma of a clean mesh is 0: the bilateral filter keeps it too
+  PMP::feature_preserving_smoothing(bilateral, PMP::denoising_parameters::normal_filter(PMP::Normal_filter::BILATERAL));
   PMP::feature_preserving_smoothing(mean, PMP::denoising_parameters::normal_filter(PMP::Normal_filter::MEAN));
-  double feature_move = 0, mean_move = 0;
+  double feature_move = 0, mean_move = 0, bilateral_move = 0;
   for(auto v : vertices(clean))
   {
+    bilateral_move = std::max(bilateral_move, std::sqrt(CGAL::squared_distance(clean.point(v), bilateral.point(v))));
     feature_move = std::max(feature_move, std::sqrt(CGAL::squared_distance(clean.point(v), feature.point(v))));
     mean_move = std::max(mean_move, std::sqrt(CGAL::squared_distance(clean.point(v), mean.point(v))));
   }
   EXPECT_LT(feature_move, 1e-12);
+  EXPECT_LT(bilateral_move, 1e-12);
   EXPECT_GT(mean_move, 0.01); // the mean rounds the edges and the corner
 }

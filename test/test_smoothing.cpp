@@ -10,7 +10,9 @@
 #include "noise.h"
 #include "test_meshes.h"
 
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
+#include <CGAL/Polygon_mesh_processing/fit_vertices_to_face_normals.h>
 #include <CGAL/boost/graph/properties.h>
 #ifdef FPSMOOTH_TEST_OPENMESH
 #include <CGAL/boost/graph/graph_traits_TriMesh_ArrayKernelT.h>
@@ -131,6 +133,66 @@ TEST(FeaturePreservingSmoothing, DefaultBeatsTheAngleMedianOnTheCube)
   PMP::feature_preserving_smoothing(feature);
   PMP::feature_preserving_smoothing(median, dp::normal_filter(PMP::Normal_filter::ANGLE_MEDIAN));
   EXPECT_LT(normal_error(cube.clean, feature), normal_error(cube.clean, median));
+}
+
+TEST(FeaturePreservingSmoothing, BilateralFilterKeepsTheCubeEdgesToo)
+{
+  const Noisy_cube cube(12);
+  fpsmooth::Mesh bilateral = cube.noisy, mean = cube.noisy;
+  const auto result = PMP::feature_preserving_smoothing(bilateral, dp::normal_filter(PMP::Normal_filter::BILATERAL));
+  PMP::feature_preserving_smoothing(mean, dp::normal_filter(PMP::Normal_filter::MEAN));
+  EXPECT_GT(result.range_sigma, 0);
+  EXPECT_GT(result.spatial_sigma, 0);
+  EXPECT_LT(normal_error(cube.clean, bilateral), 5.0);
+  EXPECT_GT(normal_error(cube.clean, mean), 2 * normal_error(cube.clean, bilateral));
+}
+
+// The automatic range sigma: 4 times the median of |n(T) - e(T)| over the input's faces,
+// recomputed here from the public building blocks.
+TEST(FeaturePreservingSmoothing, AutomaticRangeSigmaIsFourMedianNearestNormalDistances)
+{
+  const Noisy_cube cube(8);
+  fpsmooth::Mesh mesh = cube.noisy;
+  auto normals = mesh.add_property_map<fpsmooth::Mesh::Face_index, Vector>("f:n").first;
+  auto nearest = mesh.add_property_map<fpsmooth::Mesh::Face_index, Vector>("f:e").first;
+  PMP::compute_face_normals(mesh, normals);
+  PMP::nearest_filter_face_normals(PMP::compute_face_neighborhoods(mesh), normals, nearest);
+  std::vector<double> distances;
+  for(auto f : faces(mesh))
+    distances.push_back(std::sqrt((normals[f] - nearest[f]).squared_length()));
+  std::sort(distances.begin(), distances.end());
+  const double expected = 4 * distances[(distances.size() - 1) / 2];
+  const auto result = PMP::feature_preserving_smoothing(mesh, dp::normal_filter(PMP::Normal_filter::BILATERAL));
+  EXPECT_NEAR(result.range_sigma, expected, 1e-12);
+  fpsmooth::Mesh given = cube.noisy;
+  const auto fixed = PMP::feature_preserving_smoothing(
+    given, dp::normal_filter(PMP::Normal_filter::BILATERAL).range_sigma(0.3).spatial_sigma(0.2));
+  EXPECT_EQ(fixed.range_sigma, 0.3);
+  EXPECT_EQ(fixed.spatial_sigma, 0.2);
+}
+
+// normal_filter_iterations(2): the second pass filters what the first one left, then one
+// vertex update; the same as the building blocks called in that order.
+TEST(FeaturePreservingSmoothing, TwoNormalPassesFilterTheFilteredNormals)
+{
+  const Noisy_cube cube(6);
+  fpsmooth::Mesh library = cube.noisy, blocks = cube.noisy;
+  PMP::feature_preserving_smoothing(
+    library, dp::normal_filter(PMP::Normal_filter::MEAN).normal_filter_iterations(2).number_of_iterations(1));
+  auto normals = blocks.add_property_map<fpsmooth::Mesh::Face_index, Vector>("f:n").first;
+  auto once = blocks.add_property_map<fpsmooth::Mesh::Face_index, Vector>("f:1").first;
+  auto twice = blocks.add_property_map<fpsmooth::Mesh::Face_index, Vector>("f:2").first;
+  PMP::compute_face_normals(blocks, normals);
+  const auto n = PMP::compute_face_neighborhoods(blocks);
+  PMP::mean_filter_face_normals(blocks, n, normals, once);
+  PMP::mean_filter_face_normals(blocks, n, once, twice);
+  PMP::fit_vertices_to_face_normals(blocks, twice);
+  const auto a = positions(library), b = positions(blocks);
+  for(std::size_t v = 0; v < a.size(); ++v)
+    for(int c = 0; c < 3; ++c)
+      EXPECT_NEAR(a[v][c], b[v][c], 1e-12) << "vertex " << v;
+  EXPECT_EQ(PMP::default_normal_filter_iterations(PMP::Normal_filter::FEATURE_WEIGHTED), 2u);
+  EXPECT_EQ(PMP::default_normal_filter_iterations(PMP::Normal_filter::BILATERAL), 1u);
 }
 
 TEST(FeaturePreservingSmoothing, ConstrainedVerticesStayPut)
@@ -271,7 +333,8 @@ TEST(FeaturePreservingSmoothing, SimpleCartesianGivesTheSameResultAsEpick)
 TEST(FeaturePreservingSmoothing, ParallelEqualsSequentialBitForBit)
 {
   const Noisy_cube cube(24);
-  for(auto filter : {PMP::Normal_filter::FEATURE_WEIGHTED, PMP::Normal_filter::ANGLE_MEDIAN})
+  for(auto filter : {PMP::Normal_filter::FEATURE_WEIGHTED, PMP::Normal_filter::ANGLE_MEDIAN,
+                     PMP::Normal_filter::BILATERAL})
   {
     fpsmooth::Mesh sequential = cube.noisy, parallel = cube.noisy;
     PMP::feature_preserving_smoothing<CGAL::Sequential_tag>(sequential, dp::normal_filter(filter));
@@ -290,7 +353,7 @@ TEST(FeaturePreservingSmoothing, DegenerateTrianglesAndBordersGiveFiniteOutput)
   soup.points[soup.triangles[30][1]] = soup.points[soup.triangles[30][0]];
   Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
   for(auto filter : {PMP::Normal_filter::FEATURE_WEIGHTED, PMP::Normal_filter::MEAN,
-                     PMP::Normal_filter::ANGLE_MEDIAN, PMP::Normal_filter::NEAREST})
+                     PMP::Normal_filter::ANGLE_MEDIAN, PMP::Normal_filter::NEAREST, PMP::Normal_filter::BILATERAL})
   {
     Surface_mesh copy = mesh;
     PMP::feature_preserving_smoothing(copy, dp::normal_filter(filter));
@@ -489,6 +552,8 @@ struct Reference_paper_method
 
 TEST(PaperMethodPin, LibraryMatchesTheTranscribedEquations)
 {
+  // the paper's method: the feature-weighted filter, one normal pass per vertex update
+  const auto paper_method = dp::normal_filter(PMP::Normal_filter::FEATURE_WEIGHTED).normal_filter_iterations(1);
   const Noisy_cube cube(4, 0.3, 5);
   const Soup soup = soup_of(cube.noisy);
   for(double given_sigma : {-1.0, 0.05})
@@ -500,8 +565,8 @@ TEST(PaperMethodPin, LibraryMatchesTheTranscribedEquations)
 
     Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
     const auto result = given_sigma < 0
-                          ? PMP::feature_preserving_smoothing(mesh, dp::number_of_iterations(5))
-                          : PMP::feature_preserving_smoothing(mesh, dp::number_of_iterations(5).sigma(given_sigma));
+                          ? PMP::feature_preserving_smoothing(mesh, paper_method.number_of_iterations(5))
+                          : PMP::feature_preserving_smoothing(mesh, paper_method.number_of_iterations(5).sigma(given_sigma));
     EXPECT_NEAR(result.sigma, sigma, 1e-12 * sigma);
     const auto library = positions(mesh);
     for(std::size_t p = 0; p < library.size(); ++p)

@@ -23,8 +23,20 @@ enum class Normal_filter
   FEATURE_WEIGHTED, ///< eqs. 10-11: the mean where the surface is smooth, the nearest normal at features (default)
   MEAN,             ///< eqs. 2-3: area-weighted mean over the 1-ring face neighbourhood
   ANGLE_MEDIAN,     ///< eq. 1: the neighbour normal with the least sum of angles to the others
-  NEAREST           ///< eq. 9: the neighbour normal nearest to the face's own
+  NEAREST,          ///< eq. 9: the neighbour normal nearest to the face's own
+  BILATERAL         ///< Zheng et al. 2011: weighted by area, centroid distance and normal difference
 };
+
+/// \ingroup PkgFeaturePreservingSmoothingRef
+/// The default of the named parameter `normal_filter_iterations` for `filter`: 2 for the
+/// feature-weighted filter, 1 for the others (each filter's best measured in
+/// doc/results.md; the paper's method is the feature-weighted filter with 1).
+/// \param filter the normal filter
+/// \returns the number of filter passes before each vertex update
+constexpr unsigned int default_normal_filter_iterations(Normal_filter filter)
+{
+  return filter == Normal_filter::FEATURE_WEIGHTED ? 2 : 1;
+}
 
 /// Tags of the package's own named parameters. They live here, not in
 /// `CGAL::internal_np`, so that they never collide with CGAL's list.
@@ -37,6 +49,12 @@ enum normal_filter_t { normal_filter /**< the tag's only value */ };
 enum vertex_update_iterations_t { vertex_update_iterations /**< the tag's only value */ };
 /// tag of the named parameter `convergence_tolerance`
 enum convergence_tolerance_t { convergence_tolerance /**< the tag's only value */ };
+/// tag of the named parameter `normal_filter_iterations`
+enum normal_filter_iterations_t { normal_filter_iterations /**< the tag's only value */ };
+/// tag of the named parameter `spatial_sigma`
+enum spatial_sigma_t { spatial_sigma /**< the tag's only value */ };
+/// tag of the named parameter `range_sigma`
+enum range_sigma_t { range_sigma /**< the tag's only value */ };
 /// tag of the named parameter `face_feature_measure_map`
 enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only value */ };
 } // namespace denoising_np
@@ -50,6 +68,10 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
     vertex_update_iterations)                                                            \
   X(CGAL::Polygon_mesh_processing::denoising_np::convergence_tolerance_t,                \
     convergence_tolerance)                                                               \
+  X(CGAL::Polygon_mesh_processing::denoising_np::normal_filter_iterations_t,             \
+    normal_filter_iterations)                                                            \
+  X(CGAL::Polygon_mesh_processing::denoising_np::spatial_sigma_t, spatial_sigma)         \
+  X(CGAL::Polygon_mesh_processing::denoising_np::range_sigma_t, range_sigma)             \
   X(CGAL::Polygon_mesh_processing::denoising_np::face_feature_measure_map_t,             \
     face_feature_measure_map)
 
@@ -72,7 +94,8 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 ///
 /// Its members, each taking the parameter's value and returning the longer chain, are
 /// the package's `sigma()`, `normal_filter()`, `vertex_update_iterations()`,
-/// `convergence_tolerance()` and `face_feature_measure_map()`, and CGAL's
+/// `convergence_tolerance()`, `normal_filter_iterations()`, `spatial_sigma()`,
+/// `range_sigma()` and `face_feature_measure_map()`, and CGAL's
 /// `number_of_iterations()`, `vertex_point_map()`, `geom_traits()`,
 /// `vertex_is_constrained_map()`, `edge_is_constrained_map()`, `face_index_map()`,
 /// `vertex_index_map()` and `callback()`; `feature_preserving_smoothing()` documents

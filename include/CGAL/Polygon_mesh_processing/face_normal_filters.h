@@ -66,6 +66,63 @@ void mean_filter_face_normals(const TriangleMesh& tmesh, const Face_neighborhood
 }
 
 /// \ingroup PkgFeaturePreservingSmoothingRef
+/// \brief computes the bilateral filter of Zheng et al. 2011 ("Bilateral normal filtering
+/// for mesh denoising", the local scheme) of every face's normal: the normals n(S) of T
+/// and its neighbourhood, weighted by A(S) exp(-|c(S) - c(T)|^2 / (2 spatial_sigma^2))
+/// exp(-|n(S) - n(T)|^2 / (2 range_sigma^2)) for the centroids c, normalised.
+///
+/// A neighbour across an edge sharper than about 2 `range_sigma` (in distance between
+/// unit normals) weighs nearly nothing, so the filter averages within the sides of a
+/// feature and not across it. A face whose normal is null gets the null vector; a face
+/// whose weighted sum vanishes keeps its own normal.
+///
+/// \tparam TriangleMesh a model of `FaceGraph`
+/// \tparam FaceNormalMap a model of `ReadablePropertyMap`, `face_descriptor` to `Vector_3`
+/// \tparam FilteredNormalMap a model of `WritablePropertyMap`, `face_descriptor` to `Vector_3`
+/// \tparam NamedParameters a sequence of named parameters
+///
+/// \param tmesh the mesh, read for the face areas and centroids
+/// \param neighborhoods the neighbourhoods, from `compute_face_neighborhoods()`
+/// \param face_normals the normals n(S), e.g. from `compute_face_normals()`
+/// \param filtered_normals receives the filtered normal of every face of `neighborhoods`
+/// \param spatial_sigma the sigma of the centroid-distance weight, in the mesh's units
+/// \param range_sigma the sigma of the normal-difference weight
+/// \param np an optional sequence of named parameters among the ones listed below
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{a property map associating points to the vertices of `tmesh`}
+///     \cgalParamType{a model of `ReadablePropertyMap` with `vertex_descriptor` as key and `Point_3` as value}
+///     \cgalParamDefault{`boost::get(CGAL::vertex_point, tmesh)`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// Complexity: linear in the total size of the neighbourhoods, one `exp` per neighbour.
+///
+/// \pre `neighborhoods` was computed from `tmesh`; `face_normals` holds a normal for each of its
+///      faces; `spatial_sigma > 0` and `range_sigma > 0`
+///
+/// \sa `feature_preserving_smoothing()` with `Normal_filter::BILATERAL`, `mean_filter_face_normals()`
+template <typename TriangleMesh, typename FaceNormalMap, typename FilteredNormalMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+void bilateral_filter_face_normals(const TriangleMesh& tmesh, const Face_neighborhoods<TriangleMesh>& neighborhoods,
+                                   FaceNormalMap face_normals, FilteredNormalMap filtered_normals,
+                                   double spatial_sigma, double range_sigma,
+                                   const NamedParameters& np = parameters::default_values())
+{
+  namespace fps = internal::Feature_preserving_smoothing;
+  CGAL_precondition(spatial_sigma > 0 && range_sigma > 0);
+  const auto vpm = parameters::choose_parameter(parameters::get_parameter(np, internal_np::vertex_point),
+                                                get_const_property_map(CGAL::vertex_point, tmesh));
+  const fps::Face_geometry geometry = fps::read_face_geometry(neighborhoods, tmesh, vpm);
+  fps::filter_each_face(neighborhoods, face_normals, filtered_normals,
+                        [&](std::size_t i, fps::Index_span nb, const std::vector<fps::Vec3>& normals) {
+                          return fps::bilateral_normal(i, nb, normals, geometry.areas, geometry.centroids,
+                                                       spatial_sigma, range_sigma);
+                        });
+}
+
+/// \ingroup PkgFeaturePreservingSmoothingRef
 /// \brief finds, for every face T, the normal e(T) among its neighbours' that is nearest
 /// to its own (eq. 9): the min filter that keeps corners.
 ///

@@ -33,6 +33,8 @@ struct Feature_preserving_smoothing_result
 {
   unsigned int iterations = 0; ///< iterations run (fewer than asked when the tolerance stopped the loop)
   double sigma = 0;            ///< sigma of eq. 11 used by the feature-weighted filter (given or automatic)
+  double spatial_sigma = 0;    ///< the bilateral filter's centroid-distance sigma (given or automatic)
+  double range_sigma = 0;      ///< the bilateral filter's normal-difference sigma (given or automatic)
 };
 
 /// \ingroup PkgFeaturePreservingSmoothingRef
@@ -44,6 +46,10 @@ struct Feature_preserving_smoothing_result
 /// nearest to its own e(T) (eq. 9) and the feature measure s(T) (eqs. 7-8), blends them
 /// with the Gaussian weight W(s) (eqs. 10-11), and then moves every vertex to fit the
 /// filtered normals of its faces (eqs. 4-6, a Jacobi update). Connectivity never changes.
+/// By default the feature-weighted filter runs twice before each vertex update, the second
+/// time over the normals the first left (`normal_filter_iterations`); the paper's method exactly is
+/// `normal_filter_iterations(1)`. Other filters, the bilateral filter of Zheng et al.
+/// 2011 among them, are chosen with `normal_filter`.
 /// Only vertices move whose faces all belong to `faces` and that are not constrained;
 /// border vertices move too (along face normals only, so a border never shrinks inward).
 ///
@@ -75,6 +81,26 @@ struct Feature_preserving_smoothing_result
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{automatic: 0.75 times the median feature measure s of the input's faces}
 ///     \cgalParamExtra{read by the feature-weighted filter only; larger values smooth more}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{normal_filter_iterations}
+///     \cgalParamDescription{normal-filter passes before each vertex update, each filtering the normals
+///                           the one before it left (Sun et al. 2007)}
+///     \cgalParamType{unsigned int}
+///     \cgalParamDefault{`default_normal_filter_iterations(filter)`: 2 for the feature-weighted filter,
+///                       1 for the others (measured in doc/results.md); the paper's method is 1}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{spatial_sigma}
+///     \cgalParamDescription{sigma of the bilateral filter's weight of the distance between centroids}
+///     \cgalParamType{double}
+///     \cgalParamDefault{automatic: the mean distance between the centroids of neighbouring faces of the input}
+///     \cgalParamExtra{read by `Normal_filter::BILATERAL` only}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{range_sigma}
+///     \cgalParamDescription{sigma of the bilateral filter's weight of the distance between unit normals}
+///     \cgalParamType{double}
+///     \cgalParamDefault{automatic: 4 times the median, over the input's faces, of the distance from a
+///                       face's normal to the nearest normal of its neighbourhood}
+///     \cgalParamExtra{read by `Normal_filter::BILATERAL` only; larger values smooth more}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_update_iterations}
 ///     \cgalParamDescription{Jacobi vertex-update steps per normal-filter pass, with the same target normals}
@@ -176,6 +202,12 @@ feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
   settings.automatic_sigma = is_default_parameter<NamedParameters, denoising_np::sigma_t>::value;
   settings.sigma = choose_parameter(get_parameter(np, denoising_np::sigma), 0.0);
   settings.vertex_steps = choose_parameter(get_parameter(np, denoising_np::vertex_update_iterations), 1);
+  settings.normal_passes = choose_parameter(get_parameter(np, denoising_np::normal_filter_iterations),
+                                            default_normal_filter_iterations(settings.filter));
+  settings.automatic_spatial_sigma = is_default_parameter<NamedParameters, denoising_np::spatial_sigma_t>::value;
+  settings.spatial_sigma = choose_parameter(get_parameter(np, denoising_np::spatial_sigma), 0.0);
+  settings.automatic_range_sigma = is_default_parameter<NamedParameters, denoising_np::range_sigma_t>::value;
+  settings.range_sigma = choose_parameter(get_parameter(np, denoising_np::range_sigma), 0.0);
   settings.tolerance = choose_parameter(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
   constexpr bool want_measures = !is_default_parameter<NamedParameters, denoising_np::face_feature_measure_map_t>::value;
   settings.want_measures = want_measures;
@@ -198,7 +230,7 @@ feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
     for(std::size_t i = 0; i < neighborhoods.size(); ++i)
       put(measure_map, neighborhoods.face(i), measures.empty() ? 0.0 : measures[i]);
   }
-  return {outcome.iterations, outcome.sigma};
+  return {outcome.iterations, outcome.sigma, outcome.spatial_sigma, outcome.range_sigma};
 }
 
 /// \ingroup PkgFeaturePreservingSmoothingRef
@@ -214,7 +246,8 @@ feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
 /// \returns the number of iterations run and the sigma used
 ///
 /// `PMP::feature_preserving_smoothing(mesh)` is the whole method with its defaults: 30
-/// iterations of the feature-weighted filter with the automatic sigma.
+/// iterations of two feature-weighted filter passes and one vertex update, with the
+/// automatic sigma.
 template <typename ConcurrencyTag = CGAL::Sequential_tag, typename TriangleMesh,
           typename NamedParameters = parameters::Default_named_parameters,
           typename = std::enable_if_t<internal::is_named_function_parameters<NamedParameters>>>

@@ -24,6 +24,10 @@ namespace Feature_preserving_smoothing {
 // non-degenerate faces (see doc/algorithm.md for the measurements behind it).
 constexpr double automatic_sigma_factor = 0.75;
 
+// The automatic range sigma of the bilateral filter is this multiple of the median
+// distance from a normal to the nearest one of its neighbourhood (doc/results.md).
+constexpr double automatic_range_sigma_factor = 4.0;
+
 // eqs. 7-8 for every face.
 template <typename ConcurrencyTag>
 void compute_feature_measures(const Compressed_rows& neighbors, const std::vector<Vec3>& normals,
@@ -53,13 +57,60 @@ inline double automatic_sigma(const std::vector<double>& measures, const std::ve
   return automatic_sigma_factor * *middle;
 }
 
+// The mean distance between the centroid of a face and those of its neighbours, over
+// all faces: the spatial sigma of the bilateral filter when the user gives none (Zheng
+// et al. 2011 take the mean distance between adjacent centroids). Zero without pairs.
+inline double mean_neighbor_centroid_distance(const Compressed_rows& neighbors, const Face_geometry& geometry)
+{
+  double total = 0;
+  std::size_t pairs = 0;
+  for(std::size_t i = 0; i < neighbors.number_of_rows(); ++i)
+  {
+    if(is_zero(geometry.normals[i]))
+      continue;
+    for(Index j : neighbors.row(i))
+      if(!is_zero(geometry.normals[j]))
+      {
+        total += length(geometry.centroids[j] - geometry.centroids[i]);
+        ++pairs;
+      }
+  }
+  return pairs == 0 ? 0.0 : total / double(pairs);
+}
+
+// The median over the faces with a normal of |n(T) - e(T)|, the distance from each
+// normal to the nearest one of its neighbourhood (eq. 9): a noise estimate that features
+// do not inflate, since a face beside a sharp edge still has neighbours on its own side.
+inline double median_nearest_normal_distance(const Compressed_rows& neighbors, const std::vector<Vec3>& normals)
+{
+  std::vector<double> values;
+  values.reserve(normals.size());
+  for(std::size_t i = 0; i < normals.size(); ++i)
+    if(!is_zero(normals[i]))
+      values.push_back(length(nearest_normal(i, neighbors.row(i), normals) - normals[i]));
+  if(values.empty())
+    return 0.0;
+  const auto middle = values.begin() + (values.size() - 1) / 2;
+  std::nth_element(values.begin(), middle, values.end());
+  return *middle;
+}
+
+// What the filters read besides the mesh: sigma of eq. 11 (feature-weighted filter) and
+// the two sigmas of the bilateral filter.
+struct Filter_sigmas
+{
+  double feature = 0;
+  double spatial = 0;
+  double range = 0;
+};
+
 // The filtered normal of every face by `filter`. The feature-weighted filter reads
-// `sigma`, and writes the feature measure of every face into `measures` as it goes: one
+// `sigmas.feature`, and writes the feature measure of every face into `measures` as it goes: one
 // walk over each neighbourhood gives m, e and s (face_statistics()). Degenerate faces
 // get a zero target.
 template <typename ConcurrencyTag>
 void filter_face_normals_pass(Normal_filter filter, const Compressed_rows& neighbors,
-                              const Face_geometry& geometry, double sigma,
+                              const Face_geometry& geometry, const Filter_sigmas& sigmas,
                               std::vector<double>& measures, std::vector<Vec3>& targets)
 {
   const std::vector<Vec3>& normals = geometry.normals;
@@ -87,9 +138,14 @@ void filter_face_normals_pass(Normal_filter filter, const Compressed_rows& neigh
         {
           const Face_statistics statistics = face_statistics(i, nb, normals, geometry.areas, scratch);
           measures[i] = statistics.measure;
-          targets[i] = feature_weighted_normal(statistics.mean, statistics.nearest, statistics.measure, sigma);
+          targets[i] = feature_weighted_normal(statistics.mean, statistics.nearest, statistics.measure,
+                                               sigmas.feature);
           break;
         }
+        case Normal_filter::BILATERAL:
+          targets[i] = bilateral_normal(i, nb, normals, geometry.areas, geometry.centroids, sigmas.spatial,
+                                        sigmas.range);
+          break;
       }
     }
   });

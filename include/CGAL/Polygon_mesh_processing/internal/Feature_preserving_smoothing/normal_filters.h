@@ -186,15 +186,19 @@ inline Face_statistics face_statistics(std::size_t i, Index_span neighbors, cons
   return result;
 }
 
-// eq. 11: W(s) = exp(-s^2 / (2 sigma^2)); with sigma = 0, 1 for s = 0 and 0 otherwise.
-inline double feature_weight(double s, double sigma)
+// The exponent -d2 / (2 sigma^2) of a Gaussian weight of the squared distance d2; with
+// sigma = 0 the weight is 1 at d2 = 0 and 0 elsewhere (never 0 / 0).
+inline double gaussian_exponent(double d2, double sigma)
 {
-  if(s == 0.0)
-    return 1.0;
-  if(!(sigma > 0.0))
+  if(d2 == 0.0)
     return 0.0;
-  return std::exp(-(s * s) / (2.0 * sigma * sigma));
+  if(!(sigma > 0.0))
+    return -std::numeric_limits<double>::infinity();
+  return -d2 / (2.0 * sigma * sigma);
 }
+
+// eq. 11: W(s) = exp(-s^2 / (2 sigma^2)); with sigma = 0, 1 for s = 0 and 0 otherwise.
+inline double feature_weight(double s, double sigma) { return std::exp(gaussian_exponent(s * s, sigma)); }
 
 // eq. 10: W(s) m + (1 - W(s)) e, normalised; e when the blend (nearly) vanishes.
 inline Vec3 feature_weighted_normal(const Vec3& mean, const Vec3& nearest, double s, double sigma)
@@ -202,6 +206,35 @@ inline Vec3 feature_weighted_normal(const Vec3& mean, const Vec3& nearest, doubl
   const double w = feature_weight(s, sigma);
   const Vec3 blend = normalized_or_zero(w * mean + (1.0 - w) * nearest, min_normal_length);
   return is_zero(blend) ? nearest : blend;
+}
+
+// Zheng et al. 2011, "Bilateral normal filtering for mesh denoising", eq. 6 (the local
+// scheme): the normals of T and N(T), weighted by area, by a Gaussian of the distance
+// between centroids (sigma_spatial) and by a Gaussian of the distance between normals
+// (sigma_range), normalised. A neighbour across a sharp edge differs in normal by far
+// more than sigma_range and so weighs (nearly) nothing; on a smooth patch this is the
+// mean. n(T) itself when the sum (nearly) vanishes.
+inline Vec3 bilateral_normal(std::size_t i, Index_span neighbors, const std::vector<Vec3>& normals,
+                             const std::vector<double>& areas, const std::vector<Vec3>& centroids,
+                             double sigma_spatial, double sigma_range)
+{
+  const Vec3& ni = normals[i];
+  if(is_zero(ni))
+    return Vec3{};
+  Vec3 sum = areas[i] * ni;
+  double total_area = areas[i];
+  for(Index j : neighbors)
+  {
+    const Vec3& nj = normals[j];
+    if(is_zero(nj))
+      continue;
+    const double w = std::exp(gaussian_exponent(squared_length(centroids[j] - centroids[i]), sigma_spatial) +
+                              gaussian_exponent(squared_length(nj - ni), sigma_range));
+    sum += (areas[j] * w) * nj;
+    total_area += areas[j];
+  }
+  const Vec3 b = normalized_or_zero(sum, min_normal_length * total_area);
+  return is_zero(b) ? ni : b;
 }
 
 } // namespace Feature_preserving_smoothing

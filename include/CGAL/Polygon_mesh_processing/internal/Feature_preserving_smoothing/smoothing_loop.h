@@ -24,7 +24,12 @@ struct Smoothing_settings
   Normal_filter filter = Normal_filter::FEATURE_WEIGHTED;
   bool automatic_sigma = true;
   double sigma = 0;
+  unsigned int normal_passes = 1; // filter passes per vertex update (Sun et al. 2007 run several; the paper 1)
   unsigned int vertex_steps = 1;
+  bool automatic_spatial_sigma = true;
+  double spatial_sigma = 0; // bilateral filter: centroid-distance sigma
+  bool automatic_range_sigma = true;
+  double range_sigma = 0;   // bilateral filter: normal-difference sigma
   double tolerance = 0;     // relative to the mean edge length; 0: run every iteration
   bool want_measures = false;
   std::function<bool(double)> callback; // told the fraction done after each iteration; false stops
@@ -34,7 +39,45 @@ struct Smoothing_outcome
 {
   unsigned int iterations = 0; // normal passes run
   double sigma = 0;            // sigma of eq. 11 used by the feature-weighted filter
+  double spatial_sigma = 0;    // the bilateral filter's centroid-distance sigma
+  double range_sigma = 0;      // the bilateral filter's normal-difference sigma
 };
+
+// The sigmas of the bilateral filter the user left automatic, from the input: the mean
+// distance between neighbouring centroids (as Zheng et al. 2011) and a multiple of the
+// median distance to the nearest neighbour normal, which measures the noise and not the
+// features (on a clean CAD mesh it is nearly 0, so the filter keeps it as it is).
+inline void choose_bilateral_sigmas(const Smoothing_settings& settings, const Compressed_rows& neighbors,
+                                    const Face_geometry& geometry, Filter_sigmas& sigmas)
+{
+  if(settings.automatic_spatial_sigma)
+    sigmas.spatial = mean_neighbor_centroid_distance(neighbors, geometry);
+  if(settings.automatic_range_sigma)
+    sigmas.range = automatic_range_sigma_factor * median_nearest_normal_distance(neighbors, geometry.normals);
+}
+
+// Steps 1-4 of section 3, `normal_passes` times: each pass filters the normals the one
+// before it left (areas and centroids stay those of the current positions), as Sun et
+// al. 2007 iterate their normal filter before each vertex update. Leaves the filtered
+// normals in `targets`, the current ones back in `geometry`, and in `measures` (for the
+// feature-weighted filter) the feature measures of the current normals.
+template <typename ConcurrencyTag>
+void filter_normals(const Smoothing_settings& settings, const Compressed_rows& neighbors,
+                    const Filter_sigmas& sigmas, Face_geometry& geometry, std::vector<double>& measures,
+                    std::vector<Vec3>& targets)
+{
+  filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, sigmas, measures, targets);
+  if(settings.normal_passes <= 1)
+    return;
+  std::vector<Vec3> current = geometry.normals;
+  std::vector<double> later_measures; // `measures` keeps those of the mesh's own normals
+  for(unsigned int pass = 1; pass < settings.normal_passes; ++pass)
+  {
+    geometry.normals.swap(targets);
+    filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, sigmas, later_measures, targets);
+  }
+  geometry.normals.swap(current);
+}
 
 // The iteration of section 3: filter the face normals (steps 1-4), fit the vertices
 // to them (step 5, `vertex_steps` Jacobi steps with the same targets), until
@@ -46,7 +89,10 @@ Smoothing_outcome run_smoothing(Working_mesh<TriangleMesh>& wm, const Compressed
                                 const Smoothing_settings& settings, std::vector<double>& measures)
 {
   Smoothing_outcome outcome;
-  outcome.sigma = settings.sigma;
+  Filter_sigmas sigmas{settings.sigma, settings.spatial_sigma, settings.range_sigma};
+  outcome.sigma = sigmas.feature;
+  outcome.spatial_sigma = sigmas.spatial;
+  outcome.range_sigma = sigmas.range;
   const bool feature_weighted = settings.filter == Normal_filter::FEATURE_WEIGHTED;
   const double move_tolerance = settings.tolerance * wm.mean_edge_length;
 
@@ -61,9 +107,10 @@ Smoothing_outcome run_smoothing(Working_mesh<TriangleMesh>& wm, const Compressed
     if(choose_sigma || (settings.want_measures && !feature_weighted))
       compute_feature_measures<ConcurrencyTag>(neighbors, geometry.normals, measures);
     if(choose_sigma)
-      outcome.sigma = automatic_sigma(measures, geometry.normals);
-    filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, outcome.sigma, measures,
-                                             targets);
+      sigmas.feature = automatic_sigma(measures, geometry.normals);
+    if(it == 0 && settings.filter == Normal_filter::BILATERAL)
+      choose_bilateral_sigmas(settings, neighbors, geometry, sigmas);
+    filter_normals<ConcurrencyTag>(settings, neighbors, sigmas, geometry, measures, targets);
     double largest_move = 0;
     for(unsigned int step = 0; step < settings.vertex_steps; ++step)
     {
@@ -74,6 +121,9 @@ Smoothing_outcome run_smoothing(Working_mesh<TriangleMesh>& wm, const Compressed
       wm.positions.swap(new_positions);
     }
     outcome.iterations = it + 1;
+    outcome.sigma = sigmas.feature;
+    outcome.spatial_sigma = sigmas.spatial;
+    outcome.range_sigma = sigmas.range;
     if(largest_move <= move_tolerance && settings.tolerance > 0)
       break;
     if(settings.callback && !settings.callback(double(it + 1) / settings.iterations))
