@@ -28,7 +28,8 @@ target_link_libraries(FeaturePreservingSmoothing INTERFACE CGAL::CGAL)
 
 # The pieces of the command-line tool that the tests use too.
 find_package(CLI11 QUIET)
-add_library(fpsmooth_tools STATIC src/mesh_io.cpp src/soup_check.cpp src/noise.cpp src/metrics.cpp src/demo_cube.cpp)
+add_library(fpsmooth_tools STATIC src/mesh_io.cpp src/soup_check.cpp src/noise.cpp src/metrics.cpp src/demo_cube.cpp
+  src/feature_output.cpp)
 target_include_directories(fpsmooth_tools PUBLIC src)
 target_link_libraries(fpsmooth_tools PUBLIC FeaturePreservingSmoothing)
 foreach(support CGAL::TBB_support CGAL::Eigen3_support)

@@ -4,6 +4,7 @@
 // fpsmooth: feature-preserving smoothing of triangle meshes from the command line.
 
 #include "demo_cube.h"
+#include "feature_output.h"
 #include "mesh_io.h"
 #include "metrics.h"
 #include "noise.h"
@@ -45,7 +46,8 @@ const std::map<std::string, PMP::Normal_filter> filter_names = {
   {"feature", PMP::Normal_filter::FEATURE_WEIGHTED},
   {"mean", PMP::Normal_filter::MEAN},
   {"median", PMP::Normal_filter::ANGLE_MEDIAN},
-  {"nearest", PMP::Normal_filter::NEAREST}};
+  {"nearest", PMP::Normal_filter::NEAREST},
+  {"bilateral", PMP::Normal_filter::BILATERAL}};
 
 struct Smooth_options
 {
@@ -53,8 +55,11 @@ struct Smooth_options
   unsigned int iterations = 30;
   std::optional<double> sigma;
   unsigned int vertex_steps = 1;
+  std::optional<unsigned int> normal_passes;
+  std::optional<double> range_sigma;
   double tolerance = 0;
   std::optional<double> sharp_angle;
+  std::string feature_out; // where to write s of the result as face colours, if anywhere
   int threads = 0;
   bool quiet = false;
 };
@@ -73,12 +78,23 @@ std::function<bool(double)> progress_printer(unsigned int iterations, bool quiet
   };
 }
 
+// The options the user left out stay out of the named parameters, so that the library
+// chooses them (a value is never a stand-in for "automatic").
+template <typename ConcurrencyTag, typename NamedParameters>
+PMP::Feature_preserving_smoothing_result smooth_with_range(Mesh& mesh, const Smooth_options& o,
+                                                           const NamedParameters& np)
+{
+  if(o.range_sigma)
+    return PMP::feature_preserving_smoothing<ConcurrencyTag>(mesh, np.range_sigma(*o.range_sigma));
+  return PMP::feature_preserving_smoothing<ConcurrencyTag>(mesh, np);
+}
+
 template <typename ConcurrencyTag, typename NamedParameters>
 PMP::Feature_preserving_smoothing_result smooth_with(Mesh& mesh, const Smooth_options& o, const NamedParameters& np)
 {
   if(o.sigma)
-    return PMP::feature_preserving_smoothing<ConcurrencyTag>(mesh, np.sigma(*o.sigma));
-  return PMP::feature_preserving_smoothing<ConcurrencyTag>(mesh, np);
+    return smooth_with_range<ConcurrencyTag>(mesh, o, np.sigma(*o.sigma));
+  return smooth_with_range<ConcurrencyTag>(mesh, o, np);
 }
 
 PMP::Feature_preserving_smoothing_result smooth_mesh(Mesh& mesh, const Smooth_options& o)
@@ -89,6 +105,7 @@ PMP::Feature_preserving_smoothing_result smooth_mesh(Mesh& mesh, const Smooth_op
   const auto np = dp::normal_filter(o.filter)
                     .number_of_iterations(o.iterations)
                     .vertex_update_iterations(o.vertex_steps)
+                    .normal_filter_iterations(o.normal_passes.value_or(PMP::default_normal_filter_iterations(o.filter)))
                     .convergence_tolerance(o.tolerance)
                     .edge_is_constrained_map(constrained)
                     .callback(progress_printer(o.iterations, o.quiet));
@@ -131,14 +148,25 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
   if(same_file(in, out) && !in_place)
     throw Usage_error(out + ": is the input file; pass --in-place to overwrite it");
   check_output_path(out);
+  if(!o.feature_out.empty())
+  {
+    if(same_file(o.feature_out, out) || same_file(o.feature_out, in))
+      throw Usage_error(o.feature_out + ": --feature-out must be a file of its own");
+    check_face_values_path(o.feature_out);
+  }
   Mesh mesh = read_triangle_mesh(in, reading(in, triangulate));
   const auto result = smooth_mesh(mesh, o);
   write_mesh_atomically(mesh, out);
+  if(!o.feature_out.empty())
+    write_face_values(mesh, measure_features(mesh).values, o.feature_out);
   if(!o.quiet)
   {
     std::cerr << "smoothed " << mesh.num_faces() << " faces in " << result.iterations << " iterations";
     if(o.filter == PMP::Normal_filter::FEATURE_WEIGHTED)
       std::cerr << ", sigma " << std::setprecision(17) << result.sigma;
+    if(o.filter == PMP::Normal_filter::BILATERAL)
+      std::cerr << ", spatial sigma " << std::setprecision(17) << result.spatial_sigma << ", range sigma "
+                << result.range_sigma;
     std::cerr << " -> " << out << "\n";
   }
   return 0;
@@ -154,6 +182,17 @@ int run_noise(const std::string& in, const std::string& out, double level, std::
   add_gaussian_noise(mesh, level, mean_edge_length(mesh), seed,
                      direction == "random" ? Noise_direction::RANDOM : Noise_direction::NORMAL);
   write_mesh_atomically(mesh, out);
+  return 0;
+}
+
+int run_histogram(const std::string& in, const std::string& out, bool triangulate)
+{
+  if(same_file(in, out))
+    throw Usage_error(out + ": is the input file");
+  check_output_folder(out);
+  const Mesh mesh = read_triangle_mesh(in, reading(in, triangulate));
+  const Face_feature_measures measures = measure_features(mesh);
+  write_histogram_svg(measures.values, measures.automatic_sigma, out);
   return 0;
 }
 
@@ -230,7 +269,7 @@ int main(int argc, char** argv)
   auto* smooth = app.add_subcommand("smooth", "smooth a mesh, keeping its sharp features");
   smooth->add_option("IN", in, "input mesh (.off, .obj, .ply, .stl)")->required();
   smooth->add_option("OUT", out, "output mesh; its extension sets the format")->required();
-  smooth->add_option("--filter", filter, "normal filter")->check(CLI::IsMember({"feature", "mean", "median", "nearest"}))
+  smooth->add_option("--filter", filter, "normal filter")->check(CLI::IsMember({"feature", "mean", "median", "nearest", "bilateral"}))
     ->capture_default_str();
   smooth->add_option("--iterations", so.iterations, "normal-filter passes")->check(CLI::Range(1u, 1000000u))
     ->capture_default_str();
@@ -238,10 +277,19 @@ int main(int argc, char** argv)
     ->check(CLI::PositiveNumber);
   smooth->add_option("--vertex-steps", so.vertex_steps, "vertex-update steps per normal pass")
     ->check(CLI::Range(1u, 1000u))->capture_default_str();
+  smooth->add_option("--normal-passes", so.normal_passes,
+                     "normal-filter passes before each vertex update (default: 2 for feature, 1 for the others)")
+    ->check(CLI::Range(1u, 1000u));
+  smooth->add_option("--range-sigma", so.range_sigma,
+                     "sigma of the bilateral filter's normal-difference weight (default: automatic)")
+    ->check(CLI::PositiveNumber);
   smooth->add_option("--tolerance", so.tolerance, "stop when no vertex moves more than this many mean edge lengths")
     ->check(CLI::NonNegativeNumber)->capture_default_str();
   smooth->add_option("--sharp-angle", so.sharp_angle, "keep edges sharper than this dihedral angle (degrees) as constraints")
     ->check(CLI::Range(0.0, 180.0));
+  smooth->add_option("--feature-out", so.feature_out,
+                     "also write the result with its feature measure s per face: .ply (face colours and "
+                     "'quality') or .vtk (cell data)");
   smooth->add_option("--threads", so.threads, "worker threads (0: all cores, 1: sequential)")
     ->check(CLI::Range(0, 1024))->capture_default_str();
   smooth->add_flag("--in-place", in_place, "allow OUT to be IN");
@@ -272,6 +320,13 @@ int main(int argc, char** argv)
   compare->add_option("RESULT", out, "mesh to evaluate, with the same faces")->required();
   compare->add_flag("--json", json, "print one JSON object");
   compare->callback([&] { command = [&] { return run_compare(in, out, json); }; });
+
+  auto* histogram = app.add_subcommand("histogram", "draw the histogram of the feature measure s of a mesh "
+                                                  "with the automatic sigma marked (the paper's Fig. 4)");
+  histogram->add_option("IN", in, "mesh")->required();
+  histogram->add_option("OUT", out, "histogram image (.svg)")->required();
+  histogram->add_flag("--triangulate", triangulate, "split polygons into triangles instead of refusing them");
+  histogram->callback([&] { command = [&] { return run_histogram(in, out, triangulate); }; });
 
   std::string dir = "fpsmooth-demo";
   auto* demo = app.add_subcommand("demo", "smooth the paper's noisy cube with every filter and print the errors");

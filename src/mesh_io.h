@@ -40,9 +40,16 @@ void install_interrupt_cleanup();
 // is complete; on failure nothing is left behind and an existing `path` is untouched.
 void write_mesh_atomically(const Mesh& mesh, const std::string& path);
 
-// Checks that `path` can be written as an output before any work is done: a known
+// Writes a file of any kind the same way: `write` fills the temporary it is given and
+// says whether that succeeded; the temporary is then renamed onto `path`.
+void write_file_atomically(const std::string& path, const std::function<bool(const std::string&)>& write);
+
+// Checks that `path` can be written as an output before any work is done: a known mesh
 // extension and an existing, writable folder.
 void check_output_path(const std::string& path);
+
+// Checks that `path` can be written: an existing, writable folder, and not a folder.
+void check_output_folder(const std::string& path);
 
 } // namespace fpsmooth
 
