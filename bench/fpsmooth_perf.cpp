@@ -1,18 +1,23 @@
 // Copyright (c) 2026 The fpsmooth developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// fpsmooth_perf: the timing half of bench/performance.py, one measurement per process
-// so that the driver reads each one's peak memory on its own.
+// fpsmooth_perf: the CGAL half of the benchmarks (bench/performance.py times with it, one
+// measurement per process so that the driver reads each one's peak memory on its own;
+// bench/quality.py runs CGAL's smoothing functions with it as peers).
 //   fpsmooth_perf subdivide IN OUT LEVELS   Loop-subdivides IN LEVELS times (CGAL's
 //                                           Subdivision_method_3), writes OUT
 //   fpsmooth_perf run MESH METHOD N THREADS reads MESH, runs METHOD for N iterations
 //                                           with THREADS TBB threads, writes it next to
 //                                           MESH, prints one JSON line of seconds
-// METHOD: feature (this package's default call) or smooth_shape (CGAL's
-// mean-curvature flow, time step 1e-4, as a reference point).
+//   fpsmooth_perf smooth IN OUT METHOD N [TIME]  runs METHOD for N iterations on IN,
+//                                           sequentially, and writes OUT
+// METHOD: feature (this package's default call), smooth_shape (CGAL's mean-curvature
+// flow, time step TIME, 1e-4 by default) or angle_and_area (CGAL's
+// angle_and_area_smoothing with its defaults).
 #include "mesh_io.h"
 
 #include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
+#include <CGAL/Polygon_mesh_processing/angle_and_area_smoothing.h>
 #include <CGAL/Polygon_mesh_processing/smooth_shape.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/subdivision_method_3.h>
@@ -37,6 +42,34 @@ int subdivide(const std::string& in, const std::string& out, unsigned int levels
   return 0;
 }
 
+// Runs `method` on `mesh`; false for an unknown method.
+template <typename ConcurrencyTag>
+bool smooth_by(fpsmooth::Mesh& mesh, const std::string& method, unsigned int iterations, double time_step)
+{
+  if(method == "feature")
+    PMP::feature_preserving_smoothing<ConcurrencyTag>(mesh, CGAL::parameters::number_of_iterations(iterations));
+  else if(method == "smooth_shape")
+    PMP::smooth_shape(mesh, time_step, CGAL::parameters::number_of_iterations(iterations));
+  else if(method == "angle_and_area")
+    PMP::angle_and_area_smoothing(mesh, CGAL::parameters::number_of_iterations(iterations));
+  else
+  {
+    std::cerr << "unknown method " << method << std::endl;
+    return false;
+  }
+  return true;
+}
+
+int smooth(const std::string& in, const std::string& out, const std::string& method, unsigned int iterations,
+           double time_step)
+{
+  fpsmooth::Mesh mesh = fpsmooth::read_triangle_mesh(in);
+  if(!smooth_by<CGAL::Sequential_tag>(mesh, method, iterations, time_step))
+    return 1;
+  fpsmooth::write_mesh_atomically(mesh, out);
+  return 0;
+}
+
 int run(const std::string& path, const std::string& method, unsigned int iterations, int threads)
 {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
@@ -45,24 +78,16 @@ int run(const std::string& path, const std::string& method, unsigned int iterati
   fpsmooth::Mesh mesh = fpsmooth::read_triangle_mesh(path);
   const double read = timer.time();
   timer.reset();
-  if(method == "feature")
-    PMP::feature_preserving_smoothing<CGAL::Parallel_if_available_tag>(
-      mesh, CGAL::parameters::number_of_iterations(iterations));
-  else if(method == "smooth_shape")
-    PMP::smooth_shape(mesh, 1e-4, CGAL::parameters::number_of_iterations(iterations));
-  else
-  {
-    std::cerr << "unknown method " << method << std::endl;
+  if(!smooth_by<CGAL::Parallel_if_available_tag>(mesh, method, iterations, 1e-4))
     return 1;
-  }
-  const double smooth = timer.time();
+  const double smoothing = timer.time();
   timer.reset();
   const std::string out = path + "." + method + ".ply";
   fpsmooth::write_mesh_atomically(mesh, out);
   const double write = timer.time();
   std::remove(out.c_str());
   std::printf("{\"faces\": %zu, \"read\": %.6f, \"smooth\": %.6f, \"write\": %.6f}\n", std::size_t(mesh.number_of_faces()),
-              read, smooth, write);
+              read, smoothing, write);
   return 0;
 }
 
@@ -77,12 +102,15 @@ int main(int argc, char** argv)
       return subdivide(argv[2], argv[3], unsigned(std::stoul(argv[4])));
     if(command == "run" && argc == 6)
       return run(argv[2], argv[3], unsigned(std::stoul(argv[4])), std::stoi(argv[5]));
+    if(command == "smooth" && (argc == 6 || argc == 7))
+      return smooth(argv[2], argv[3], argv[4], unsigned(std::stoul(argv[5])), argc == 7 ? std::stod(argv[6]) : 1e-4);
   }
   catch(const std::exception& e)
   {
     std::cerr << "fpsmooth_perf: " << e.what() << std::endl;
     return 2;
   }
-  std::cerr << "usage: fpsmooth_perf subdivide IN OUT LEVELS | run MESH feature|smooth_shape N THREADS" << std::endl;
+  std::cerr << "usage: fpsmooth_perf subdivide IN OUT LEVELS | run MESH METHOD N THREADS | smooth IN OUT METHOD N [TIME]\n"
+               "  METHOD: feature, smooth_shape or angle_and_area" << std::endl;
   return 1;
 }

@@ -1,60 +1,384 @@
-#!/usr/bin/env python3
-"""Quality benchmark of fpsmooth's filters: adds noise with `fpsmooth noise`, smooths the
-very same noisy file with each method, and prints a Markdown table of `fpsmooth compare`
-figures, the mean over seeds.
+#!/usr/bin/python3
+"""Quality benchmark: this package against its peers, side by side on the very same noisy
+files. For every model, noise case and seed it makes one noisy mesh with `fpsmooth noise`,
+runs every method on it and measures the result against the clean model with `fpsmooth
+compare` (mean face-normal angle error, Ev, Hausdorff distance, volume change) and the
+wall time. The published benchmark inputs (noisy file and ground truth, faces matched by
+index) run through the same methods once each.
 
-usage: quality.py FPSMOOTH MESH [MESH ...] [--levels 0.2,0.3] [--seeds 1,2,3,4,5]
-                  [--direction normal] [--methods default,mean,median,nearest]
+usage: /usr/bin/python3 bench/quality.py BUILD [--models fandisk,...] [--cases normal:0.1,...]
+           [--seeds 1,2,3,4,5] [--methods default,...] [--literature DIR] [--jobs 2]
+           [--json FILE] [--markdown FILE] [--plots DIR] [--from-json FILE]
+
+BUILD is the build folder holding fpsmooth and fpsmooth_perf (CGAL's functions); the
+models are CGAL's data meshes unpacked there by the build (BUILD/data/data/meshes). Peers
+that are not installed (meshlabserver and xvfb-run, python3-open3d) are skipped with a
+note. Run with Debian's /usr/bin/python3: python3-open3d is built for it.
 """
+import argparse
+import json
 import os
+import shutil
+import subprocess
 import sys
 import tempfile
 import time
+from concurrent.futures import ThreadPoolExecutor
 
-from fpsmooth_runs import argument_parser, measure, run
+CAD_MODELS = ["fandisk", "anchor_dense", "joint", "turbine", "part", "mech-holes-shark"]
+ORGANIC_MODELS = ["bunny00", "armadillo", "elephant"]
+CASES = "normal:0.1,normal:0.2,normal:0.3,normal:0.5,random:0.3"
+LITERATURE = [  # folder, noisy, ground truth, label
+    ("guided-denoising", "Fandisk0.3_noisy.obj", "Fandisk0.3_gt.obj", "GuidedDenoising Fandisk0.3"),
+    ("guided-denoising", "Fandisk0.7_noisy.obj", "Fandisk0.7_gt.obj", "GuidedDenoising Fandisk0.7"),
+    ("guided-denoising", "Block0.4_noisy.obj", "Block0.4_gt.obj", "GuidedDenoising Block0.4"),
+    ("guided-denoising", "SharpSphere0.3_noisy.obj", "SharpSphere0.3_gt.obj", "GuidedDenoising SharpSphere0.3"),
+    ("guided-denoising", "Bunny0.2_noisy.obj", "Bunny0.2_gt.obj", "GuidedDenoising Bunny0.2"),
+    ("guided-denoising", "Nicolo0.2_noisy.obj", "Nicolo0.2_gt.obj", "GuidedDenoising Nicolo0.2"),
+    ("guided-denoising", "Julius0.2_noisy.obj", "Julius0.2_gt.obj", "GuidedDenoising Julius0.2"),
+    ("guided-denoising", "Twelve0.5Impulsive_noisy.obj", "Twelve0.5Impulsive_gt.obj", "GuidedDenoising Twelve0.5Impulsive"),
+    ("mesh-tgv", "fandisk_noisy.obj", "fandisk_gt.obj", "MeshTGV fandisk (0.25)"),
+    ("mesh-tgv", "block_noisy.obj", "block_gt.obj", "MeshTGV block (random 0.35)"),
+    ("gcn-denoiser", "fandisk_noisy.obj", "fandisk_gt.obj", "GCN-Denoiser fandisk (0.6)"),
+]
 
+TWOSTEP = """<!DOCTYPE FilterScript>
+<FilterScript>
+ <filter name="TwoStep Smooth">
+  <Param type="RichInt" value="{steps}" name="stepSmoothNum"/>
+  <Param type="RichFloat" value="60" name="normalThr"/>
+  <Param type="RichInt" value="{normal}" name="stepNormalNum"/>
+  <Param type="RichInt" value="{fit}" name="stepFitNum"/>
+  <Param type="RichBool" value="false" name="Selected"/>
+ </filter>
+</FilterScript>
+"""
+# MeshLab 2020.09's defaults for Taubin Smooth (meshlabserver needs every parameter)
+TAUBIN = """<!DOCTYPE FilterScript>
+<FilterScript>
+ <filter name="Taubin Smooth">
+  <Param type="RichFloat" value="0.5" name="lambda"/>
+  <Param type="RichFloat" value="-0.53" name="mu"/>
+  <Param type="RichInt" value="10" name="stepSmoothNum"/>
+  <Param type="RichBool" value="false" name="Selected"/>
+ </filter>
+</FilterScript>
+"""
+OPEN3D_TAUBIN = """
+import sys, open3d
+mesh = open3d.io.read_triangle_mesh(sys.argv[1])
+mesh = mesh.filter_smooth_taubin(number_of_iterations=30)
+sys.exit(0 if open3d.io.write_triangle_mesh(sys.argv[2], mesh, write_ascii=True) else 1)
+"""
+SMOOTH_SHAPE_TIME_STEPS = ["1e-6", "1e-5", "1e-4"]
+
+
+def fpsmooth_args(*options):
+    return lambda tools, noisy, out: [tools.fpsmooth, "smooth", noisy, out, "--quiet", "--threads", "1", *options]
+
+
+def cgal_args(method, *extra):
+    return lambda tools, noisy, out: [tools.perf, "smooth", noisy, out, method, *extra]
+
+
+def meshlab_args(script):
+    return lambda tools, noisy, out: ["xvfb-run", "-a", "meshlabserver", "-i", noisy, "-o", out,
+                                      "-s", tools.script(script)]
+
+
+# name -> (label, command maker, peer needed); the package's methods first
 METHODS = {
-    "default": [],
-    "feature": ["--filter", "feature"],
-    "mean": ["--filter", "mean"],
-    "median": ["--filter", "median"],
-    "nearest": ["--filter", "nearest"],
+    "default": ("this package, default call", fpsmooth_args(), None),
+    "paper": ("the paper's method (feature-weighted, eqs. 7-11)", fpsmooth_args("--filter", "feature"), None),
+    "bilateral": ("bilateral filter (Zheng et al. 2011)", fpsmooth_args("--filter", "bilateral"), None),
+    "mean": ("mean filter (eqs. 2-3)", fpsmooth_args("--filter", "mean"), None),
+    "median": ("angle-median filter (eq. 1)", fpsmooth_args("--filter", "median"), None),
+    "nearest": ("nearest-normal filter (eq. 9)", fpsmooth_args("--filter", "nearest"), None),
+    "smooth_shape": ("CGAL smooth_shape, 10 it., best time step of " + "/".join(SMOOTH_SHAPE_TIME_STEPS),
+                     None, "perf"),
+    "angle_and_area": ("CGAL angle_and_area_smoothing (defaults)", cgal_args("angle_and_area", "1"), "perf"),
+    "twostep_default": ("MeshLab TwoStep (defaults: 3 x 20 x 20, 60 deg)", meshlab_args(TWOSTEP.format(steps=3, normal=20, fit=20)),
+                        "meshlab"),
+    "twostep_30": ("MeshLab TwoStep 30 x 1 x 1, 60 deg", meshlab_args(TWOSTEP.format(steps=30, normal=1, fit=1)), "meshlab"),
+    "taubin_meshlab": ("MeshLab Taubin (defaults: 10 steps)", meshlab_args(TAUBIN),
+                       "meshlab"),
+    "taubin_open3d": ("Open3D Taubin, 30 it.", lambda tools, noisy, out: ["/usr/bin/python3", tools.script(
+        OPEN3D_TAUBIN, ".py"), noisy, out], "open3d"),
 }
+METRICS = ["angle", "ev", "hausdorff", "volume", "seconds"]
+
+
+class Tools:
+    """The binaries and the temporary scripts the methods run."""
+
+    def __init__(self, build, workdir):
+        self.fpsmooth = os.path.join(build, "fpsmooth")
+        self.perf = os.path.join(build, "fpsmooth_perf")
+        self.workdir = workdir
+        self.scripts = {}
+
+    def script(self, text, ext=".mlx"):
+        if text not in self.scripts:
+            path = os.path.join(self.workdir, f"script{len(self.scripts)}{ext}")
+            with open(path, "w") as f:
+                f.write(text)
+            self.scripts[text] = path
+        return self.scripts[text]
+
+
+def available_peers(build):
+    have = {"perf": os.path.exists(os.path.join(build, "fpsmooth_perf"))}
+    have["meshlab"] = bool(shutil.which("meshlabserver") and shutil.which("xvfb-run"))
+    have["open3d"] = subprocess.run(["/usr/bin/python3", "-c", "import open3d"], capture_output=True).returncode == 0
+    return have
+
+
+def run(cmd):
+    result = subprocess.run(cmd, capture_output=True, text=True)
+    if result.returncode != 0:
+        raise RuntimeError(f"failed ({result.returncode}): {' '.join(cmd)}\n{result.stderr[-2000:]}")
+    return result
+
+
+def measure(tools, reference, result):
+    c = json.loads(run([tools.fpsmooth, "compare", reference, result, "--json"]).stdout)
+    return {"angle": c["mean_normal_angle_degrees"], "ev": c["ev_per_mean_edge"],
+            "hausdorff": c["hausdorff_per_diagonal"], "volume": c["volume_change"]}
+
+
+def timed_measure(tools, cmd, reference, out):
+    start = time.perf_counter()
+    run(cmd)
+    seconds = time.perf_counter() - start
+    figures = measure(tools, reference, out)
+    figures["seconds"] = seconds
+    os.remove(out)
+    return figures
+
+
+def run_method(tools, method, reference, noisy, out):
+    """The figures of `method` on `noisy`; smooth_shape's best time step is the one with
+    the least angle error (chosen afterwards, in its favour)."""
+    if method == "smooth_shape":
+        tries = [timed_measure(tools, [tools.perf, "smooth", noisy, out, "smooth_shape", "10", t], reference, out)
+                 for t in SMOOTH_SHAPE_TIME_STEPS]
+        return min(tries, key=lambda f: f["angle"])
+    return timed_measure(tools, METHODS[method][1](tools, noisy, out), reference, out)
+
+
+def run_case(tools, methods, job):
+    """One noisy file (a model, noise case and seed, or a published pair) and every method on it."""
+    reference, noisy, key = job["reference"], job["noisy"], job["key"]
+    ext = os.path.splitext(noisy)[1]
+    results = {"noisy": measure(tools, reference, noisy)}
+    results["noisy"]["seconds"] = 0.0
+    for m in methods:
+        out = os.path.join(tools.workdir, f"{key}_{m}_out{ext}")
+        try:
+            results[m] = run_method(tools, m, reference, noisy, out)
+        except RuntimeError as e:
+            print(f"note: {m} on {key}: {str(e).splitlines()[0]}", file=sys.stderr)
+    return results
+
+
+def synthetic_jobs(tools, meshes, models, cases, seeds):
+    jobs = []
+    for model in models:
+        reference = os.path.join(meshes, model + ".off")
+        for case in cases:
+            direction, level = case.split(":")
+            for seed in seeds:
+                key = f"{model}_{direction}{level}_s{seed}"
+                noisy = os.path.join(tools.workdir, key + ".off")
+                run([tools.fpsmooth, "noise", reference, noisy, "--level", level, "--seed", seed,
+                     "--direction", direction])
+                jobs.append({"reference": reference, "noisy": noisy, "key": key,
+                             "model": model, "case": case, "seed": seed})
+    return jobs
+
+
+def literature_jobs(folder):
+    jobs = []
+    for sub, noisy, truth, label in LITERATURE:
+        n, t = os.path.join(folder, sub, noisy), os.path.join(folder, sub, truth)
+        if os.path.exists(n) and os.path.exists(t):
+            jobs.append({"reference": t, "noisy": n, "key": label.replace(" ", "_").replace("(", "").replace(")", ""),
+                         "label": label})
+    return jobs
+
+
+def mean_over(rows, method, metric):
+    values = [r["results"][method][metric] for r in rows if method in r["results"]]
+    return sum(values) / len(values) if values else float("nan")
+
+
+def group(records, model, case):
+    return [r for r in records if r.get("model") == model and r.get("case") == case]
+
+
+def methods_of(data):
+    return [m for m in ["noisy"] + list(METHODS) if any(m in r["results"] for r in data["records"])]
+
+
+def markdown(data):
+    """The tables: one per model (rows: methods, columns: noise cases; the angle error and
+    Ev, means over seeds), the published inputs, and the wins of the default call."""
+    records, methods = data["records"], methods_of(data)
+    label = {"noisy": "noisy input", **{m: METHODS[m][0] for m in METHODS}}
+    lines = [f"Seeds {', '.join(data['seeds'])}; {data['iterations']} iterations for this package; "
+             "mean face-normal angle error in degrees, then Ev (mean vertex distance to the clean "
+             "surface, in mean edge lengths), means over the seeds. Bold: the least error of the row's "
+             "noise case among all methods.", ""]
+    for model in data["models"]:
+        cases = [c for c in data["cases"] if group(records, model, c)]
+        if not cases:
+            continue
+        lines += [f"### {model}", "", "| method | " + " | ".join(cases) + " | time (s) |",
+                  "|---|" + "---:|" * (len(cases) + 1)]
+        best = {c: min(mean_over(group(records, model, c), m, "angle") for m in methods if m != "noisy")
+                for c in cases}
+        for m in methods:
+            cells = []
+            for c in cases:
+                a, ev = mean_over(group(records, model, c), m, "angle"), mean_over(group(records, model, c), m, "ev")
+                text = f"{a:.2f} / {ev:.3f}"
+                cells.append(f"**{text}**" if m != "noisy" and a <= best[c] + 1e-9 else text)
+            t = sum(mean_over(group(records, model, c), m, "seconds") for c in cases) / len(cases)
+            lines.append(f"| {label[m]} | " + " | ".join(cells) + f" | {t:.2f} |")
+        lines.append("")
+    published = [r for r in records if "label" in r]
+    if published:
+        lines += ["### Published inputs", "", "| input | " + " | ".join(label[m] for m in methods) + " |",
+                  "|---|" + "---:|" * len(methods)]
+        for r in published:
+            best = min(r["results"][m]["angle"] for m in methods if m != "noisy" and m in r["results"])
+            cells = []
+            for m in methods:
+                if m not in r["results"]:
+                    cells.append("-")
+                    continue
+                a, ev = r["results"][m]["angle"], r["results"][m]["ev"]
+                text = f"{a:.2f} / {ev:.3f}"
+                cells.append(f"**{text}**" if m != "noisy" and a <= best + 1e-9 else text)
+            lines.append(f"| {r['label']} | " + " | ".join(cells) + " |")
+        lines.append("")
+    lines += wins(data, methods)
+    return "\n".join(lines)
+
+
+def wins(data, methods):
+    """Per model and case: the default call's error against the best other method."""
+    records = data["records"]
+    lines = ["### The default call against the best other method", "",
+             "| model | case | default | best other | by | ratio |", "|---|---|---:|---|---:|---:|"]
+    for model in data["models"]:
+        for c in data["cases"]:
+            rows = group(records, model, c)
+            if not rows:
+                continue
+            d = mean_over(rows, "default", "angle")
+            others = [(mean_over(rows, m, "angle"), m) for m in methods if m not in ("noisy", "default")]
+            b, who = min(others)
+            lines.append(f"| {model} | {c} | {d:.2f} | {b:.2f} | {who} | {d / b:.2f} |")
+    return lines + [""]
+
+
+def plots(data, folder):
+    """Error against noise level (normal direction), one panel per model, one line per method."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    records, methods = data["records"], [m for m in methods_of(data) if m != "noisy"]
+    levels = [c for c in data["cases"] if c.startswith("normal:")]
+    models = [m for m in data["models"] if group(records, m, levels[0])]
+    columns = 3
+    rows = (len(models) + columns - 1) // columns
+    fig, axes = plt.subplots(rows, columns, figsize=(5 * columns, 3.6 * rows), squeeze=False)
+    x = [float(c.split(":")[1]) for c in levels]
+    for k, model in enumerate(models):
+        ax = axes[k // columns][k % columns]
+        for m in methods:
+            y = [mean_over(group(records, model, c), m, "angle") for c in levels]
+            style = {"linewidth": 2.5, "color": "black"} if m == "default" else {"linewidth": 1}
+            ax.plot(x, y, marker="o", markersize=3, label=METHODS[m][0], **style)
+        ax.set_title(model)
+        ax.set_xlabel("noise (mean edge lengths, along the normal)")
+        ax.set_ylabel("mean normal error (deg)")
+        ax.set_yscale("log")
+        ax.grid(True, which="both", alpha=0.3)
+    for k in range(len(models), rows * columns):
+        axes[k // columns][k % columns].axis("off")
+    handles, names = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, names, loc="lower center", ncol=3, fontsize=8)
+    fig.tight_layout(rect=(0, 0.09, 1, 1))
+    os.makedirs(folder, exist_ok=True)
+    path = os.path.join(folder, "error_vs_noise.svg")
+    fig.savefig(path)
+    print(f"wrote {path}", file=sys.stderr)
 
 
 def main():
-    p = argument_parser(__doc__, levels="0.2,0.3", seeds="1,2,3,4,5")
-    p.add_argument("--direction", default="normal")
-    p.add_argument("--methods", default="default,mean,median,nearest")
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("build", help="build folder with fpsmooth, fpsmooth_perf and data/data/meshes")
+    p.add_argument("--models", default=",".join(CAD_MODELS + ORGANIC_MODELS))
+    p.add_argument("--cases", default=CASES, help="direction:level pairs, level in mean edge lengths")
+    p.add_argument("--seeds", default="1,2,3,4,5")
+    p.add_argument("--methods", default=",".join(METHODS))
+    p.add_argument("--literature", default=os.path.join(os.path.dirname(os.path.abspath(__file__)),
+                                                        "..", "..", "shared", "data", "literature"),
+                   help="folder of the published inputs ('' to skip them)")
+    p.add_argument("--jobs", type=int, default=2, help="noisy files processed at once")
+    p.add_argument("--json", help="write the raw figures here")
+    p.add_argument("--from-json", help="skip the runs: make the tables and plots from this raw file")
+    p.add_argument("--markdown", help="write the tables here (default: stdout)")
+    p.add_argument("--plots", help="write error_vs_noise.svg into this folder")
     a = p.parse_args()
-    methods = a.methods.split(",")
-    seeds = a.seeds.split(",")
-    print("| model | noise | method | angle error (deg) | Ev / edge | Hausdorff / diag | time (s) |")
-    print("|---|---:|---|---:|---:|---:|---:|")
-    with tempfile.TemporaryDirectory() as tmp:
-        noisy, out = os.path.join(tmp, "noisy.off"), os.path.join(tmp, "out.off")
-        for mesh in a.meshes:
-            name = os.path.splitext(os.path.basename(mesh))[0]
-            for level in a.levels.split(","):
-                totals = {m: [0.0, 0.0, 0.0, 0.0] for m in ["noisy"] + methods}
-                for seed in seeds:
-                    run([a.tool, "noise", mesh, noisy, "--level", level, "--seed", seed,
-                         "--direction", a.direction])
-                    c = measure(a.tool, mesh, noisy)
-                    totals["noisy"] = [t + x for t, x in zip(totals["noisy"], [
-                        c["mean_normal_angle_degrees"], c["ev_per_mean_edge"], c["hausdorff_per_diagonal"], 0])]
-                    for m in methods:
-                        start = time.perf_counter()
-                        run([a.tool, "smooth", noisy, out, "--quiet", "--iterations", a.iterations] + METHODS[m])
-                        seconds = time.perf_counter() - start
-                        c = measure(a.tool, mesh, out)
-                        totals[m] = [t + x for t, x in zip(totals[m], [
-                            c["mean_normal_angle_degrees"], c["ev_per_mean_edge"], c["hausdorff_per_diagonal"],
-                            seconds])]
-                for m, t in totals.items():
-                    t = [x / len(seeds) for x in t]
-                    print(f"| {name} | {level} | {m} | {t[0]:.2f} | {t[1]:.4f} | {t[2]:.5f} | {t[3]:.2f} |",
-                          flush=True)
+    if a.from_json:
+        with open(a.from_json) as f:
+            data = json.load(f)
+    else:
+        data = benchmark(a)
+    text = markdown(data)
+    if a.markdown:
+        with open(a.markdown, "w") as f:
+            f.write(text + "\n")
+    else:
+        print(text)
+    if a.plots:
+        plots(data, a.plots)
+
+
+def benchmark(a):
+    have = available_peers(a.build)
+    methods = []
+    for m in a.methods.split(","):
+        if m not in METHODS:
+            sys.exit(f"unknown method {m}; known: {', '.join(METHODS)}")
+        peer = METHODS[m][2]
+        if peer and not have[peer]:
+            print(f"note: skipping {m}: {peer} is not available", file=sys.stderr)
+        else:
+            methods.append(m)
+    data = {"models": a.models.split(","), "cases": a.cases.split(","), "seeds": a.seeds.split(","),
+            "iterations": 30, "methods": methods, "records": []}
+    with tempfile.TemporaryDirectory() as workdir:
+        tools = Tools(a.build, workdir)
+        jobs = synthetic_jobs(tools, os.path.join(a.build, "data", "data", "meshes"), data["models"],
+                              data["cases"], data["seeds"])
+        if a.literature:
+            jobs += literature_jobs(a.literature)
+        start = time.perf_counter()
+        with ThreadPoolExecutor(a.jobs) as pool:
+            for done, (job, results) in enumerate(zip(jobs, pool.map(lambda j: run_case(tools, methods, j), jobs))):
+                record = {k: v for k, v in job.items() if k not in ("reference", "noisy")}
+                record["results"] = results
+                data["records"].append(record)
+                print(f"[{done + 1}/{len(jobs)}, {time.perf_counter() - start:.0f} s] {job['key']}: " +
+                      ", ".join(f"{m} {r['angle']:.2f}" for m, r in results.items()), file=sys.stderr, flush=True)
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump(data, f, indent=1)
+    return data
 
 
 if __name__ == "__main__":
