@@ -89,8 +89,13 @@ def meshlab_args(script):
 # name -> (label, command maker, peer needed); the package's methods first
 METHODS = {
     "default": ("this package, default call", fpsmooth_args(), None),
-    "paper": ("the paper's method (feature-weighted, eqs. 7-11)", fpsmooth_args("--filter", "feature"), None),
-    "bilateral": ("bilateral filter (Zheng et al. 2011)", fpsmooth_args("--filter", "bilateral"), None),
+    "paper": ("the paper's method (feature-weighted, 1 pass)",
+              fpsmooth_args("--filter", "feature", "--normal-passes", "1"), None),
+    "feature_3": ("feature-weighted, 3 passes", fpsmooth_args("--filter", "feature", "--normal-passes", "3"), None),
+    "bilateral": ("bilateral filter (Zheng et al. 2011), automatic sigmas", fpsmooth_args("--filter", "bilateral"),
+                  None),
+    "bilateral_fixed": ("bilateral filter, range sigma 0.35", fpsmooth_args("--filter", "bilateral", "--range-sigma",
+                                                                          "0.35"), None),
     "mean": ("mean filter (eqs. 2-3)", fpsmooth_args("--filter", "mean"), None),
     "median": ("angle-median filter (eq. 1)", fpsmooth_args("--filter", "median"), None),
     "nearest": ("nearest-normal filter (eq. 9)", fpsmooth_args("--filter", "nearest"), None),
