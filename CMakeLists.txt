@@ -65,12 +65,14 @@ endif()
 include(CTest)
 option(FPSMOOTH_EXAMPLES "Build the examples and run them as tests" ON)
 if(BUILD_TESTING)
-  # CGAL's data meshes come from Debian's libcgal-demo; extract the ones tests and examples use.
+  # CGAL's data meshes come from Debian's libcgal-demo; extract the ones the tests, the
+  # examples and the benchmarks (bench/quality.py, scripts/figures.sh) use.
   set(CGAL_DATA_ARCHIVE /usr/share/doc/libcgal-dev/data.tar.gz)
   set(FPS_TEST_DATA ${CMAKE_BINARY_DIR}/data)
-  if(EXISTS ${CGAL_DATA_ARCHIVE} AND NOT EXISTS ${FPS_TEST_DATA}/data/meshes/fandisk.off)
-    file(ARCHIVE_EXTRACT INPUT ${CGAL_DATA_ARCHIVE} DESTINATION ${FPS_TEST_DATA}
-         PATTERNS data/meshes/fandisk.off data/meshes/anchor_dense.off data/meshes/joint.off)
+  set(FPS_DATA_MESHES fandisk anchor_dense joint turbine part mech-holes-shark bunny00 armadillo elephant)
+  list(TRANSFORM FPS_DATA_MESHES REPLACE "(.+)" "data/meshes/\\1.off" OUTPUT_VARIABLE FPS_DATA_PATTERNS)
+  if(EXISTS ${CGAL_DATA_ARCHIVE} AND NOT EXISTS ${FPS_TEST_DATA}/data/meshes/elephant.off)
+    file(ARCHIVE_EXTRACT INPUT ${CGAL_DATA_ARCHIVE} DESTINATION ${FPS_TEST_DATA} PATTERNS ${FPS_DATA_PATTERNS})
   endif()
   add_subdirectory(test)
   if(FPSMOOTH_EXAMPLES)

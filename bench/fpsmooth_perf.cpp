@@ -11,7 +11,8 @@
 //                                           MESH, prints one JSON line of seconds
 //   fpsmooth_perf smooth IN OUT METHOD N [TIME]  runs METHOD for N iterations on IN,
 //                                           sequentially, and writes OUT
-// METHOD: feature (this package's default call), smooth_shape (CGAL's mean-curvature
+// METHOD: feature (this package's default call), paper (the paper's method: one
+// filter pass per vertex update), smooth_shape (CGAL's mean-curvature
 // flow, time step TIME, 1e-4 by default) or angle_and_area (CGAL's
 // angle_and_area_smoothing with its defaults).
 #include "mesh_io.h"
@@ -48,6 +49,9 @@ bool smooth_by(fpsmooth::Mesh& mesh, const std::string& method, unsigned int ite
 {
   if(method == "feature")
     PMP::feature_preserving_smoothing<ConcurrencyTag>(mesh, CGAL::parameters::number_of_iterations(iterations));
+  else if(method == "paper")
+    PMP::feature_preserving_smoothing<ConcurrencyTag>(
+      mesh, PMP::denoising_parameters::number_of_iterations(iterations).normal_filter_iterations(1));
   else if(method == "smooth_shape")
     PMP::smooth_shape(mesh, time_step, CGAL::parameters::number_of_iterations(iterations));
   else if(method == "angle_and_area")
@@ -111,6 +115,6 @@ int main(int argc, char** argv)
     return 2;
   }
   std::cerr << "usage: fpsmooth_perf subdivide IN OUT LEVELS | run MESH METHOD N THREADS | smooth IN OUT METHOD N [TIME]\n"
-               "  METHOD: feature, smooth_shape or angle_and_area" << std::endl;
+               "  METHOD: feature, paper, smooth_shape or angle_and_area" << std::endl;
   return 1;
 }

@@ -28,18 +28,7 @@ import sys
 import tempfile
 import time
 
-MESHLAB_SCRIPT = """<!DOCTYPE FilterScript>
-<FilterScript>
- <filter name="TwoStep Smooth">
-  <Param type="RichInt" value="{steps}" name="stepSmoothNum"/>
-  <Param type="RichFloat" value="60" name="normalThr"/>
-  <Param type="RichInt" value="1" name="stepNormalNum"/>
-  <Param type="RichInt" value="1" name="stepFitNum"/>
-  <Param type="RichBool" value="false" name="Selected"/>
- </filter>
-</FilterScript>
-"""
-
+from fpsmooth_runs import twostep_script
 
 def peak_mb_of(cmd):
     """Runs cmd in its own process; returns (wall seconds, its peak resident memory in MB,
@@ -71,9 +60,9 @@ def fpsmooth_run(perf, mesh, method, iterations, threads):
     return best
 
 
-def marginal_fpsmooth(perf, mesh, base, threads):
-    short = fpsmooth_run(perf, mesh, "feature", base, threads)
-    long = fpsmooth_run(perf, mesh, "feature", base + 10, threads)
+def marginal_fpsmooth(perf, mesh, base, threads, method="feature"):
+    short = fpsmooth_run(perf, mesh, method, base, threads)
+    long = fpsmooth_run(perf, mesh, method, base + 10, threads)
     return (long["smooth"] - short["smooth"]) / 10.0, long
 
 
@@ -82,7 +71,7 @@ def meshlab_marginal(mesh_ply, base, workdir):
     def one(steps):
         script = os.path.join(workdir, f"twostep_{steps}.mlx")
         with open(script, "w") as f:
-            f.write(MESHLAB_SCRIPT.format(steps=steps))
+            f.write(twostep_script(steps))
         out = os.path.join(workdir, "meshlab_out.ply")
         runs = [peak_mb_of(["xvfb-run", "-a", "meshlabserver", "-i", mesh_ply, "-o", out, "-s", script])
                 for _ in range(REPEATS)]
@@ -120,6 +109,7 @@ def main():
             row = {"level": level}
             row["fps_1"], one = marginal_fpsmooth(perf, noisy, args.iterations, 1)
             row["fps_2"], two = marginal_fpsmooth(perf, noisy, args.iterations, 2)
+            row["paper_1"], _ = marginal_fpsmooth(perf, noisy, args.iterations, 1, "paper")
             row.update(faces=one["faces"], read=one["read"], write=one["write"], fps_peak_mb=one["peak_mb"],
                        fps_2_peak_mb=two["peak_mb"])
             if have_meshlab:
@@ -139,14 +129,15 @@ def print_row(row, header):
     if header:
         print(f"{'faces':>9} {'fps 1t s/it':>11} {'ns/face':>7} {'fps 2t':>8} {'2t gain':>7} "
               f"{'MeshLab':>8} {'ML/fps':>6} {'smooth_sh':>9} {'read s':>7} {'write s':>7} "
-              f"{'fps MB':>7} {'ML MB':>7}")
+              f"{'fps MB':>7} {'ML MB':>7} {'paper 1t':>8} {'ML/paper':>8}")
     ml = row.get("meshlab")
     ss = row.get("smooth_shape")
     print(f"{row['faces']:>9} {row['fps_1']:>11.4f} {1e9 * row['fps_1'] / row['faces']:>7.1f} "
           f"{row['fps_2']:>8.4f} {row['fps_1'] / row['fps_2']:>7.2f} "
           f"{ml if ml is None else round(ml, 4)!s:>8} {'-' if ml is None else round(ml / row['fps_1'], 2)!s:>6} "
           f"{'-' if ss is None else round(ss, 3)!s:>9} {row['read']:>7.3f} {row['write']:>7.3f} "
-          f"{row['fps_peak_mb']:>7.0f} {row.get('meshlab_peak_mb', float('nan')):>7.0f}", flush=True)
+          f"{row['fps_peak_mb']:>7.0f} {row.get('meshlab_peak_mb', float('nan')):>7.0f} {row['paper_1']:>8.4f} "
+          f"{'-' if ml is None else round(ml / row['paper_1'], 2)!s:>8}", flush=True)
 
 
 if __name__ == "__main__":

@@ -25,6 +25,8 @@ import tempfile
 import time
 from concurrent.futures import ThreadPoolExecutor
 
+from fpsmooth_runs import taubin_script, twostep_script
+
 CAD_MODELS = ["fandisk", "anchor_dense", "joint", "turbine", "part", "mech-holes-shark"]
 ORGANIC_MODELS = ["bunny00", "armadillo", "elephant"]
 CASES = "normal:0.1,normal:0.2,normal:0.3,normal:0.5,random:0.3"
@@ -42,28 +44,6 @@ LITERATURE = [  # folder, noisy, ground truth, label
     ("gcn-denoiser", "fandisk_noisy.obj", "fandisk_gt.obj", "GCN-Denoiser fandisk (0.6)"),
 ]
 
-TWOSTEP = """<!DOCTYPE FilterScript>
-<FilterScript>
- <filter name="TwoStep Smooth">
-  <Param type="RichInt" value="{steps}" name="stepSmoothNum"/>
-  <Param type="RichFloat" value="60" name="normalThr"/>
-  <Param type="RichInt" value="{normal}" name="stepNormalNum"/>
-  <Param type="RichInt" value="{fit}" name="stepFitNum"/>
-  <Param type="RichBool" value="false" name="Selected"/>
- </filter>
-</FilterScript>
-"""
-# MeshLab 2020.09's defaults for Taubin Smooth (meshlabserver needs every parameter)
-TAUBIN = """<!DOCTYPE FilterScript>
-<FilterScript>
- <filter name="Taubin Smooth">
-  <Param type="RichFloat" value="0.5" name="lambda"/>
-  <Param type="RichFloat" value="-0.53" name="mu"/>
-  <Param type="RichInt" value="10" name="stepSmoothNum"/>
-  <Param type="RichBool" value="false" name="Selected"/>
- </filter>
-</FilterScript>
-"""
 OPEN3D_TAUBIN = """
 import sys, open3d
 mesh = open3d.io.read_triangle_mesh(sys.argv[1])
@@ -102,10 +82,10 @@ METHODS = {
     "smooth_shape": ("CGAL smooth_shape, 10 it., best time step of " + "/".join(SMOOTH_SHAPE_TIME_STEPS),
                      None, "perf"),
     "angle_and_area": ("CGAL angle_and_area_smoothing (defaults)", cgal_args("angle_and_area", "1"), "perf"),
-    "twostep_default": ("MeshLab TwoStep (defaults: 3 x 20 x 20, 60 deg)", meshlab_args(TWOSTEP.format(steps=3, normal=20, fit=20)),
+    "twostep_default": ("MeshLab TwoStep (defaults: 3 x 20 x 20, 60 deg)", meshlab_args(twostep_script(3, 20, 20)),
                         "meshlab"),
-    "twostep_30": ("MeshLab TwoStep 30 x 1 x 1, 60 deg", meshlab_args(TWOSTEP.format(steps=30, normal=1, fit=1)), "meshlab"),
-    "taubin_meshlab": ("MeshLab Taubin (defaults: 10 steps)", meshlab_args(TAUBIN),
+    "twostep_30": ("MeshLab TwoStep 30 x 1 x 1, 60 deg", meshlab_args(twostep_script(30)), "meshlab"),
+    "taubin_meshlab": ("MeshLab Taubin (defaults: 10 steps)", meshlab_args(taubin_script()),
                        "meshlab"),
     "taubin_open3d": ("Open3D Taubin, 30 it.", lambda tools, noisy, out: ["/usr/bin/python3", tools.script(
         OPEN3D_TAUBIN, ".py"), noisy, out], "open3d"),

@@ -51,18 +51,7 @@ render "$out/fig4_feature_measure_fandisk.png" --azimuth -120 --elevation 20 --z
 panels=("noisy (0.2)=$work/fandisk_noisy.ply" "mean=$work/fandisk_mean.ply" "angle median=$work/fandisk_median.ply"
         "paper=$work/fandisk_paper.ply" "default=$work/fandisk_default.ply")
 if command -v meshlabserver > /dev/null; then
-  cat > "$work/twostep.mlx" << 'EOF'
-<!DOCTYPE FilterScript>
-<FilterScript>
- <filter name="TwoStep Smooth">
-  <Param type="RichInt" value="30" name="stepSmoothNum"/>
-  <Param type="RichFloat" value="60" name="normalThr"/>
-  <Param type="RichInt" value="1" name="stepNormalNum"/>
-  <Param type="RichInt" value="1" name="stepFitNum"/>
-  <Param type="RichBool" value="false" name="Selected"/>
- </filter>
-</FilterScript>
-EOF
+  /usr/bin/python3 "$root/bench/fpsmooth_runs.py" twostep 30 1 1 > "$work/twostep.mlx"
   xvfb-run -a meshlabserver -i "$work/fandisk_noisy.ply" -o "$work/fandisk_twostep.ply" -s "$work/twostep.mlx" \
     > /dev/null 2>&1
   panels+=("MeshLab TwoStep 30x1x1=$work/fandisk_twostep.ply")
