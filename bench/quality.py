@@ -16,6 +16,7 @@ that are not installed (meshlabserver and xvfb-run, python3-open3d) are skipped 
 note. Run with Debian's /usr/bin/python3: python3-open3d is built for it.
 """
 import argparse
+import hashlib
 import json
 import os
 import shutil
@@ -62,8 +63,16 @@ def cgal_args(method, *extra):
 
 
 def meshlab_args(script):
-    return lambda tools, noisy, out: ["xvfb-run", "-a", "meshlabserver", "-i", noisy, "-o", out,
-                                      "-s", tools.script(script)]
+    """meshlabserver on an OFF copy of the input (it aborts on the published OBJ files)."""
+    def command(tools, noisy, out):
+        if not noisy.endswith(".off"):
+            # named after the whole path: two published folders both hold fandisk_noisy.obj
+            copy = os.path.join(tools.workdir, hashlib.sha1(noisy.encode()).hexdigest()[:12] + ".off")
+            if not os.path.exists(copy):
+                run([tools.fpsmooth, "noise", noisy, copy, "--level", "0"])
+            noisy = copy
+        return ["xvfb-run", "-a", "meshlabserver", "-i", noisy, "-o", out, "-s", tools.script(script)]
+    return command
 
 
 # name -> (label, command maker, peer needed); the package's methods first
@@ -158,7 +167,8 @@ def run_case(tools, methods, job):
     results = {"noisy": measure(tools, reference, noisy)}
     results["noisy"]["seconds"] = 0.0
     for m in methods:
-        out = os.path.join(tools.workdir, f"{key}_{m}_out{ext}")
+        # MeshLab writes OFF faithfully; its OBJ writer reordered one published file's faces
+        out = os.path.join(tools.workdir, f"{key}_{m}_out{'.off' if METHODS[m][2] == 'meshlab' else ext}")
         try:
             results[m] = run_method(tools, m, reference, noisy, out)
         except RuntimeError as e:
@@ -233,38 +243,47 @@ def markdown(data):
         lines.append("")
     published = [r for r in records if "label" in r]
     if published:
-        lines += ["### Published inputs", "", "| input | " + " | ".join(label[m] for m in methods) + " |",
-                  "|---|" + "---:|" * len(methods)]
-        for r in published:
-            best = min(r["results"][m]["angle"] for m in methods if m != "noisy" and m in r["results"])
-            cells = []
-            for m in methods:
-                if m not in r["results"]:
-                    cells.append("-")
-                    continue
-                a, ev = r["results"][m]["angle"], r["results"][m]["ev"]
-                text = f"{a:.2f} / {ev:.3f}"
-                cells.append(f"**{text}**" if m != "noisy" and a <= best + 1e-9 else text)
-            lines.append(f"| {r['label']} | " + " | ".join(cells) + " |")
-        lines.append("")
+        shown = [m for m in methods if m != "angle_and_area"]
+        lines += ["### Published inputs", "", "Columns are the methods above by key: " +
+                  "; ".join(f"`{m}` {label[m]}" for m in shown) + ".", ""]
+        for metric, title in (("angle", "mean face-normal angle error (degrees)"), ("ev", "Ev (mean edge lengths)")):
+            lines += [f"{title}:", "", "| input | " + " | ".join(f"`{m}`" for m in shown) + " |",
+                      "|---|" + "---:|" * len(shown)]
+            for r in published:
+                have = [m for m in shown if m != "noisy" and m in r["results"]]
+                best = min(r["results"][m][metric] for m in have)
+                cells = []
+                for m in shown:
+                    if m not in r["results"]:
+                        cells.append("-")
+                        continue
+                    v = r["results"][m][metric]
+                    text = f"{v:.2f}" if metric == "angle" else f"{v:.3f}"
+                    cells.append(f"**{text}**" if m != "noisy" and v <= best + 1e-12 else text)
+                lines.append(f"| {r['label']} | " + " | ".join(cells) + " |")
+            lines.append("")
     lines += wins(data, methods)
     return "\n".join(lines)
 
 
 def wins(data, methods):
-    """Per model and case: the default call's error against the best other method."""
+    """Per model and case: the default call's error against the best of the package's
+    other methods and against the best peer (CGAL, MeshLab, Open3D)."""
     records = data["records"]
-    lines = ["### The default call against the best other method", "",
-             "| model | case | default | best other | by | ratio |", "|---|---|---:|---|---:|---:|"]
+    peers = [m for m in methods if m in METHODS and METHODS[m][2]]
+    own = [m for m in methods if m in METHODS and not METHODS[m][2] and m != "default"]
+    lines = ["### The default call against the package's other methods and the peers", "",
+             "| model | case | default | best other method here | best peer | default / best peer |",
+             "|---|---|---:|---|---|---:|"]
     for model in data["models"]:
         for c in data["cases"]:
             rows = group(records, model, c)
             if not rows:
                 continue
             d = mean_over(rows, "default", "angle")
-            others = [(mean_over(rows, m, "angle"), m) for m in methods if m not in ("noisy", "default")]
-            b, who = min(others)
-            lines.append(f"| {model} | {c} | {d:.2f} | {b:.2f} | {who} | {d / b:.2f} |")
+            o, o_who = min((mean_over(rows, m, "angle"), m) for m in own)
+            p, p_who = min((mean_over(rows, m, "angle"), m) for m in peers)
+            lines.append(f"| {model} | {c} | {d:.2f} | {o:.2f} ({o_who}) | {p:.2f} ({p_who}) | {d / p:.2f} |")
     return lines + [""]
 
 
@@ -344,7 +363,7 @@ def benchmark(a):
             print(f"note: skipping {m}: {peer} is not available", file=sys.stderr)
         else:
             methods.append(m)
-    data = {"models": a.models.split(","), "cases": a.cases.split(","), "seeds": a.seeds.split(","),
+    data = {"models": [m for m in a.models.split(",") if m], "cases": a.cases.split(","), "seeds": a.seeds.split(","),
             "iterations": 30, "methods": methods, "records": []}
     with tempfile.TemporaryDirectory() as workdir:
         tools = Tools(a.build, workdir)
