@@ -60,9 +60,10 @@ int main(int argc, char** argv)
     PMP::fit_vertices_to_face_normals(mesh, targets);                          // eqs. 4-6
   }
 
-  // the library call runs the same loop
-  const auto result =
-    PMP::feature_preserving_smoothing(reference, CGAL::parameters::number_of_iterations(iterations));
+  // the library call runs the same loop: the paper's method, one filter pass per vertex
+  // update (the default runs two: a second feature-weighted pass over `targets`)
+  const auto result = PMP::feature_preserving_smoothing(
+    reference, PMP::denoising_parameters::number_of_iterations(iterations).normal_filter_iterations(1));
 
   double largest_difference = 0;
   for(Mesh::Vertex_index v : mesh.vertices())
