@@ -81,6 +81,7 @@ METHODS = {
     "paper": ("the paper's method (feature-weighted, 1 pass)",
               fpsmooth_args("--filter", "feature", "--normal-passes", "1"), None),
     "feature_3": ("feature-weighted, 3 passes", fpsmooth_args("--filter", "feature", "--normal-passes", "3"), None),
+    "tangential": ("default + tangential smoothing 0.02", fpsmooth_args("--tangential", "0.02"), None),
     "bilateral": ("bilateral filter (Zheng et al. 2011), automatic sigmas", fpsmooth_args("--filter", "bilateral"),
                   None),
     "bilateral_fixed": ("bilateral filter, range sigma 0.35", fpsmooth_args("--filter", "bilateral", "--range-sigma",

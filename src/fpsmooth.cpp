@@ -56,6 +56,7 @@ struct Smooth_options
   std::optional<double> sigma;
   unsigned int vertex_steps = 1;
   std::optional<unsigned int> normal_passes;
+  double tangential = 0;
   std::optional<double> range_sigma;
   double tolerance = 0;
   std::optional<double> sharp_angle;
@@ -105,6 +106,7 @@ PMP::Feature_preserving_smoothing_result smooth_mesh(Mesh& mesh, const Smooth_op
   const auto np = dp::normal_filter(o.filter)
                     .number_of_iterations(o.iterations)
                     .vertex_update_iterations(o.vertex_steps)
+                    .tangential_smoothing(o.tangential)
                     .normal_filter_iterations(o.normal_passes.value_or(PMP::default_normal_filter_iterations(o.filter)))
                     .convergence_tolerance(o.tolerance)
                     .edge_is_constrained_map(constrained)
@@ -280,6 +282,9 @@ int main(int argc, char** argv)
   smooth->add_option("--normal-passes", so.normal_passes,
                      "normal-filter passes before each vertex update (default: 2 for feature, 1 for the others)")
     ->check(CLI::Range(1u, 1000u));
+  smooth->add_option("--tangential", so.tangential,
+                     "tangential smoothing after each vertex update (0: off; 0.02 helps noise in random directions)")
+    ->check(CLI::Range(0.0, 1.0))->capture_default_str();
   smooth->add_option("--range-sigma", so.range_sigma,
                      "sigma of the bilateral filter's normal-difference weight (default: automatic)")
     ->check(CLI::PositiveNumber);

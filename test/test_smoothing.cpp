@@ -195,6 +195,23 @@ TEST(FeaturePreservingSmoothing, TwoNormalPassesFilterTheFilteredNormals)
   EXPECT_EQ(PMP::default_normal_filter_iterations(PMP::Normal_filter::BILATERAL), 1u);
 }
 
+// Noise in random directions has a tangential part that the paper's vertex update, which
+// moves vertices along normals only, keeps; the tangential smoothing removes it.
+TEST(FeaturePreservingSmoothing, TangentialSmoothingHelpsAgainstNoiseInRandomDirections)
+{
+  const fpsmooth::Mesh clean = fpsmooth::make_grid_cube(16);
+  fpsmooth::Mesh noisy = clean;
+  fpsmooth::add_gaussian_noise(noisy, 0.3, fpsmooth::median_edge_length(clean), 3, fpsmooth::Noise_direction::RANDOM);
+  fpsmooth::Mesh plain = noisy, zero = noisy, tangential = noisy;
+  PMP::feature_preserving_smoothing(plain);
+  PMP::feature_preserving_smoothing(zero, dp::tangential_smoothing(0.0));
+  PMP::feature_preserving_smoothing(tangential, dp::tangential_smoothing(0.02));
+  EXPECT_EQ(positions(zero), positions(plain)); // 0 is the paper's update, bit for bit
+  EXPECT_LT(normal_error(clean, tangential), 0.8 * normal_error(clean, plain))
+    << normal_error(clean, plain) << " -> " << normal_error(clean, tangential);
+  EXPECT_TRUE(all_finite(tangential));
+}
+
 TEST(FeaturePreservingSmoothing, ConstrainedVerticesStayPut)
 {
   const Noisy_cube cube(6);

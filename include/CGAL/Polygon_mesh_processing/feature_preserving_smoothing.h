@@ -102,6 +102,15 @@ struct Feature_preserving_smoothing_result
 ///                       face's normal to the nearest normal of its neighbourhood}
 ///     \cgalParamExtra{read by `Normal_filter::BILATERAL` only; larger values smooth more}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{tangential_smoothing}
+///     \cgalParamDescription{after each vertex update, each free vertex also moves by this fraction of
+///                           the part of (the area-weighted mean of its faces' centroids - the vertex)
+///                           orthogonal to the mean filtered normal of its faces: it evens out the
+///                           triangles, which removes the tangential part of noise in random directions}
+///     \cgalParamType{double}
+///     \cgalParamDefault{`0`: the paper's vertex update}
+///     \cgalParamExtra{0.02 measured best in doc/results.md (one seed); larger values round sharp edges}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_update_iterations}
 ///     \cgalParamDescription{Jacobi vertex-update steps per normal-filter pass, with the same target normals}
 ///     \cgalParamType{unsigned int}
@@ -206,6 +215,7 @@ feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
                                             default_normal_filter_iterations(settings.filter));
   settings.automatic_spatial_sigma = is_default_parameter<NamedParameters, denoising_np::spatial_sigma_t>::value;
   settings.spatial_sigma = choose_parameter(get_parameter(np, denoising_np::spatial_sigma), 0.0);
+  settings.tangential = choose_parameter(get_parameter(np, denoising_np::tangential_smoothing), 0.0);
   settings.automatic_range_sigma = is_default_parameter<NamedParameters, denoising_np::range_sigma_t>::value;
   settings.range_sigma = choose_parameter(get_parameter(np, denoising_np::range_sigma), 0.0);
   settings.tolerance = choose_parameter(get_parameter(np, denoising_np::convergence_tolerance), 0.0);

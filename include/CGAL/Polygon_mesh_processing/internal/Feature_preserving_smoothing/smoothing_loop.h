@@ -26,6 +26,7 @@ struct Smoothing_settings
   double sigma = 0;
   unsigned int normal_passes = 1; // filter passes per vertex update (Sun et al. 2007 run several; the paper 1)
   unsigned int vertex_steps = 1;
+  double tangential = 0;    // tangential relaxation per vertex update (0: the paper's update)
   bool automatic_spatial_sigma = true;
   double spatial_sigma = 0; // bilateral filter: centroid-distance sigma
   bool automatic_range_sigma = true;
@@ -117,7 +118,7 @@ Smoothing_outcome run_smoothing(Working_mesh<TriangleMesh>& wm, const Compressed
       if(step > 0)
         compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry);
       largest_move = fit_vertices_to_targets<ConcurrencyTag>(wm.positions, wm.is_fixed, wm.vertex_faces,
-                                                             geometry, targets, new_positions);
+                                                             geometry, targets, new_positions, settings.tangential);
       wm.positions.swap(new_positions);
     }
     outcome.iterations = it + 1;

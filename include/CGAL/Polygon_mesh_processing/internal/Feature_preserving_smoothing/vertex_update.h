@@ -17,11 +17,42 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Feature_preserving_smoothing {
 
+// A sum of area-weighted unit normals shorter than this (relative to the area) has no
+// usable direction.
+constexpr double min_vertex_normal_length = 1e-12;
+
+// The tangential relaxation of P: `lambda` times the part of (the area-weighted mean of
+// the centroids of its faces - P) orthogonal to the area-weighted mean of their target
+// normals. It evens out the triangles (noise in random directions has a tangential part
+// that eqs. 4-5, which move P along normals only, never remove) without moving P off
+// the surface to first order.
+inline Vec3 tangential_relaxation(const Vec3& p, Index_span incident_faces, const Face_geometry& geometry,
+                                  const std::vector<Vec3>& targets, double lambda)
+{
+  Vec3 centroid, normal;
+  double total_area = 0.0;
+  for(Index t : incident_faces)
+  {
+    const double area = geometry.areas[t];
+    if(area == 0.0 || is_zero(targets[t]))
+      continue;
+    centroid += area * geometry.centroids[t];
+    normal += area * targets[t];
+    total_area += area;
+  }
+  if(!(total_area > 0.0))
+    return Vec3{};
+  const Vec3 n = normalized_or_zero(normal, min_vertex_normal_length * total_area);
+  const Vec3 d = (1.0 / total_area) * centroid - p;
+  return lambda * (d - dot(d, n) * n);
+}
+
 // eqs. 4-5 for one vertex P: P' = P + (1 / sum A(T)) sum_T A(T) [PC . m(T)] m(T) over
 // the faces T around P that are not degenerate and have a target normal m(T); P stays
-// where it is when there is none.
+// where it is when there is none. With `tangential` > 0, the tangential relaxation
+// above is added.
 inline Vec3 fitted_position(const Vec3& p, Index_span incident_faces, const Face_geometry& geometry,
-                            const std::vector<Vec3>& targets)
+                            const std::vector<Vec3>& targets, double tangential = 0.0)
 {
   Vec3 displacement;
   double total_area = 0.0;
@@ -36,16 +67,18 @@ inline Vec3 fitted_position(const Vec3& p, Index_span incident_faces, const Face
   }
   if(!(total_area > 0.0))
     return p;
-  return p + (1.0 / total_area) * displacement; // eq. 4
+  const Vec3 fitted = p + (1.0 / total_area) * displacement; // eq. 4
+  return tangential > 0.0 ? fitted + tangential_relaxation(p, incident_faces, geometry, targets, tangential) : fitted;
 }
 
-// One Jacobi step of the vertex update: every new position from the old ones. Fixed
-// vertices keep their position. Returns the largest distance a vertex moved.
+// One Jacobi step of the vertex update: every new position from the old ones, with the
+// tangential relaxation when `tangential` > 0. Fixed vertices keep their position. Returns the largest distance a vertex moved.
 template <typename ConcurrencyTag>
 double fit_vertices_to_targets(const std::vector<Vec3>& positions,
                                const std::vector<unsigned char>& is_fixed,
                                const Compressed_rows& vertex_faces, const Face_geometry& geometry,
-                               const std::vector<Vec3>& targets, std::vector<Vec3>& new_positions)
+                               const std::vector<Vec3>& targets, std::vector<Vec3>& new_positions,
+                               double tangential = 0.0)
 {
   new_positions.resize(positions.size());
   std::vector<double> move(positions.size(), 0.0);
@@ -53,7 +86,8 @@ double fit_vertices_to_targets(const std::vector<Vec3>& positions,
     for(std::size_t v = first; v < last; ++v)
     {
       new_positions[v] = is_fixed[v] ? positions[v]
-                                     : fitted_position(positions[v], vertex_faces.row(v), geometry, targets);
+                                     : fitted_position(positions[v], vertex_faces.row(v), geometry, targets,
+                                                       tangential);
       move[v] = squared_length(new_positions[v] - positions[v]);
     }
   });
