@@ -11,24 +11,15 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
 
 namespace PMP = CGAL::Polygon_mesh_processing;
-namespace fs = std::filesystem;
 
 namespace fpsmooth {
 
 namespace {
-
-std::string lower_extension_of(const std::string& path)
-{
-  std::string ext = fs::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-  return ext;
-}
 
 double largest(const std::vector<double>& values)
 {
@@ -132,7 +123,7 @@ Face_feature_measures measure_features(const Mesh& mesh)
 
 void check_face_values_path(const std::string& path)
 {
-  const std::string ext = lower_extension_of(path);
+  const std::string ext = lower_extension(path);
   if(ext != ".ply" && ext != ".vtk")
     throw File_error(path, "unknown extension for face values '" + ext + "' (expected .ply or .vtk)");
   check_output_folder(path);
@@ -141,7 +132,7 @@ void check_face_values_path(const std::string& path)
 void write_face_values(const Mesh& mesh, const std::vector<double>& values, const std::string& path)
 {
   check_face_values_path(path);
-  if(lower_extension_of(path) == ".ply")
+  if(lower_extension(path) == ".ply")
     write_text_atomically(path, [&](std::ostream& os) { write_ply(os, mesh, values); });
   else
     write_text_atomically(path, [&](std::ostream& os) { write_vtk(os, mesh, values); });
@@ -149,7 +140,7 @@ void write_face_values(const Mesh& mesh, const std::vector<double>& values, cons
 
 void write_histogram_svg(const std::vector<double>& values, double sigma, const std::string& path)
 {
-  if(lower_extension_of(path) != ".svg")
+  if(lower_extension(path) != ".svg")
     throw File_error(path, "the histogram is an SVG image: give a .svg file");
   const int bins = 50;
   const double top = largest(values), scale = top > 0 ? 100.0 / top : 0.0;

@@ -34,7 +34,6 @@ namespace fs = std::filesystem;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
 namespace fpsmooth {
-namespace {
 
 std::string lower_extension(const std::string& path)
 {
@@ -42,6 +41,8 @@ std::string lower_extension(const std::string& path)
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
   return ext;
 }
+
+namespace {
 
 void check_readable_file(const std::string& path)
 {

@@ -18,6 +18,9 @@ struct Read_options
   std::function<void(const std::string&)> report_repair;
 };
 
+// The extension of `path`, dot included, in lower case ("" if none).
+std::string lower_extension(const std::string& path);
+
 // Whether `path` ends in an extension the tool reads and writes (off, obj, ply, stl).
 bool has_mesh_extension(const std::string& path);
 
