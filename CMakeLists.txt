@@ -8,6 +8,20 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
+# The tool, the tests, the examples and the benchmarks are built for the processor of the
+# machine that builds them: with AVX or AVX-512, the feature-weighted filter runs several
+# faces at once in SIMD lanes (include/.../face_statistics_block.h). -ffp-contract=off
+# keeps each a * b + c rounded twice, as the scalar code that the lanes must equal bit
+# for bit rounds it. The library itself imposes no flag on the projects that use it.
+option(FPSMOOTH_NATIVE "Build for this machine's processor (-march=native)" ON)
+if(FPSMOOTH_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native FPS_COMPILER_HAS_MARCH_NATIVE)
+  if(FPS_COMPILER_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native -ffp-contract=off)
+  endif()
+endif()
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
@@ -116,6 +130,9 @@ if(FPSMOOTH_BENCHMARKS AND TARGET benchmark::benchmark AND TARGET CGAL::TBB_supp
   foreach(bench benchmark_blocks fpsmooth_perf)
     target_compile_options(${bench} PRIVATE -Wall -Wextra)
   endforeach()
+  # Eigen's AVX-512 reductions, inlined into smooth_shape(), trip GCC 12's
+  # maybe-uninitialized check (_mm512_extractf64x4_pd of an undefined register)
+  target_compile_options(fpsmooth_perf PRIVATE -Wno-maybe-uninitialized)
   if(BUILD_TESTING)
     add_test(NAME benchmark_smoke
              COMMAND benchmark_blocks --benchmark_filter=/5 --benchmark_min_time=0.001)

@@ -58,9 +58,11 @@ struct Iteration_state
   fps::Face_geometry geometry;
   std::vector<double> measures;
   std::vector<fps::Vec3> targets, new_positions;
+  std::vector<double> squared_moves;
 
   explicit Iteration_state(int levels)
-    : mesh(noisy_sphere(levels)), neighborhoods(PMP::compute_face_neighborhoods(mesh)),
+    : mesh(noisy_sphere(levels)),
+      neighborhoods(fps::in_locality_order(PMP::compute_face_neighborhoods(mesh), mesh, get(CGAL::vertex_point, mesh))),
       wm(fps::make_working_mesh(mesh, neighborhoods.faces(), get(CGAL::vertex_point, mesh),
                                 CGAL::Static_boolean_property_map<fpsmooth::Mesh::Vertex_index, false>(),
                                 get(CGAL::vertex_index, mesh), get(CGAL::face_index, mesh)))
@@ -123,7 +125,7 @@ void BM_vertex_update(benchmark::State& state)
   Iteration_state s(int(state.range(0)));
   for(auto _ : state)
     benchmark::DoNotOptimize(fps::fit_vertices_to_targets<Tag>(s.wm.positions, s.wm.is_fixed, s.wm.vertex_faces,
-                                                                s.geometry, s.targets, s.new_positions));
+                                                                s.geometry, s.targets, s.new_positions, s.squared_moves));
   set_counters(state, s.wm.triangles.size());
 }
 

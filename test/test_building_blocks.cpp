@@ -8,11 +8,15 @@
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/face_statistics_block.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/locality.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -227,27 +231,128 @@ TEST(AngleMedianFilterEq1, PicksTheCentralNormal)
 }
 
 // eqs. 7-8: s = mean of (d_j - median d)^2 over the neighbour distances d_j = |n_i - n_j|.
-TEST(FeatureMeasureEq7Eq8, SortingNetworksSortLikeStdSort)
+TEST(FeatureMeasureEq7Eq8, SortingNetworksSortLikeStdSortForEveryCount)
 {
   namespace fps = PMP::internal::Feature_preserving_smoothing;
   std::mt19937 engine(7);
   std::uniform_int_distribution<int> value(0, 9); // many ties
-  for(int trial = 0; trial < 200; ++trial)
+  for(std::size_t n = 1; n <= fps::max_network_input; ++n)
+    for(int trial = 0; trial < 200; ++trial)
+    {
+      std::vector<double> v(n);
+      for(double& x : v)
+        x = value(engine) * 0.5;
+      std::vector<double> sorted = v;
+      std::sort(sorted.begin(), sorted.end());
+      fps::sort_by_network(v.data(), n);
+      EXPECT_EQ(v, sorted) << n;
+    }
+}
+TEST(FeatureMeasureEq7Eq8, SortingNetworksKeepOnlyTheExchangesBelowTheirCount)
+{
+  namespace fps = PMP::internal::Feature_preserving_smoothing;
+  // Batcher's odd-even merge sort of 16 has 63 exchanges, 42 of them below 12; of 32, 191
+  EXPECT_EQ(fps::sorting_network(16).size, 63u);
+  EXPECT_EQ(fps::sorting_network(12).size, 42u);
+  EXPECT_EQ(fps::sorting_network(32).size, 191u);
+  EXPECT_EQ(fps::sorting_network(1).size, 0u);
+}
+// face_statistics_block(): the SIMD lanes give face_statistics() bit for bit, for rows
+// of every length (none, up to 16, up to 32, and beyond, which go through the scalar
+// path) and with degenerate faces and neighbours. Without AVX a block is one face.
+TEST(FeatureMeasureEq7Eq8, FaceStatisticsBlockEqualsFaceStatisticsBitForBit)
+{
+  namespace fps = PMP::internal::Feature_preserving_smoothing;
+  std::mt19937 engine(5);
+  std::normal_distribution<double> gaussian(0.0, 1.0);
+  std::uniform_real_distribution<double> uniform(0.0, 1.0);
+  const std::size_t faces = 64 * fps::statistics_lanes;
+  std::vector<fps::Vec3> normals(faces);
+  std::vector<double> areas(faces);
+  for(std::size_t i = 0; i < faces; ++i)
   {
-    std::vector<double> a(16), b(32);
-    for(double& x : a)
-      x = value(engine);
-    for(double& x : b)
-      x = value(engine) * 0.5;
-    std::vector<double> sorted_a = a, sorted_b = b;
-    std::sort(sorted_a.begin(), sorted_a.end());
-    std::sort(sorted_b.begin(), sorted_b.end());
-    fps::sort_with_network<16>(a.data());
-    fps::sort_with_network<32>(b.data());
-    EXPECT_EQ(a, sorted_a);
-    EXPECT_EQ(b, sorted_b);
+    const bool degenerate = uniform(engine) < 0.1;
+    const fps::Vec3 v{gaussian(engine), gaussian(engine), 1.0 + gaussian(engine)};
+    normals[i] = degenerate ? fps::Vec3{} : (1.0 / fps::length(v)) * v;
+    areas[i] = degenerate ? 0.0 : uniform(engine);
+  }
+  fps::Compressed_rows rows;
+  std::uniform_int_distribution<std::size_t> face(0, faces - 1);
+  for(std::size_t i = 0; i < faces; ++i)
+  {
+    const std::size_t block = i / fps::statistics_lanes;
+    const std::size_t longest = block % 4 == 0 ? 12 : block % 4 == 1 ? 16 : block % 4 == 2 ? 32 : 40;
+    std::vector<fps::Index> row(std::uniform_int_distribution<std::size_t>(0, longest)(engine));
+    for(fps::Index& j : row)
+      j = fps::Index(face(engine));
+    rows.push_row(row.begin(), row.end());
+  }
+  std::vector<double> overflow;
+  fps::Face_statistics block[fps::statistics_lanes];
+  auto same_bits = [](const auto& a, const auto& b) { return std::memcmp(&a, &b, sizeof(a)) == 0; };
+  for(std::size_t first = 0; first < faces; first += fps::statistics_lanes)
+  {
+    fps::face_statistics_block(first, rows, normals, areas, overflow, block);
+    for(std::size_t l = 0; l < fps::statistics_lanes; ++l)
+    {
+      const fps::Face_statistics one = fps::face_statistics(first + l, rows.row(first + l), normals, areas, overflow);
+      EXPECT_TRUE(same_bits(block[l].mean, one.mean)) << first + l;
+      EXPECT_TRUE(same_bits(block[l].nearest, one.nearest)) << first + l;
+      EXPECT_TRUE(same_bits(block[l].measure, one.measure)) << first + l;
+    }
   }
 }
+
+// locality.h: the Morton order, and neighbourhoods renumbered along it.
+TEST(FaceNeighborhood, MortonCodesInterleaveTheBitsOfTheThreeAxes)
+{
+  namespace fps = PMP::internal::Feature_preserving_smoothing;
+  EXPECT_EQ(fps::spread_bits(0x7), 0x49u);                          // 111 -> 1001001
+  EXPECT_EQ(fps::spread_bits(0x1fffff), 0x1249249249249249ULL);     // all 21 bits
+  // along x alone, the order is that of x; with NaN and infinity, still a permutation
+  std::vector<fps::Vec3> points;
+  for(int i = 9; i >= 0; --i)
+    points.push_back({double(i), 0.0, 0.0});
+  const std::vector<fps::Index> along_x = fps::morton_order(points);
+  for(std::size_t k = 0; k < along_x.size(); ++k)
+    EXPECT_EQ(along_x[k], fps::Index(9 - k));
+  points[3].y = std::numeric_limits<double>::quiet_NaN();
+  points[5].z = std::numeric_limits<double>::infinity();
+  std::vector<fps::Index> order = fps::morton_order(points);
+  std::sort(order.begin(), order.end());
+  for(std::size_t k = 0; k < order.size(); ++k)
+    EXPECT_EQ(order[k], fps::Index(k));
+}
+
+TEST(FaceNeighborhood, LocalityOrderKeepsEveryNeighbourhood)
+{
+  namespace fps = PMP::internal::Feature_preserving_smoothing;
+  Soup soup = cube_corner(6);
+  perturb(soup, 0.01, 3, false);
+  const Mesh mesh = to_mesh<Mesh>(soup);
+  const auto original = PMP::compute_face_neighborhoods(mesh);
+  const auto renumbered = fps::in_locality_order(original, mesh, get(CGAL::vertex_point, mesh));
+  ASSERT_EQ(renumbered.size(), original.size());
+  std::vector<std::size_t> original_number(num_faces(mesh));
+  for(std::size_t i = 0; i < original.size(); ++i)
+    original_number[original.face(i)] = i;
+  std::vector<bool> seen(original.size(), false);
+  for(std::size_t t = 0; t < renumbered.size(); ++t)
+  {
+    const std::size_t i = original_number[renumbered.face(t)];
+    EXPECT_FALSE(seen[i]);
+    seen[i] = true;
+    std::vector<face_descriptor> now, before;
+    for(auto j : renumbered.neighbors(t))
+      now.push_back(renumbered.face(j));
+    for(auto j : original.neighbors(i))
+      before.push_back(original.face(j));
+    std::sort(now.begin(), now.end());
+    EXPECT_EQ(now, before) << t;
+    EXPECT_TRUE(std::is_sorted(renumbered.neighbors(t).begin(), renumbered.neighbors(t).end()));
+  }
+}
+
 TEST(FeatureMeasureEq7Eq8, MedianDeviationIsEq7ForEverySize)
 {
   // sizes on both sides of the networks' 16 and 32 and of the nth_element fallback

@@ -126,12 +126,13 @@ TEST(Robustness, SeveralConnectedComponents)
   const Soup three = merged(merged(noisy_grid(6, 2), noisy_grid(4, 3), 2.0), tetrahedron(), 5.0);
   const Mesh mesh = to_mesh<Mesh>(three);
   expect_harmless_for_every_filter(mesh);
-  // components do not influence each other: the grid alone smooths the same
+  // components do not influence each other: the grid alone smooths the same (up to
+  // rounding: the faces are renumbered along a curve through the whole mesh)
   Mesh together = mesh, alone = to_mesh<Mesh>(noisy_grid(6, 2));
   PMP::feature_preserving_smoothing(together, dp::sigma(0.01));
   PMP::feature_preserving_smoothing(alone, dp::sigma(0.01));
   for(auto v : alone.vertices())
-    EXPECT_EQ(together.point(v), alone.point(v));
+    EXPECT_LT(std::sqrt(CGAL::squared_distance(together.point(v), alone.point(v))), 1e-12);
 }
 
 TEST(Robustness, IsolatedVerticesStayAndCount)

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <random>
 #include <set>
 #include <vector>
 
@@ -349,7 +350,9 @@ TEST(FeaturePreservingSmoothing, SimpleCartesianGivesTheSameResultAsEpick)
 
 TEST(FeaturePreservingSmoothing, ParallelEqualsSequentialBitForBit)
 {
-  const Noisy_cube cube(24);
+  // 27 648 faces: several of TBB's ranges, even for the feature-weighted filter's
+  // ranges of blocks of faces
+  const Noisy_cube cube(48);
   for(auto filter : {PMP::Normal_filter::FEATURE_WEIGHTED, PMP::Normal_filter::ANGLE_MEDIAN,
                      PMP::Normal_filter::BILATERAL})
   {
@@ -358,6 +361,24 @@ TEST(FeaturePreservingSmoothing, ParallelEqualsSequentialBitForBit)
     PMP::feature_preserving_smoothing<CGAL::Parallel_if_available_tag>(parallel, dp::normal_filter(filter));
     EXPECT_EQ(positions(sequential), positions(parallel));
   }
+}
+
+// The faces are renumbered along a curve through their centroids before smoothing
+// (locality.h), so the order the faces come in changes nothing but rounding.
+TEST(FeaturePreservingSmoothing, TheOrderOfTheFacesDoesNotMatter)
+{
+  Soup soup = cube_corner(12);
+  perturb(soup, 0.01, 5, false);
+  Soup shuffled = soup;
+  std::shuffle(shuffled.triangles.begin(), shuffled.triangles.end(), std::mt19937(9));
+  Surface_mesh mesh = to_mesh<Surface_mesh>(soup), other = to_mesh<Surface_mesh>(shuffled);
+  PMP::feature_preserving_smoothing(mesh);
+  PMP::feature_preserving_smoothing(other);
+  const auto a = positions(mesh), b = positions(other);
+  ASSERT_EQ(a.size(), b.size());
+  for(std::size_t v = 0; v < a.size(); ++v)
+    for(int c = 0; c < 3; ++c)
+      EXPECT_NEAR(a[v][c], b[v][c], 1e-12) << v;
 }
 
 TEST(FeaturePreservingSmoothing, DegenerateTrianglesAndBordersGiveFiniteOutput)

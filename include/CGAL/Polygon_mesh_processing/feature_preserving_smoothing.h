@@ -16,6 +16,7 @@
 #include <CGAL/Polygon_mesh_processing/fit_vertices_to_face_normals.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/smoothing_loop.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/index_maps.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/locality.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/working_mesh.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -223,9 +224,10 @@ feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
   settings.want_measures = want_measures;
   settings.callback = choose_parameter(get_parameter(np, internal_np::callback), std::function<bool(double)>());
 
-  // only CGAL's tags go into CGAL's functions
-  const auto neighborhoods =
-    compute_face_neighborhoods(faces, tmesh, parameters::edge_is_constrained_map(ecm).face_index_map(fim));
+  // only CGAL's tags go into CGAL's functions; the faces renumbered for locality
+  const auto neighborhoods = fps::in_locality_order(
+    compute_face_neighborhoods(faces, tmesh, parameters::edge_is_constrained_map(ecm).face_index_map(fim)), tmesh,
+    vpm);
   fps::Working_mesh<TriangleMesh> wm =
     fps::make_working_mesh(tmesh, neighborhoods.faces(), vpm, vcm, vim, fim);
 

@@ -9,6 +9,7 @@
 #include <CGAL/Polygon_mesh_processing/denoising_parameters.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compressed_rows.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/face_geometry.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/face_statistics_block.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/normal_filters.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/parallel_for.h>
 
@@ -104,6 +105,36 @@ struct Filter_sigmas
   double range = 0;
 };
 
+// eqs. 10-11 for the faces of blocks [first_block, last_block) of statistics_lanes faces:
+// face_statistics() a block at a time (face_statistics_block()), the last, partial block
+// face by face, then the blend face by face. Which faces go through a block depends on
+// their numbers only, never on how the range was split between threads.
+inline void feature_weighted_normals(std::size_t first_block, std::size_t last_block,
+                                     const Compressed_rows& neighbors, const Face_geometry& geometry,
+                                     double sigma, std::vector<double>& measures, std::vector<Vec3>& targets)
+{
+  std::vector<double> overflow;
+  Face_statistics statistics[statistics_lanes];
+  const std::size_t faces = geometry.normals.size();
+  for(std::size_t b = first_block; b < last_block; ++b)
+  {
+    const std::size_t first = b * statistics_lanes;
+    const std::size_t block = (std::min)(statistics_lanes, faces - first);
+    if(block == statistics_lanes)
+      face_statistics_block(first, neighbors, geometry.normals, geometry.areas, overflow, statistics);
+    else
+      for(std::size_t l = 0; l < block; ++l)
+        statistics[l] = face_statistics(first + l, neighbors.row(first + l), geometry.normals, geometry.areas,
+                                        overflow);
+    for(std::size_t l = 0; l < block; ++l)
+    {
+      measures[first + l] = statistics[l].measure;
+      targets[first + l] =
+        feature_weighted_normal(statistics[l].mean, statistics[l].nearest, statistics[l].measure, sigma);
+    }
+  }
+}
+
 // The filtered normal of every face by `filter`. The feature-weighted filter reads
 // `sigmas.feature`, and writes the feature measure of every face into `measures` as it goes: one
 // walk over each neighbourhood gives m, e and s (face_statistics()). Degenerate faces
@@ -116,7 +147,14 @@ void filter_face_normals_pass(Normal_filter filter, const Compressed_rows& neigh
   const std::vector<Vec3>& normals = geometry.normals;
   targets.resize(normals.size());
   if(filter == Normal_filter::FEATURE_WEIGHTED)
+  {
     measures.resize(normals.size());
+    const std::size_t blocks = (normals.size() + statistics_lanes - 1) / statistics_lanes;
+    parallel_for<ConcurrencyTag>(blocks, [&](std::size_t first, std::size_t last) {
+      feature_weighted_normals(first, last, neighbors, geometry, sigmas.feature, measures, targets);
+    });
+    return;
+  }
   parallel_for<ConcurrencyTag>(normals.size(), [&](std::size_t first, std::size_t last) {
     std::vector<Index> window;
     std::vector<double> scratch;
@@ -134,14 +172,8 @@ void filter_face_normals_pass(Normal_filter filter, const Compressed_rows& neigh
         case Normal_filter::ANGLE_MEDIAN:
           targets[i] = angle_median_normal(i, nb, normals, window, scratch);
           break;
-        case Normal_filter::FEATURE_WEIGHTED:
-        {
-          const Face_statistics statistics = face_statistics(i, nb, normals, geometry.areas, scratch);
-          measures[i] = statistics.measure;
-          targets[i] = feature_weighted_normal(statistics.mean, statistics.nearest, statistics.measure,
-                                               sigmas.feature);
+        case Normal_filter::FEATURE_WEIGHTED: // above
           break;
-        }
         case Normal_filter::BILATERAL:
           targets[i] = bilateral_normal(i, nb, normals, geometry.areas, geometry.centroids, sigmas.spatial,
                                         sigmas.range);

@@ -43,27 +43,24 @@ inline Vec3 mean_normal(std::size_t i, Index_span neighbors,
   return is_zero(m) ? normals[i] : m;
 }
 
-// eq. 9: e_i, the normal n_j of N(T) \ {T} nearest to n_i; n_i itself when T has no
-// usable neighbour.
+// eq. 9: e_i, the normal n_j of N(T) \ {T} nearest to n_i (the first of equals); n_i
+// itself when T has no usable neighbour. The nearest is tracked by index, without a
+// branch: which neighbour is nearest is as good as random under noise.
 inline Vec3 nearest_normal(std::size_t i, Index_span neighbors, const std::vector<Vec3>& normals)
 {
   const Vec3& ni = normals[i];
   if(is_zero(ni))
     return Vec3{};
-  Vec3 nearest = ni;
+  std::size_t nearest = i;
   double best = (std::numeric_limits<double>::max)();
   for(Index j : neighbors)
   {
-    if(is_zero(normals[j]))
-      continue;
-    const double d = squared_length(normals[j] - ni);
-    if(d < best)
-    {
-      best = d;
-      nearest = normals[j];
-    }
+    const double d = is_zero(normals[j]) ? best : squared_length(normals[j] - ni);
+    const bool closer = d < best;
+    best = closer ? d : best;
+    nearest = closer ? j : nearest;
   }
-  return nearest;
+  return normals[nearest];
 }
 
 // The angle between two unit vectors, clamped against rounding.
@@ -96,51 +93,58 @@ inline Vec3 angle_median_normal(std::size_t i, Index_span neighbors,
   return normals[window[best]];
 }
 
-// eq. 7 from the distances d_j of eq. 8: their mean squared deviation from their median
-// n_MED (for an even count, the lower of the two middle values, x_((N+1)/2)); zero for
-// no distance. Reorders `distances`.
-inline double median_deviation(std::vector<double>& distances)
+// eq. 7 from the n distances d_j of eq. 8 in `distances`: their mean squared deviation
+// from their median n_MED (for an even count, the lower of the two middle values,
+// x_((N+1)/2)); zero for no distance. Sorts the distances (up to max_network_input;
+// beyond, moves the median to its place), and sums in that order.
+inline double median_deviation(double* distances, std::size_t n)
 {
-  const std::size_t n = distances.size();
   if(n == 0)
     return 0.0;
-  double median;
-  if(n <= 32) // the usual case: sorted by a network, padded with +infinity
-  {
-    distances.resize(n <= 16 ? 16 : 32, std::numeric_limits<double>::infinity());
-    if(n <= 16)
-      sort_with_network<16>(distances.data());
-    else
-      sort_with_network<32>(distances.data());
-    distances.resize(n);
-    median = distances[(n - 1) / 2];
-  }
+  if(n <= max_network_input) // the usual case
+    sort_by_network(distances, n);
   else
-  {
-    const auto median_position = distances.begin() + (n - 1) / 2;
-    std::nth_element(distances.begin(), median_position, distances.end());
-    median = *median_position;
-  }
+    std::nth_element(distances, distances + (n - 1) / 2, distances + n);
+  const double median = distances[(n - 1) / 2];
   double sum = 0.0;
-  for(double d : distances)
-    sum += (d - median) * (d - median);
+  for(std::size_t k = 0; k < n; ++k)
+    sum += (distances[k] - median) * (distances[k] - median);
   return sum / double(n);
+}
+
+inline double median_deviation(std::vector<double>& distances)
+{
+  return median_deviation(distances.data(), distances.size());
+}
+
+// Room for the distances of a neighbourhood: on the stack up to the networks' size (the
+// usual case), in `overflow` beyond.
+inline double* distance_buffer(std::size_t count, double (&local)[max_network_input],
+                               std::vector<double>& overflow)
+{
+  if(count <= max_network_input)
+    return local;
+  overflow.resize(count);
+  return overflow.data();
 }
 
 // eqs. 7-8: the feature measure s_i, the mean squared deviation of the normal
 // distances d_j = ||n_i - n_j||, j in N(T) \ {T}, from their median. Zero when T has
-// no usable neighbour. `distances` is scratch.
+// no usable neighbour. `overflow` is scratch for neighbourhoods of more than
+// max_network_input faces.
 inline double feature_measure(std::size_t i, Index_span neighbors,
-                              const std::vector<Vec3>& normals, std::vector<double>& distances)
+                              const std::vector<Vec3>& normals, std::vector<double>& overflow)
 {
   const Vec3& ni = normals[i];
   if(is_zero(ni))
     return 0.0;
-  distances.clear();
+  double local[max_network_input];
+  double* distances = distance_buffer(neighbors.size(), local, overflow);
+  std::size_t n = 0;
   for(Index j : neighbors)
     if(!is_zero(normals[j]))
-      distances.push_back(length(ni - normals[j]));
-  return median_deviation(distances);
+      distances[n++] = length(ni - normals[j]);
+  return median_deviation(distances, n);
 }
 
 // What the feature-weighted filter needs of face i, from one walk over N(T): the mean
@@ -154,17 +158,18 @@ struct Face_statistics
 };
 
 inline Face_statistics face_statistics(std::size_t i, Index_span neighbors, const std::vector<Vec3>& normals,
-                                       const std::vector<double>& areas, std::vector<double>& distances)
+                                       const std::vector<double>& areas, std::vector<double>& overflow)
 {
   const Vec3& ni = normals[i];
   Face_statistics result;
   if(is_zero(ni))
     return result;
+  double local[max_network_input];
+  double* distances = distance_buffer(neighbors.size(), local, overflow);
   Vec3 sum = areas[i] * ni;
   double total_area = areas[i];
   double best = (std::numeric_limits<double>::max)();
-  result.nearest = ni;
-  distances.clear();
+  std::size_t nearest = i, n = 0;
   for(Index j : neighbors)
   {
     const Vec3& nj = normals[j];
@@ -173,16 +178,17 @@ inline Face_statistics face_statistics(std::size_t i, Index_span neighbors, cons
     sum += areas[j] * nj;
     total_area += areas[j];
     const double d = squared_length(ni - nj);
-    if(d < best)
-    {
-      best = d;
-      result.nearest = nj;
-    }
-    distances.push_back(std::sqrt(d));
+    const bool closer = d < best; // without a branch, as in nearest_normal()
+    best = closer ? d : best;
+    nearest = closer ? j : nearest;
+    distances[n++] = d;
   }
+  for(std::size_t k = 0; k < n; ++k) // apart, so that the square roots vectorise
+    distances[k] = std::sqrt(distances[k]);
   const Vec3 m = normalized_or_zero(sum, min_normal_length * total_area);
   result.mean = is_zero(m) ? ni : m;
-  result.measure = median_deviation(distances);
+  result.nearest = normals[nearest];
+  result.measure = median_deviation(distances, n);
   return result;
 }
 

@@ -57,27 +57,39 @@ inline void choose_bilateral_sigmas(const Smoothing_settings& settings, const Co
     sigmas.range = automatic_range_sigma_factor * median_nearest_normal_distance(neighbors, geometry.normals);
 }
 
+// The arrays one iteration works on, allocated in the first iteration and reused by the
+// others.
+struct Iteration_buffers
+{
+  Face_geometry geometry;
+  std::vector<Vec3> targets, new_positions;
+  std::vector<Vec3> current_normals;  // kept while later filter passes overwrite the normals
+  std::vector<double> later_measures; // the measures of the later passes (not returned)
+  std::vector<double> squared_moves;  // per vertex, for the largest move
+};
+
 // Steps 1-4 of section 3, `normal_passes` times: each pass filters the normals the one
 // before it left (areas and centroids stay those of the current positions), as Sun et
 // al. 2007 iterate their normal filter before each vertex update. Leaves the filtered
-// normals in `targets`, the current ones back in `geometry`, and in `measures` (for the
-// feature-weighted filter) the feature measures of the current normals.
+// normals in `buffers.targets`, the current ones back in `buffers.geometry`, and in
+// `measures` (for the feature-weighted filter) the feature measures of the current
+// normals.
 template <typename ConcurrencyTag>
 void filter_normals(const Smoothing_settings& settings, const Compressed_rows& neighbors,
-                    const Filter_sigmas& sigmas, Face_geometry& geometry, std::vector<double>& measures,
-                    std::vector<Vec3>& targets)
+                    const Filter_sigmas& sigmas, Iteration_buffers& buffers, std::vector<double>& measures)
 {
-  filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, sigmas, measures, targets);
+  Face_geometry& geometry = buffers.geometry;
+  filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, sigmas, measures, buffers.targets);
   if(settings.normal_passes <= 1)
     return;
-  std::vector<Vec3> current = geometry.normals;
-  std::vector<double> later_measures; // `measures` keeps those of the mesh's own normals
+  buffers.current_normals = geometry.normals;
   for(unsigned int pass = 1; pass < settings.normal_passes; ++pass)
   {
-    geometry.normals.swap(targets);
-    filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, sigmas, later_measures, targets);
+    geometry.normals.swap(buffers.targets);
+    filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, sigmas, buffers.later_measures,
+                                             buffers.targets);
   }
-  geometry.normals.swap(current);
+  geometry.normals.swap(buffers.current_normals);
 }
 
 // The iteration of section 3: filter the face normals (steps 1-4), fit the vertices
@@ -97,8 +109,8 @@ Smoothing_outcome run_smoothing(Working_mesh<TriangleMesh>& wm, const Compressed
   const bool feature_weighted = settings.filter == Normal_filter::FEATURE_WEIGHTED;
   const double move_tolerance = settings.tolerance * wm.mean_edge_length;
 
-  Face_geometry geometry;
-  std::vector<Vec3> targets, new_positions;
+  Iteration_buffers buffers;
+  Face_geometry& geometry = buffers.geometry;
   for(unsigned int it = 0; it < settings.iterations; ++it)
   {
     compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry);
@@ -111,15 +123,16 @@ Smoothing_outcome run_smoothing(Working_mesh<TriangleMesh>& wm, const Compressed
       sigmas.feature = automatic_sigma(measures, geometry.normals);
     if(it == 0 && settings.filter == Normal_filter::BILATERAL)
       choose_bilateral_sigmas(settings, neighbors, geometry, sigmas);
-    filter_normals<ConcurrencyTag>(settings, neighbors, sigmas, geometry, measures, targets);
+    filter_normals<ConcurrencyTag>(settings, neighbors, sigmas, buffers, measures);
     double largest_move = 0;
     for(unsigned int step = 0; step < settings.vertex_steps; ++step)
     {
       if(step > 0)
         compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry);
-      largest_move = fit_vertices_to_targets<ConcurrencyTag>(wm.positions, wm.is_fixed, wm.vertex_faces,
-                                                             geometry, targets, new_positions, settings.tangential);
-      wm.positions.swap(new_positions);
+      largest_move = fit_vertices_to_targets<ConcurrencyTag>(wm.positions, wm.is_fixed, wm.vertex_faces, geometry,
+                                                             buffers.targets, buffers.new_positions,
+                                                             buffers.squared_moves, settings.tangential);
+      wm.positions.swap(buffers.new_positions);
     }
     outcome.iterations = it + 1;
     outcome.sigma = sigmas.feature;

@@ -72,16 +72,17 @@ inline Vec3 fitted_position(const Vec3& p, Index_span incident_faces, const Face
 }
 
 // One Jacobi step of the vertex update: every new position from the old ones, with the
-// tangential relaxation when `tangential` > 0. Fixed vertices keep their position. Returns the largest distance a vertex moved.
+// tangential relaxation when `tangential` > 0. Fixed vertices keep their position.
+// Returns the largest distance a vertex moved; `move` is scratch for the squared moves.
 template <typename ConcurrencyTag>
 double fit_vertices_to_targets(const std::vector<Vec3>& positions,
                                const std::vector<unsigned char>& is_fixed,
                                const Compressed_rows& vertex_faces, const Face_geometry& geometry,
                                const std::vector<Vec3>& targets, std::vector<Vec3>& new_positions,
-                               double tangential = 0.0)
+                               std::vector<double>& move, double tangential = 0.0)
 {
   new_positions.resize(positions.size());
-  std::vector<double> move(positions.size(), 0.0);
+  move.resize(positions.size());
   parallel_for<ConcurrencyTag>(positions.size(), [&](std::size_t first, std::size_t last) {
     for(std::size_t v = first; v < last; ++v)
     {

@@ -1,0 +1,247 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// face_statistics() for `statistics_lanes` consecutive faces at once, one face per SIMD
+// lane (GCC's and Clang's vector extensions, on a target with AVX or AVX-512): the walk
+// over N(T) of eqs. 2-3, 9 and 8, the square roots, the sorting network of eq. 7 and
+// the deviation sum, with no branch and no dependence between lanes. Only the loads of
+// the neighbours' normals and areas stay scalar (a gather).
+//
+// Every lane performs the operations of face_statistics() in the same order on the same
+// values, so the results are the same bit for bit (tested): where a face skips a
+// degenerate neighbour, a lane keeps its sums by a select instead of adding zero, and
+// pads its distances with +inf, which sort after every distance and are not summed.
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_FACE_STATISTICS_BLOCK_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_FACE_STATISTICS_BLOCK_H
+
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compressed_rows.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/normal_filters.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/sorting_network.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#if defined(__GNUC__) && defined(__AVX__)
+#define CGAL_FPS_HAS_BLOCK_STATISTICS 1
+#include <immintrin.h>
+#endif
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Feature_preserving_smoothing {
+
+// Faces per block: as many doubles as one SIMD register of the target holds. Without
+// AVX, one face at a time: blocks of two faces in SSE2 registers were measured 1.6 times
+// slower than face_statistics() (its selects cost three instructions each there).
+#if defined(__AVX512F__)
+constexpr std::size_t statistics_lanes = 8;
+#elif defined(__AVX__)
+constexpr std::size_t statistics_lanes = 4;
+#else
+constexpr std::size_t statistics_lanes = 1;
+#endif
+
+#if defined(CGAL_FPS_HAS_BLOCK_STATISTICS) // GCC's and Clang's vector extensions
+// these functions are inline, and their vectors never cross a library's interface
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+// One double per lane; the compiler maps it onto the SIMD registers of its target.
+typedef double Block __attribute__((vector_size(statistics_lanes * sizeof(double))));
+typedef std::int64_t Block_mask __attribute__((vector_size(statistics_lanes * sizeof(double))));
+
+inline Block broadcast(double x) { return Block{} + x; }
+
+// sqrt lane by lane, rounded as std::sqrt rounds (IEEE 754 requires it). Spelled with
+// the target's SIMD square root: a loop of std::sqrt, which may set errno, is not
+// vectorised.
+inline Block square_root(Block v)
+{
+#if defined(__AVX512F__)
+  return _mm512_maskz_sqrt_pd(__mmask8(0xff), v); // the plain form, as above, warns
+#else
+  return _mm256_sqrt_pd(v);
+#endif
+}
+
+// The k-th neighbour of every lane, gathered (scalar loads): its normal, its area, and
+// whether it is usable (in the row, and not degenerate: is_zero() lane by lane).
+struct Gathered_neighbor
+{
+  Block x, y, z, area;
+  Block_mask usable;
+};
+
+// The face numbers of the k-th neighbours, lane by lane (the face itself past the end of
+// its row).
+struct Lane_indices
+{
+  alignas(32) std::int32_t face[statistics_lanes];
+};
+
+#if defined(__AVX512F__) || defined(__AVX2__)
+// The hardware gather: base[offset[l]] for every lane.
+inline Block gather(const double* base, const Lane_indices& offset)
+{
+  // the masked forms, from zeros: the plain ones start from an undefined register, which
+  // GCC 12 warns of
+#if defined(__AVX512F__)
+  return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), __mmask8(0xff),
+                                  _mm256_load_si256(reinterpret_cast<const __m256i*>(offset.face)), base, 8);
+#else
+  return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base,
+                                  _mm_load_si128(reinterpret_cast<const __m128i*>(offset.face)),
+                                  _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), 8);
+#endif
+}
+#else
+inline Block gather(const double* base, const Lane_indices& offset)
+{
+  Block v;
+  for(std::size_t l = 0; l < statistics_lanes; ++l)
+    v[l] = base[offset.face[l]];
+  return v;
+}
+#endif
+
+inline Gathered_neighbor gather_neighbor(const Lane_indices& j, Block usable_slot,
+                                         const std::vector<Vec3>& normals, const std::vector<double>& areas)
+{
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 is three packed doubles");
+  Lane_indices j3;
+  for(std::size_t l = 0; l < statistics_lanes; ++l)
+    j3.face[l] = 3 * j.face[l];
+  const double* first_normal = &normals.front().x;
+  Gathered_neighbor g;
+  g.x = gather(first_normal, j3);
+  g.y = gather(first_normal + 1, j3);
+  g.z = gather(first_normal + 2, j3);
+  g.area = gather(areas.data(), j);
+  const Block zero{};
+  g.usable = (usable_slot != zero) & ((g.x != zero) | (g.y != zero) | (g.z != zero));
+  return g;
+}
+
+// What the walk over N(T) accumulates, lane by lane.
+template <std::size_t width>
+struct Lane_sums
+{
+  Block sx, sy, sz, total_area; // eqs. 2-3
+  Block best, nearest_slot;     // eq. 9: the least squared distance so far, at which slot (-1: T)
+  Block count;                  // usable neighbours
+  Block distance[width];        // eq. 8, +inf past the usable ones
+};
+
+template <std::size_t width>
+void block_statistics(std::size_t first, const Compressed_rows& neighbors, const std::vector<Vec3>& normals,
+                      const std::vector<double>& areas, Face_statistics* out)
+{
+  constexpr std::size_t L = statistics_lanes;
+  const Block infinity = broadcast(std::numeric_limits<double>::infinity());
+  Index_span rows[L];
+  Index self[L];
+  Block nx, ny, nz, a, row_sizes;
+  std::size_t longest = 0;
+  for(std::size_t l = 0; l < L; ++l)
+  {
+    self[l] = Index(first + l);
+    rows[l] = neighbors.row(first + l);
+    longest = (std::max)(longest, rows[l].size());
+    row_sizes[l] = double(rows[l].size());
+    const Vec3& ni = normals[first + l];
+    nx[l] = ni.x, ny[l] = ni.y, nz[l] = ni.z;
+    a[l] = areas[first + l];
+  }
+  Lane_sums<width> sums;
+  sums.sx = a * nx, sums.sy = a * ny, sums.sz = a * nz;
+  sums.total_area = a;
+  sums.best = broadcast((std::numeric_limits<double>::max)());
+  sums.nearest_slot = broadcast(-1.0);
+  sums.count = Block{};
+  for(std::size_t k = 0; k < longest; ++k)
+  {
+    Lane_indices j;
+    for(std::size_t l = 0; l < L; ++l)
+      j.face[l] = std::int32_t(k < rows[l].size() ? rows[l].begin()[k] : self[l]);
+    const Gathered_neighbor g = gather_neighbor(j, broadcast(double(k)) < row_sizes ? broadcast(1.0) : Block{}, normals, areas);
+    sums.sx = g.usable ? sums.sx + g.area * g.x : sums.sx;
+    sums.sy = g.usable ? sums.sy + g.area * g.y : sums.sy;
+    sums.sz = g.usable ? sums.sz + g.area * g.z : sums.sz;
+    sums.total_area = g.usable ? sums.total_area + g.area : sums.total_area;
+    const Block dx = nx - g.x, dy = ny - g.y, dz = nz - g.z;
+    const Block d = dx * dx + dy * dy + dz * dz;
+    const Block_mask closer = g.usable & (d < sums.best);
+    sums.best = closer ? d : sums.best;
+    sums.nearest_slot = closer ? broadcast(double(k)) : sums.nearest_slot;
+    sums.distance[k] = g.usable ? square_root(d) : infinity;
+    sums.count = g.usable ? sums.count + 1.0 : sums.count;
+  }
+  for(std::size_t k = longest; k < width; ++k)
+    sums.distance[k] = infinity;
+  sort_by_network<width>(sums.distance); // lane by lane
+
+  Block median;
+  for(std::size_t l = 0; l < L; ++l)
+  {
+    const std::size_t count = std::size_t(sums.count[l]);
+    median[l] = sums.distance[count == 0 ? 0 : (count - 1) / 2][l];
+  }
+  Block deviation{};
+  for(std::size_t k = 0; k < longest; ++k)
+  {
+    const Block e = sums.distance[k] - median;
+    deviation = broadcast(double(k)) < sums.count ? deviation + e * e : deviation;
+  }
+
+  for(std::size_t l = 0; l < L; ++l)
+  {
+    const Vec3& ni = normals[first + l];
+    if(is_zero(ni))
+    {
+      out[l] = Face_statistics{};
+      continue;
+    }
+    const Vec3 m = normalized_or_zero(Vec3{sums.sx[l], sums.sy[l], sums.sz[l]}, min_normal_length * sums.total_area[l]);
+    out[l].mean = is_zero(m) ? ni : m;
+    const double slot = sums.nearest_slot[l];
+    out[l].nearest = slot < 0 ? ni : normals[rows[l].begin()[std::size_t(slot)]];
+    out[l].measure = sums.count[l] == 0 ? 0.0 : deviation[l] / sums.count[l];
+  }
+}
+
+#pragma GCC diagnostic pop
+#endif // CGAL_FPS_HAS_BLOCK_STATISTICS
+
+// face_statistics() of faces first .. first + statistics_lanes - 1, the same bit for bit,
+// into out[0 .. statistics_lanes - 1]. `overflow` is scratch for a neighbourhood of more
+// than max_network_input faces, which sends the block through face_statistics().
+inline void face_statistics_block(std::size_t first, const Compressed_rows& neighbors,
+                                  const std::vector<Vec3>& normals, const std::vector<double>& areas,
+                                  std::vector<double>& overflow, Face_statistics* out)
+{
+#if defined(CGAL_FPS_HAS_BLOCK_STATISTICS)
+  std::size_t longest = 0;
+  for(std::size_t l = 0; l < statistics_lanes; ++l)
+    longest = (std::max)(longest, neighbors.row(first + l).size());
+  if(longest <= 16)
+    return block_statistics<16>(first, neighbors, normals, areas, out);
+  if(longest <= max_network_input)
+    return block_statistics<max_network_input>(first, neighbors, normals, areas, out);
+#endif
+  for(std::size_t l = 0; l < statistics_lanes; ++l)
+      out[l] = face_statistics(first + l, neighbors.row(first + l), normals, areas, overflow);
+}
+
+} // namespace Feature_preserving_smoothing
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif
