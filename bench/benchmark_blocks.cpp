@@ -62,7 +62,8 @@ struct Iteration_state
 
   explicit Iteration_state(int levels)
     : mesh(noisy_sphere(levels)),
-      neighborhoods(fps::in_locality_order(PMP::compute_face_neighborhoods(mesh), mesh, get(CGAL::vertex_point, mesh))),
+      neighborhoods(
+        PMP::compute_face_neighborhoods(fps::in_locality_order(faces(mesh), mesh, get(CGAL::vertex_point, mesh)), mesh)),
       wm(fps::make_working_mesh(mesh, neighborhoods.faces(), get(CGAL::vertex_point, mesh),
                                 CGAL::Static_boolean_property_map<fpsmooth::Mesh::Vertex_index, false>(),
                                 get(CGAL::vertex_index, mesh), get(CGAL::face_index, mesh)))

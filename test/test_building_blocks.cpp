@@ -303,7 +303,7 @@ TEST(FeatureMeasureEq7Eq8, FaceStatisticsBlockEqualsFaceStatisticsBitForBit)
   }
 }
 
-// locality.h: the Morton order, and neighbourhoods renumbered along it.
+// locality.h: the Morton order, and neighbourhoods numbered along it.
 TEST(FaceNeighborhood, MortonCodesInterleaveTheBitsOfTheThreeAxes)
 {
   namespace fps = PMP::internal::Feature_preserving_smoothing;
@@ -331,7 +331,8 @@ TEST(FaceNeighborhood, LocalityOrderKeepsEveryNeighbourhood)
   perturb(soup, 0.01, 3, false);
   const Mesh mesh = to_mesh<Mesh>(soup);
   const auto original = PMP::compute_face_neighborhoods(mesh);
-  const auto renumbered = fps::in_locality_order(original, mesh, get(CGAL::vertex_point, mesh));
+  const auto renumbered =
+    PMP::compute_face_neighborhoods(fps::in_locality_order(faces(mesh), mesh, get(CGAL::vertex_point, mesh)), mesh);
   ASSERT_EQ(renumbered.size(), original.size());
   std::vector<std::size_t> original_number(num_faces(mesh));
   for(std::size_t i = 0; i < original.size(); ++i)

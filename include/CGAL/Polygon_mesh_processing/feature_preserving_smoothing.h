@@ -224,10 +224,9 @@ feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
   settings.want_measures = want_measures;
   settings.callback = choose_parameter(get_parameter(np, internal_np::callback), std::function<bool(double)>());
 
-  // only CGAL's tags go into CGAL's functions; the faces renumbered for locality
-  const auto neighborhoods = fps::in_locality_order(
-    compute_face_neighborhoods(faces, tmesh, parameters::edge_is_constrained_map(ecm).face_index_map(fim)), tmesh,
-    vpm);
+  // only CGAL's tags go into CGAL's functions; the faces numbered for locality
+  const auto neighborhoods = compute_face_neighborhoods(fps::in_locality_order(faces, tmesh, vpm), tmesh,
+                                                        parameters::edge_is_constrained_map(ecm).face_index_map(fim));
   fps::Working_mesh<TriangleMesh> wm =
     fps::make_working_mesh(tmesh, neighborhoods.faces(), vpm, vcm, vim, fim);
 

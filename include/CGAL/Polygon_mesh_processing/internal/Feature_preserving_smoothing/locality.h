@@ -10,11 +10,11 @@
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_LOCALITY_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_LOCALITY_H
 
-#include <CGAL/Polygon_mesh_processing/face_neighborhoods.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compressed_rows.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
 
 #include <CGAL/boost/graph/iterator.h>
+#include <boost/graph/graph_traits.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -75,44 +75,30 @@ inline std::vector<Index> morton_order(const std::vector<Vec3>& points)
   return order;
 }
 
-// `neighborhoods` with its faces renumbered: new face t is old face order[t]. Rows stay
-// in increasing order of the new numbers, as compute_face_neighborhoods() gives them.
-template <typename TriangleMesh>
-Face_neighborhoods<TriangleMesh> renumbered(const Face_neighborhoods<TriangleMesh>& neighborhoods,
-                                            const std::vector<Index>& order)
+// The faces of `faces` in the order of the Morton curve through their centroids.
+// compute_face_neighborhoods() over this list numbers the faces in this order.
+template <typename FaceRange, typename TriangleMesh, typename VertexPointMap>
+std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor>
+in_locality_order(const FaceRange& faces, const TriangleMesh& tmesh, VertexPointMap vpm)
 {
-  std::vector<Index> new_number(order.size());
-  for(std::size_t t = 0; t < order.size(); ++t)
-    new_number[order[t]] = Index(t);
-  std::vector<typename Face_neighborhoods<TriangleMesh>::face_descriptor> faces(order.size());
-  Compressed_rows rows;
-  std::vector<Index> row;
-  for(std::size_t t = 0; t < order.size(); ++t)
-  {
-    faces[t] = neighborhoods.face(order[t]);
-    row.clear();
-    for(Index j : neighborhoods.neighbors(order[t]))
-      row.push_back(new_number[j]);
-    std::sort(row.begin(), row.end());
-    rows.push_row(row.begin(), row.end());
-  }
-  return Face_neighborhoods<TriangleMesh>(std::move(faces), std::move(rows));
-}
-
-// `neighborhoods` renumbered along the Morton curve through the centroids of its faces.
-template <typename TriangleMesh, typename VertexPointMap>
-Face_neighborhoods<TriangleMesh> in_locality_order(const Face_neighborhoods<TriangleMesh>& neighborhoods,
-                                                   const TriangleMesh& tmesh, VertexPointMap vpm)
-{
-  std::vector<Vec3> centroids(neighborhoods.size());
-  for(std::size_t t = 0; t < neighborhoods.size(); ++t)
+  std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor> list(faces.begin(), faces.end());
+  std::vector<Vec3> centroids(list.size());
+  for(std::size_t t = 0; t < list.size(); ++t)
   {
     Vec3 sum;
-    for(auto v : vertices_around_face(halfedge(neighborhoods.face(t), tmesh), tmesh))
+    double corners = 0;
+    for(auto v : vertices_around_face(halfedge(list[t], tmesh), tmesh))
+    {
       sum += to_vec3(get(vpm, v));
-    centroids[t] = (1.0 / 3.0) * sum;
+      corners += 1;
+    }
+    centroids[t] = (1.0 / corners) * sum;
   }
-  return renumbered(neighborhoods, morton_order(centroids));
+  const std::vector<Index> order = morton_order(centroids);
+  std::vector<typename boost::graph_traits<TriangleMesh>::face_descriptor> ordered(list.size());
+  for(std::size_t t = 0; t < order.size(); ++t)
+    ordered[t] = list[order[t]];
+  return ordered;
 }
 
 } // namespace Feature_preserving_smoothing
