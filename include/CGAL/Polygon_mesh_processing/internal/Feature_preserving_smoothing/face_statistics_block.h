@@ -65,13 +65,14 @@ inline Block broadcast(double x) { return Block{} + x; }
 inline Block square_root(Block v)
 {
 #if defined(__AVX512F__)
-  return _mm512_maskz_sqrt_pd(__mmask8(0xff), v); // the plain form, as above, warns
+  // the masked form: the plain one starts from an undefined register, which GCC 12 warns of
+  return _mm512_maskz_sqrt_pd(__mmask8(0xff), v);
 #else
   return _mm256_sqrt_pd(v);
 #endif
 }
 
-// The k-th neighbour of every lane, gathered (scalar loads): its normal, its area, and
+// The k-th neighbour of every lane, gathered: its normal, its area, and
 // whether it is usable (in the row, and not degenerate: is_zero() lane by lane).
 struct Gathered_neighbor
 {
@@ -80,7 +81,7 @@ struct Gathered_neighbor
 };
 
 // The face numbers of the k-th neighbours, lane by lane (the face itself past the end of
-// its row).
+// its row), as the 32-bit offsets the gather instructions take.
 struct Lane_indices
 {
   alignas(32) std::int32_t face[statistics_lanes];
@@ -220,23 +221,27 @@ void block_statistics(std::size_t first, const Compressed_rows& neighbors, const
 #endif // CGAL_FPS_HAS_BLOCK_STATISTICS
 
 // face_statistics() of faces first .. first + statistics_lanes - 1, the same bit for bit,
-// into out[0 .. statistics_lanes - 1]. `overflow` is scratch for a neighbourhood of more
-// than max_network_input faces, which sends the block through face_statistics().
+// into out[0 .. statistics_lanes - 1]. A neighbourhood of more than max_network_input
+// faces, or a mesh too large for 32-bit gather offsets, sends the block through
+// face_statistics(), with `overflow` as its scratch.
 inline void face_statistics_block(std::size_t first, const Compressed_rows& neighbors,
                                   const std::vector<Vec3>& normals, const std::vector<double>& areas,
                                   std::vector<double>& overflow, Face_statistics* out)
 {
 #if defined(CGAL_FPS_HAS_BLOCK_STATISTICS)
+  // the gathers' offsets 3 j must fit in a 32-bit integer
+  constexpr std::size_t max_faces = std::size_t((std::numeric_limits<std::int32_t>::max)()) / 3;
+  const bool offsets_fit = normals.size() <= max_faces;
   std::size_t longest = 0;
   for(std::size_t l = 0; l < statistics_lanes; ++l)
     longest = (std::max)(longest, neighbors.row(first + l).size());
-  if(longest <= 16)
+  if(offsets_fit && longest <= 16)
     return block_statistics<16>(first, neighbors, normals, areas, out);
-  if(longest <= max_network_input)
+  if(offsets_fit && longest <= max_network_input)
     return block_statistics<max_network_input>(first, neighbors, normals, areas, out);
 #endif
   for(std::size_t l = 0; l < statistics_lanes; ++l)
-      out[l] = face_statistics(first + l, neighbors.row(first + l), normals, areas, overflow);
+    out[l] = face_statistics(first + l, neighbors.row(first + l), normals, areas, overflow);
 }
 
 } // namespace Feature_preserving_smoothing
