@@ -78,16 +78,24 @@ endif()
 
 include(CTest)
 option(FPSMOOTH_EXAMPLES "Build the examples and run them as tests" ON)
-if(BUILD_TESTING)
-  # CGAL's data meshes come from Debian's libcgal-demo; extract the ones the tests, the
-  # examples and the benchmarks (bench/quality.py, scripts/figures.sh) use.
-  set(CGAL_DATA_ARCHIVE /usr/share/doc/libcgal-dev/data.tar.gz)
-  set(FPS_TEST_DATA ${CMAKE_BINARY_DIR}/data)
-  set(FPS_DATA_MESHES fandisk anchor_dense joint turbine part mech-holes-shark bunny00 armadillo elephant)
-  list(TRANSFORM FPS_DATA_MESHES REPLACE "(.+)" "data/meshes/\\1.off" OUTPUT_VARIABLE FPS_DATA_PATTERNS)
-  if(EXISTS ${CGAL_DATA_ARCHIVE} AND NOT EXISTS ${FPS_TEST_DATA}/data/meshes/elephant.off)
-    file(ARCHIVE_EXTRACT INPUT ${CGAL_DATA_ARCHIVE} DESTINATION ${FPS_TEST_DATA} PATTERNS ${FPS_DATA_PATTERNS})
+# CGAL's data meshes come from Debian's libcgal-demo; extract the ones the tests, the
+# examples and the benchmarks (bench/quality.py, scripts/figures.sh) use, in every build,
+# so that the benchmarks find them after either of the README's commands.
+set(CGAL_DATA_ARCHIVE /usr/share/doc/libcgal-dev/data.tar.gz)
+set(FPS_TEST_DATA ${CMAKE_BINARY_DIR}/data)
+set(FPS_DATA_MESHES fandisk anchor_dense joint turbine part mech-holes-shark bunny00 armadillo elephant cube
+                    tetrahedron)
+list(TRANSFORM FPS_DATA_MESHES REPLACE "(.+)" "data/meshes/\\1.off" OUTPUT_VARIABLE FPS_DATA_PATTERNS)
+set(FPS_DATA_MISSING FALSE)
+foreach(pattern IN LISTS FPS_DATA_PATTERNS)
+  if(NOT EXISTS ${FPS_TEST_DATA}/${pattern})
+    set(FPS_DATA_MISSING TRUE)
   endif()
+endforeach()
+if(EXISTS ${CGAL_DATA_ARCHIVE} AND FPS_DATA_MISSING)
+  file(ARCHIVE_EXTRACT INPUT ${CGAL_DATA_ARCHIVE} DESTINATION ${FPS_TEST_DATA} PATTERNS ${FPS_DATA_PATTERNS})
+endif()
+if(BUILD_TESTING)
   add_subdirectory(test)
   if(FPSMOOTH_EXAMPLES)
     add_subdirectory(examples)

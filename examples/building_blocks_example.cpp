@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <string>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -61,9 +62,12 @@ int main(int argc, char** argv)
   }
 
   // the library call runs the same loop: the paper's method, one filter pass per vertex
-  // update (the default runs two: a second feature-weighted pass over `targets`)
+  // update and no displacement bound (the default runs two passes, a second
+  // feature-weighted pass over `targets`, and bounds each vertex's move by 3 times the
+  // estimated noise level)
   const auto result = PMP::feature_preserving_smoothing(
-    reference, PMP::denoising_parameters::number_of_iterations(iterations).normal_filter_iterations(1));
+    reference, PMP::denoising_parameters::number_of_iterations(iterations).normal_filter_iterations(1)
+                 .displacement_bound(std::numeric_limits<double>::infinity()));
 
   double largest_difference = 0;
   for(Mesh::Vertex_index v : mesh.vertices())

@@ -24,6 +24,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -57,7 +58,9 @@ struct Smooth_options
   unsigned int vertex_steps = 1;
   std::optional<unsigned int> normal_passes;
   double tangential = 0;
+  std::optional<double> spatial_sigma;
   std::optional<double> range_sigma;
+  std::optional<double> displacement_bound; // infinity: unbounded, as in the paper
   double tolerance = 0;
   std::optional<double> sharp_angle;
   std::string feature_out; // where to write s of the result as face colours, if anywhere
@@ -79,23 +82,14 @@ std::function<bool(double)> progress_printer(unsigned int iterations, bool quiet
   };
 }
 
-// The options the user left out stay out of the named parameters, so that the library
-// chooses them (a value is never a stand-in for "automatic").
-template <typename ConcurrencyTag, typename NamedParameters>
-PMP::Feature_preserving_smoothing_result smooth_with_range(Mesh& mesh, const Smooth_options& o,
-                                                           const NamedParameters& np)
-{
-  if(o.range_sigma)
-    return PMP::feature_preserving_smoothing<ConcurrencyTag>(mesh, np.range_sigma(*o.range_sigma));
-  return PMP::feature_preserving_smoothing<ConcurrencyTag>(mesh, np);
-}
-
+// The options the user left out reach the library as empty optionals, so that the
+// library chooses them (a value is never a stand-in for "automatic").
 template <typename ConcurrencyTag, typename NamedParameters>
 PMP::Feature_preserving_smoothing_result smooth_with(Mesh& mesh, const Smooth_options& o, const NamedParameters& np)
 {
-  if(o.sigma)
-    return smooth_with_range<ConcurrencyTag>(mesh, o, np.sigma(*o.sigma));
-  return smooth_with_range<ConcurrencyTag>(mesh, o, np);
+  return PMP::feature_preserving_smoothing<ConcurrencyTag>(
+    mesh, np.sigma(o.sigma).spatial_sigma(o.spatial_sigma).range_sigma(o.range_sigma)
+            .displacement_bound(o.displacement_bound));
 }
 
 PMP::Feature_preserving_smoothing_result smooth_mesh(Mesh& mesh, const Smooth_options& o)
@@ -169,6 +163,10 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
     if(o.filter == PMP::Normal_filter::BILATERAL)
       std::cerr << ", spatial sigma " << std::setprecision(17) << result.spatial_sigma << ", range sigma "
                 << result.range_sigma;
+    if(std::isfinite(result.displacement_bound))
+      std::cerr << ", displacement bound " << std::setprecision(6) << result.displacement_bound;
+    if(result.noise_level > 0 || (result.iterations == 0 && o.iterations > 0))
+      std::cerr << " (estimated noise level " << std::setprecision(6) << result.noise_level << ")";
     std::cerr << " -> " << out << "\n";
   }
   return 0;
@@ -288,6 +286,16 @@ int main(int argc, char** argv)
   smooth->add_option("--range-sigma", so.range_sigma,
                      "sigma of the bilateral filter's normal-difference weight (default: automatic)")
     ->check(CLI::PositiveNumber);
+  smooth->add_option("--spatial-sigma", so.spatial_sigma,
+                     "sigma of the bilateral filter's centroid-distance weight (default: automatic)")
+    ->check(CLI::PositiveNumber);
+  auto* bound = smooth->add_option("--displacement-bound", so.displacement_bound,
+                                   "no vertex moves farther than this from its input position (default: 3 x the "
+                                   "noise level estimated from the input; a clean mesh stays as it is)")
+                  ->check(CLI::NonNegativeNumber);
+  bool unbounded = false;
+  smooth->add_flag("--unbounded", unbounded, "let vertices move freely, as in the paper (no displacement bound)")
+    ->excludes(bound);
   smooth->add_option("--tolerance", so.tolerance, "stop when no vertex moves more than this many mean edge lengths")
     ->check(CLI::NonNegativeNumber)->capture_default_str();
   smooth->add_option("--sharp-angle", so.sharp_angle, "keep edges sharper than this dihedral angle (degrees) as constraints")
@@ -302,6 +310,8 @@ int main(int argc, char** argv)
   smooth->add_flag("--quiet", so.quiet, "no progress or summary on stderr");
   smooth->callback([&] {
     so.filter = filter_names.at(filter);
+    if(unbounded)
+      so.displacement_bound = std::numeric_limits<double>::infinity();
     command = [&] { return run_smooth(in, out, in_place, triangulate, so); };
   });
 

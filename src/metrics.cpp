@@ -11,6 +11,7 @@
 #endif
 #include <CGAL/AABB_tree.h>
 #include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/median.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/boost/graph/helpers.h>
 
@@ -133,11 +134,7 @@ double mean_edge_length(const Mesh& mesh)
 double median_edge_length(const Mesh& mesh)
 {
   std::vector<double> lengths = edge_lengths(mesh);
-  if(lengths.empty())
-    return 0;
-  auto middle = lengths.begin() + (lengths.size() - 1) / 2;
-  std::nth_element(lengths.begin(), middle, lengths.end());
-  return *middle;
+  return lengths.empty() ? 0.0 : CGAL::Polygon_mesh_processing::internal::Feature_preserving_smoothing::lower_median(lengths);
 }
 
 double bounding_box_diagonal(const Mesh& mesh)

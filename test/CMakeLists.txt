@@ -5,7 +5,8 @@ add_executable(fpsmooth_tests
   test_building_blocks.cpp
   test_smoothing.cpp
   test_tool.cpp
-  test_robustness.cpp)
+  test_robustness.cpp
+  test_do_no_harm.cpp)
 target_link_libraries(fpsmooth_tests PRIVATE fpsmooth_tools GTest::gtest_main)
 target_compile_options(fpsmooth_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(fpsmooth_tests PRIVATE

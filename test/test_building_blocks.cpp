@@ -569,10 +569,12 @@ TEST(FeaturePreservingFilters, CleanCubeCornerIsAFixedPointOfTheFeatureAndBilate
 {
   const Mesh clean = to_mesh<Mesh>(cube_corner(4));
   Mesh feature = clean, mean = clean, bilateral = clean;
-  PMP::feature_preserving_smoothing(feature);
+  // the filters themselves, with no displacement bound (which alone keeps a clean mesh)
+  const auto unbounded = PMP::denoising_parameters::displacement_bound(std::numeric_limits<double>::infinity());
+  PMP::feature_preserving_smoothing(feature, unbounded);
   // the automatic range sigma of a clean mesh is 0: the bilateral filter keeps it too
-  PMP::feature_preserving_smoothing(bilateral, PMP::denoising_parameters::normal_filter(PMP::Normal_filter::BILATERAL));
-  PMP::feature_preserving_smoothing(mean, PMP::denoising_parameters::normal_filter(PMP::Normal_filter::MEAN));
+  PMP::feature_preserving_smoothing(bilateral, unbounded.normal_filter(PMP::Normal_filter::BILATERAL));
+  PMP::feature_preserving_smoothing(mean, unbounded.normal_filter(PMP::Normal_filter::MEAN));
   double feature_move = 0, mean_move = 0, bilateral_move = 0;
   for(auto v : vertices(clean))
   {

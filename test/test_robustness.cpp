@@ -127,10 +127,11 @@ TEST(Robustness, SeveralConnectedComponents)
   const Mesh mesh = to_mesh<Mesh>(three);
   expect_harmless_for_every_filter(mesh);
   // components do not influence each other: the grid alone smooths the same (up to
-  // rounding: the faces are renumbered along a curve through the whole mesh)
+  // rounding: the faces are renumbered along a curve through the whole mesh) once the
+  // two values chosen from the whole input, sigma and the displacement bound, are given
   Mesh together = mesh, alone = to_mesh<Mesh>(noisy_grid(6, 2));
-  PMP::feature_preserving_smoothing(together, dp::sigma(0.01));
-  PMP::feature_preserving_smoothing(alone, dp::sigma(0.01));
+  PMP::feature_preserving_smoothing(together, dp::sigma(0.01).displacement_bound(0.05));
+  PMP::feature_preserving_smoothing(alone, dp::sigma(0.01).displacement_bound(0.05));
   for(auto v : alone.vertices())
     EXPECT_LT(std::sqrt(CGAL::squared_distance(together.point(v), alone.point(v))), 1e-12);
 }

@@ -21,6 +21,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -591,7 +592,9 @@ struct Reference_paper_method
 TEST(PaperMethodPin, LibraryMatchesTheTranscribedEquations)
 {
   // the paper's method: the feature-weighted filter, one normal pass per vertex update
-  const auto paper_method = dp::normal_filter(PMP::Normal_filter::FEATURE_WEIGHTED).normal_filter_iterations(1);
+  const auto paper_method = dp::normal_filter(PMP::Normal_filter::FEATURE_WEIGHTED)
+                              .normal_filter_iterations(1)
+                              .displacement_bound(std::numeric_limits<double>::infinity());
   const Noisy_cube cube(4, 0.3, 5);
   const Soup soup = soup_of(cube.noisy);
   for(double given_sigma : {-1.0, 0.05})

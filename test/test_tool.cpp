@@ -508,7 +508,7 @@ TEST_F(Tool, InterruptLeavesNoOutput)
     {
       const std::string in = path("big.off"), out = path("out.off");
       ::execl(FPSMOOTH_BINARY, FPSMOOTH_BINARY, "smooth", in.c_str(), out.c_str(), "--iterations", "100000",
-              "--quiet", static_cast<char*>(nullptr));
+              "--unbounded", "--quiet", static_cast<char*>(nullptr));
       ::_exit(127);
     }
     ::usleep(800 * 1000); // well into the smoothing

@@ -57,6 +57,8 @@ enum spatial_sigma_t { spatial_sigma /**< the tag's only value */ };
 enum range_sigma_t { range_sigma /**< the tag's only value */ };
 /// tag of the named parameter `tangential_smoothing`
 enum tangential_smoothing_t { tangential_smoothing /**< the tag's only value */ };
+/// tag of the named parameter `displacement_bound`
+enum displacement_bound_t { displacement_bound /**< the tag's only value */ };
 /// tag of the named parameter `face_feature_measure_map`
 enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only value */ };
 } // namespace denoising_np
@@ -75,6 +77,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
   X(CGAL::Polygon_mesh_processing::denoising_np::spatial_sigma_t, spatial_sigma)         \
   X(CGAL::Polygon_mesh_processing::denoising_np::range_sigma_t, range_sigma)             \
   X(CGAL::Polygon_mesh_processing::denoising_np::tangential_smoothing_t, tangential_smoothing) \
+  X(CGAL::Polygon_mesh_processing::denoising_np::displacement_bound_t, displacement_bound) \
   X(CGAL::Polygon_mesh_processing::denoising_np::face_feature_measure_map_t,             \
     face_feature_measure_map)
 
@@ -98,7 +101,8 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 /// Its members, each taking the parameter's value and returning the longer chain, are
 /// the package's `sigma()`, `normal_filter()`, `vertex_update_iterations()`,
 /// `convergence_tolerance()`, `normal_filter_iterations()`, `spatial_sigma()`,
-/// `range_sigma()`, `tangential_smoothing()` and `face_feature_measure_map()`, and CGAL's
+/// `range_sigma()`, `tangential_smoothing()`, `displacement_bound()` and
+/// `face_feature_measure_map()`, and CGAL's
 /// `number_of_iterations()`, `vertex_point_map()`, `geom_traits()`,
 /// `vertex_is_constrained_map()`, `edge_is_constrained_map()`, `face_index_map()`,
 /// `vertex_index_map()` and `callback()`; `feature_preserving_smoothing()` documents

@@ -36,6 +36,8 @@ struct Feature_preserving_smoothing_result
   double sigma = 0;            ///< sigma of eq. 11 used by the feature-weighted filter (given or automatic)
   double spatial_sigma = 0;    ///< the bilateral filter's centroid-distance sigma (given or automatic)
   double range_sigma = 0;      ///< the bilateral filter's normal-difference sigma (given or automatic)
+  double noise_level = 0;      ///< the estimated noise level of the input, a length (0 when `displacement_bound` was given)
+  double displacement_bound = 0; ///< the largest distance a vertex was allowed to move (given or automatic)
 };
 
 /// \ingroup PkgFeaturePreservingSmoothingRef
@@ -51,6 +53,10 @@ struct Feature_preserving_smoothing_result
 /// time over the normals the first left (`normal_filter_iterations`); the paper's method exactly is
 /// `normal_filter_iterations(1)`. Other filters, the bilateral filter of Zheng et al.
 /// 2011 among them, are chosen with `normal_filter`.
+/// No vertex moves farther from its input position than `displacement_bound`, by default
+/// three times the noise level estimated from the input: a mesh without noise comes back
+/// as it went in (with `iterations` 0), a noisy one is smoothed only as far as its noise
+/// explains. The paper's method lets vertices move freely (`displacement_bound(infinity)`).
 /// Only vertices move whose faces all belong to `faces` and that are not constrained;
 /// border vertices move too (along face normals only, so a border never shrinks inward).
 ///
@@ -111,6 +117,15 @@ struct Feature_preserving_smoothing_result
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{`0`: the paper's vertex update}
 ///     \cgalParamExtra{0.02 measured best in doc/results.md (one seed); larger values round sharp edges}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{displacement_bound}
+///     \cgalParamDescription{no vertex ends farther than this distance from where it was: the
+///                           result stays within the band of the input that noise can explain}
+///     \cgalParamType{double}
+///     \cgalParamDefault{automatic: 3 times the noise level estimated from the input (the smaller of a
+///                       nearest-normal and a bi-Laplacian estimate, see doc/algorithm.md), so that a
+///                       mesh without noise is returned as it is; `std::numeric_limits<double>::infinity()`
+///                       lets vertices move freely, as in the paper}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_update_iterations}
 ///     \cgalParamDescription{Jacobi vertex-update steps per normal-filter pass, with the same target normals}
@@ -209,16 +224,14 @@ feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
   fps::Smoothing_settings settings;
   settings.iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 30);
   settings.filter = choose_parameter(get_parameter(np, denoising_np::normal_filter), Normal_filter::FEATURE_WEIGHTED);
-  settings.automatic_sigma = is_default_parameter<NamedParameters, denoising_np::sigma_t>::value;
-  settings.sigma = choose_parameter(get_parameter(np, denoising_np::sigma), 0.0);
+  settings.sigma = fps::optional_parameter(get_parameter(np, denoising_np::sigma));
   settings.vertex_steps = choose_parameter(get_parameter(np, denoising_np::vertex_update_iterations), 1);
   settings.normal_passes = choose_parameter(get_parameter(np, denoising_np::normal_filter_iterations),
                                             default_normal_filter_iterations(settings.filter));
-  settings.automatic_spatial_sigma = is_default_parameter<NamedParameters, denoising_np::spatial_sigma_t>::value;
-  settings.spatial_sigma = choose_parameter(get_parameter(np, denoising_np::spatial_sigma), 0.0);
+  settings.spatial_sigma = fps::optional_parameter(get_parameter(np, denoising_np::spatial_sigma));
   settings.tangential = choose_parameter(get_parameter(np, denoising_np::tangential_smoothing), 0.0);
-  settings.automatic_range_sigma = is_default_parameter<NamedParameters, denoising_np::range_sigma_t>::value;
-  settings.range_sigma = choose_parameter(get_parameter(np, denoising_np::range_sigma), 0.0);
+  settings.range_sigma = fps::optional_parameter(get_parameter(np, denoising_np::range_sigma));
+  settings.displacement_bound = fps::optional_parameter(get_parameter(np, denoising_np::displacement_bound));
   settings.tolerance = choose_parameter(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
   constexpr bool want_measures = !is_default_parameter<NamedParameters, denoising_np::face_feature_measure_map_t>::value;
   settings.want_measures = want_measures;
@@ -233,7 +246,8 @@ feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
   std::vector<double> measures;
   const fps::Smoothing_outcome outcome =
     fps::run_smoothing<ConcurrencyTag>(wm, neighborhoods.rows(), settings, measures);
-  fps::write_positions<TriangleMesh, decltype(vpm), Point>(wm, vpm);
+  if(outcome.iterations > 0) // else the positions stay bit for bit
+    fps::write_positions<TriangleMesh, decltype(vpm), Point>(wm, vpm);
 
   if constexpr(want_measures)
   {
@@ -241,7 +255,8 @@ feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
     for(std::size_t i = 0; i < neighborhoods.size(); ++i)
       put(measure_map, neighborhoods.face(i), measures.empty() ? 0.0 : measures[i]);
   }
-  return {outcome.iterations, outcome.sigma, outcome.spatial_sigma, outcome.range_sigma};
+  return {outcome.iterations, outcome.sigma, outcome.spatial_sigma, outcome.range_sigma, outcome.noise_level,
+          outcome.displacement_bound};
 }
 
 /// \ingroup PkgFeaturePreservingSmoothingRef

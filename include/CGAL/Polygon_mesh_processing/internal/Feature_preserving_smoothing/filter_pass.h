@@ -10,6 +10,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compressed_rows.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/face_geometry.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/face_statistics_block.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/median.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/normal_filters.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/parallel_for.h>
 
@@ -51,11 +52,7 @@ inline double automatic_sigma(const std::vector<double>& measures, const std::ve
   for(std::size_t i = 0; i < measures.size(); ++i)
     if(!is_zero(normals[i]))
       values.push_back(measures[i]);
-  if(values.empty())
-    return 0.0;
-  const auto middle = values.begin() + (values.size() - 1) / 2;
-  std::nth_element(values.begin(), middle, values.end());
-  return automatic_sigma_factor * *middle;
+  return values.empty() ? 0.0 : automatic_sigma_factor * lower_median(values);
 }
 
 // The mean distance between the centroid of a face and those of its neighbours, over
@@ -89,11 +86,7 @@ inline double median_nearest_normal_distance(const Compressed_rows& neighbors, c
   for(std::size_t i = 0; i < normals.size(); ++i)
     if(!is_zero(normals[i]))
       values.push_back(length(nearest_normal(i, neighbors.row(i), normals) - normals[i]));
-  if(values.empty())
-    return 0.0;
-  const auto middle = values.begin() + (values.size() - 1) / 2;
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
+  return values.empty() ? 0.0 : lower_median(values);
 }
 
 // What the filters read besides the mesh: sigma of eq. 11 (feature-weighted filter) and

@@ -6,6 +6,8 @@
 
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <optional>
+
 namespace CGAL {
 namespace Polygon_mesh_processing {
 namespace internal {
@@ -26,6 +28,26 @@ auto face_index_map_of(const TriangleMesh& tmesh, const NamedParameters& np)
 {
   return CGAL::get_initialized_face_index_map(
     tmesh, CGAL::parameters::face_index_map(CGAL::parameters::get_parameter(np, CGAL::internal_np::face_index)));
+}
+
+// The value of a numeric named parameter the caller gave, or an empty optional where it
+// was left out or given as an empty `std::optional` (then the loop chooses it from the
+// input).
+template <typename Value>
+std::optional<double> optional_parameter(const Value& value)
+{
+  return double(value);
+}
+
+template <typename T>
+std::optional<double> optional_parameter(const std::optional<T>& value)
+{
+  return value ? std::optional<double>(double(*value)) : std::nullopt;
+}
+
+inline std::optional<double> optional_parameter(CGAL::internal_np::Param_not_found)
+{
+  return std::nullopt;
 }
 
 } // namespace Feature_preserving_smoothing

@@ -22,9 +22,6 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Feature_preserving_smoothing {
 
-// A blend or a sum of unit normals shorter than this has no usable direction.
-constexpr double min_normal_length = 1e-12;
-
 // eqs. 2-3: the area-weighted mean m(T) of the normals of N(T), T included, with
 // w(S) = 1, normalised. Opposite normals that cancel leave n(T) itself.
 inline Vec3 mean_normal(std::size_t i, Index_span neighbors,

@@ -7,10 +7,13 @@
 #include <CGAL/Polygon_mesh_processing/denoising_parameters.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/face_geometry.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/filter_pass.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/noise_estimate.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vertex_update.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/working_mesh.h>
 
+#include <cmath>
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -18,20 +21,19 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Feature_preserving_smoothing {
 
+// What the caller asked for; an empty optional is a value the loop chooses from the input.
 struct Smoothing_settings
 {
   unsigned int iterations = 30;
   Normal_filter filter = Normal_filter::FEATURE_WEIGHTED;
-  bool automatic_sigma = true;
-  double sigma = 0;
+  std::optional<double> sigma;
   unsigned int normal_passes = 1; // filter passes per vertex update (Sun et al. 2007 run several; the paper 1)
   unsigned int vertex_steps = 1;
-  double tangential = 0;    // tangential relaxation per vertex update (0: the paper's update)
-  bool automatic_spatial_sigma = true;
-  double spatial_sigma = 0; // bilateral filter: centroid-distance sigma
-  bool automatic_range_sigma = true;
-  double range_sigma = 0;   // bilateral filter: normal-difference sigma
-  double tolerance = 0;     // relative to the mean edge length; 0: run every iteration
+  double tangential = 0;                    // tangential relaxation per vertex update (0: the paper's update)
+  std::optional<double> spatial_sigma;      // bilateral filter: centroid-distance sigma
+  std::optional<double> range_sigma;        // bilateral filter: normal-difference sigma
+  std::optional<double> displacement_bound; // largest distance a vertex may move from its input position
+  double tolerance = 0;                     // relative to the mean edge length; 0: run every iteration
   bool want_measures = false;
   std::function<bool(double)> callback; // told the fraction done after each iteration; false stops
 };
@@ -42,6 +44,8 @@ struct Smoothing_outcome
   double sigma = 0;            // sigma of eq. 11 used by the feature-weighted filter
   double spatial_sigma = 0;    // the bilateral filter's centroid-distance sigma
   double range_sigma = 0;      // the bilateral filter's normal-difference sigma
+  double noise_level = 0;      // the estimated noise level (0 when the bound was given)
+  double displacement_bound = 0;
 };
 
 // The sigmas of the bilateral filter the user left automatic, from the input: the mean
@@ -51,9 +55,9 @@ struct Smoothing_outcome
 inline void choose_bilateral_sigmas(const Smoothing_settings& settings, const Compressed_rows& neighbors,
                                     const Face_geometry& geometry, Filter_sigmas& sigmas)
 {
-  if(settings.automatic_spatial_sigma)
+  if(!settings.spatial_sigma)
     sigmas.spatial = mean_neighbor_centroid_distance(neighbors, geometry);
-  if(settings.automatic_range_sigma)
+  if(!settings.range_sigma)
     sigmas.range = automatic_range_sigma_factor * median_nearest_normal_distance(neighbors, geometry.normals);
 }
 
@@ -66,7 +70,26 @@ struct Iteration_buffers
   std::vector<Vec3> current_normals;  // kept while later filter passes overwrite the normals
   std::vector<double> later_measures; // the measures of the later passes (not returned)
   std::vector<double> squared_moves;  // per vertex, for the largest move
+  std::vector<Vec3> input_positions;  // where the vertices were, when their moves are bounded
 };
+
+// The displacement bound of the call: the one given, or the automatic one from the
+// estimated noise level of the input (0 for a clean mesh, which then stays as it is).
+template <typename ConcurrencyTag, typename TriangleMesh>
+void choose_displacement_bound(const Smoothing_settings& settings, const Working_mesh<TriangleMesh>& wm,
+                               const Compressed_rows& neighbors, const Face_geometry& geometry,
+                               Smoothing_outcome& outcome)
+{
+  if(settings.displacement_bound)
+  {
+    outcome.displacement_bound = *settings.displacement_bound;
+    return;
+  }
+  const double noise =
+    estimate_noise_level<ConcurrencyTag>(wm.triangles, wm.positions, neighbors, wm.vertex_faces, geometry);
+  outcome.noise_level = noise > rounding_noise_floor * wm.mean_edge_length ? noise : 0.0;
+  outcome.displacement_bound = automatic_displacement_bound_factor * outcome.noise_level;
+}
 
 // Steps 1-4 of section 3, `normal_passes` times: each pass filters the normals the one
 // before it left (areas and centroids stay those of the current positions), as Sun et
@@ -102,7 +125,8 @@ Smoothing_outcome run_smoothing(Working_mesh<TriangleMesh>& wm, const Compressed
                                 const Smoothing_settings& settings, std::vector<double>& measures)
 {
   Smoothing_outcome outcome;
-  Filter_sigmas sigmas{settings.sigma, settings.spatial_sigma, settings.range_sigma};
+  Filter_sigmas sigmas{settings.sigma.value_or(0.0), settings.spatial_sigma.value_or(0.0),
+                       settings.range_sigma.value_or(0.0)};
   outcome.sigma = sigmas.feature;
   outcome.spatial_sigma = sigmas.spatial;
   outcome.range_sigma = sigmas.range;
@@ -114,9 +138,21 @@ Smoothing_outcome run_smoothing(Working_mesh<TriangleMesh>& wm, const Compressed
   for(unsigned int it = 0; it < settings.iterations; ++it)
   {
     compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry);
+    if(it == 0)
+    {
+      choose_displacement_bound<ConcurrencyTag>(settings, wm, neighbors, geometry, outcome);
+      if(!(outcome.displacement_bound > 0.0)) // nothing may move
+      {
+        if(settings.want_measures)
+          compute_feature_measures<ConcurrencyTag>(neighbors, geometry.normals, measures);
+        break;
+      }
+      if(std::isfinite(outcome.displacement_bound))
+        buffers.input_positions = wm.positions;
+    }
     // the feature-weighted pass computes the measures itself; they are needed before it
     // only to choose sigma, once, and for other filters only when the caller wants them
-    const bool choose_sigma = it == 0 && settings.automatic_sigma && feature_weighted;
+    const bool choose_sigma = it == 0 && !settings.sigma && feature_weighted;
     if(choose_sigma || (settings.want_measures && !feature_weighted))
       compute_feature_measures<ConcurrencyTag>(neighbors, geometry.normals, measures);
     if(choose_sigma)
@@ -133,6 +169,10 @@ Smoothing_outcome run_smoothing(Working_mesh<TriangleMesh>& wm, const Compressed
                                                              buffers.targets, buffers.new_positions,
                                                              buffers.squared_moves, settings.tangential);
       wm.positions.swap(buffers.new_positions);
+      if(!buffers.input_positions.empty())
+        largest_move = clamp_displacements<ConcurrencyTag>(buffers.input_positions, outcome.displacement_bound,
+                                                           buffers.new_positions, wm.positions,
+                                                           buffers.squared_moves);
     }
     outcome.iterations = it + 1;
     outcome.sigma = sigmas.feature;

@@ -40,6 +40,10 @@ Vec3 to_vec3(const PointOrVector& p)
   return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
 }
 
+// A sum or blend of unit normals shorter than this (times the total weight of the sum)
+// has no usable direction.
+constexpr double min_normal_length = 1e-12;
+
 // Returns `v / |v|`, or the zero vector when `|v| <= min_length`: callers test
 // `is_zero()` instead of dividing by a vanishing length.
 inline Vec3 normalized_or_zero(const Vec3& v, double min_length)

@@ -17,10 +17,6 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Feature_preserving_smoothing {
 
-// A sum of area-weighted unit normals shorter than this (relative to the area) has no
-// usable direction.
-constexpr double min_vertex_normal_length = 1e-12;
-
 // The tangential relaxation of P: `lambda` times the part of (the area-weighted mean of
 // the centroids of its faces - P) orthogonal to the area-weighted mean of their target
 // normals. It evens out the triangles (noise in random directions has a tangential part
@@ -42,7 +38,7 @@ inline Vec3 tangential_relaxation(const Vec3& p, Index_span incident_faces, cons
   }
   if(!(total_area > 0.0))
     return Vec3{};
-  const Vec3 n = normalized_or_zero(normal, min_vertex_normal_length * total_area);
+  const Vec3 n = normalized_or_zero(normal, min_normal_length * total_area);
   const Vec3 d = (1.0 / total_area) * centroid - p;
   return lambda * (d - dot(d, n) * n);
 }

@@ -1,0 +1,126 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Do no harm (doc/algorithm.md): the noise level estimated from the input, and the
+// displacement bound that follows from it. A mesh without noise comes back as it went in;
+// no vertex moves farther than the bound.
+
+#include "demo_cube.h"
+#include "mesh_io.h"
+#include "metrics.h"
+#include "noise.h"
+#include "test_meshes.h"
+
+#include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+namespace dp = PMP::denoising_parameters;
+using namespace test_meshes;
+
+namespace {
+
+double largest_move(const fpsmooth::Mesh& before, const fpsmooth::Mesh& after)
+{
+  double largest = 0;
+  for(auto v : before.vertices())
+    largest = std::max(largest, std::sqrt(CGAL::squared_distance(before.point(v), after.point(v))));
+  return largest;
+}
+
+fpsmooth::Mesh noisy_grid_cube(double level, unsigned seed = 1)
+{
+  fpsmooth::Mesh mesh = fpsmooth::make_grid_cube(16);
+  fpsmooth::add_gaussian_noise(mesh, level, fpsmooth::median_edge_length(mesh), seed,
+                               fpsmooth::Noise_direction::NORMAL);
+  return mesh;
+}
+
+void expect_returned_unchanged(const fpsmooth::Mesh& clean, const std::string& name)
+{
+  fpsmooth::Mesh mesh = clean;
+  const auto result = PMP::feature_preserving_smoothing(mesh);
+  EXPECT_EQ(result.noise_level, 0.0) << name;
+  EXPECT_EQ(result.iterations, 0u) << name;
+  EXPECT_EQ(largest_move(clean, mesh), 0.0) << name;
+}
+
+} // namespace
+
+TEST(DoNoHarm, CleanCadMeshesComeBackAsTheyWentIn)
+{
+  expect_returned_unchanged(fpsmooth::make_grid_cube(16), "grid cube");
+  expect_returned_unchanged(to_mesh<fpsmooth::Mesh>(cube_corner(6)), "cube corner");
+  // every face among features only: nothing tells noise from shape
+  expect_returned_unchanged(to_mesh<fpsmooth::Mesh>(tetrahedron()), "tetrahedron");
+  for(const char* name : {"cube.off", "tetrahedron.off", "joint.off"})
+    expect_returned_unchanged(fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/" + name), name);
+}
+
+TEST(DoNoHarm, TheEstimateReadsTheLevelOfGaussianNoise)
+{
+  // noise of s median edge lengths along the normals reads as s (within 30%), on seeds 1 to 3
+  for(double level : {0.05, 0.1, 0.3})
+    for(unsigned seed : {1u, 2u, 3u})
+    {
+      fpsmooth::Mesh mesh = noisy_grid_cube(level, seed);
+      const double edge = fpsmooth::median_edge_length(mesh);
+      const auto result = PMP::feature_preserving_smoothing(mesh, CGAL::parameters::number_of_iterations(1));
+      EXPECT_GT(result.noise_level, 0.7 * level * edge) << level << " " << seed;
+      EXPECT_LT(result.noise_level, 1.3 * level * edge) << level << " " << seed;
+      EXPECT_DOUBLE_EQ(result.displacement_bound, 3.0 * result.noise_level);
+    }
+}
+
+TEST(DoNoHarm, NoVertexMovesFartherThanTheBound)
+{
+  const fpsmooth::Mesh noisy = noisy_grid_cube(0.3);
+  fpsmooth::Mesh automatic = noisy, given = noisy, unbounded = noisy;
+  const auto result = PMP::feature_preserving_smoothing(automatic);
+  EXPECT_GT(result.iterations, 0u);
+  EXPECT_LE(largest_move(noisy, automatic), result.displacement_bound * (1 + 1e-12));
+  EXPECT_GT(largest_move(noisy, automatic), 0.5 * result.displacement_bound); // it moved, up to near the bound
+
+  const double bound = 0.25 * result.displacement_bound;
+  const auto given_result = PMP::feature_preserving_smoothing(given, dp::displacement_bound(bound));
+  EXPECT_EQ(given_result.displacement_bound, bound);
+  EXPECT_EQ(given_result.noise_level, 0.0); // not estimated when given
+  EXPECT_LE(largest_move(noisy, given), bound * (1 + 1e-12));
+
+  PMP::feature_preserving_smoothing(unbounded, dp::displacement_bound(std::numeric_limits<double>::infinity()));
+  EXPECT_GT(largest_move(noisy, unbounded), result.displacement_bound);
+}
+
+TEST(DoNoHarm, ZeroBoundMovesNothingAndStillReportsTheMeasures)
+{
+  const fpsmooth::Mesh noisy = noisy_grid_cube(0.1);
+  fpsmooth::Mesh mesh = noisy;
+  auto s = mesh.add_property_map<fpsmooth::Mesh::Face_index, double>("f:s", -1).first;
+  const auto result = PMP::feature_preserving_smoothing(mesh, dp::displacement_bound(0.0).face_feature_measure_map(s));
+  EXPECT_EQ(result.iterations, 0u);
+  EXPECT_EQ(largest_move(noisy, mesh), 0.0);
+  double largest_measure = 0;
+  for(auto f : mesh.faces())
+    largest_measure = std::max(largest_measure, s[f]);
+  EXPECT_GT(largest_measure, 0.0); // the measures of the input
+}
+
+TEST(DoNoHarm, TheBoundKeepsTheResultCloseToTheInputOnThinTriangles)
+{
+  // joint: long thin triangles, where free vertices fold faces over; bounded, every
+  // vertex stays within 3 estimated noise deviations of where the noise put it
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/joint.off");
+  fpsmooth::Mesh noisy = clean;
+  fpsmooth::add_gaussian_noise(noisy, 0.1, fpsmooth::mean_edge_length(clean), 1, fpsmooth::Noise_direction::NORMAL);
+  fpsmooth::Mesh bounded = noisy, unbounded = noisy;
+  const auto result = PMP::feature_preserving_smoothing(bounded);
+  PMP::feature_preserving_smoothing(unbounded, dp::displacement_bound(std::numeric_limits<double>::infinity()));
+  EXPECT_LE(largest_move(noisy, bounded), result.displacement_bound * (1 + 1e-12));
+  EXPECT_LT(fpsmooth::compare_meshes(clean, bounded).hausdorff_per_diagonal,
+            fpsmooth::compare_meshes(clean, unbounded).hausdorff_per_diagonal);
+}
