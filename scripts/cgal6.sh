@@ -28,7 +28,7 @@ fi
 grep -m1 'define CGAL_VERSION ' "$cgal_dir/usr/include/CGAL/version.h"
 # the tests' data meshes still come from bookworm's libcgal-demo; the examples and the
 # benchmarks are built against CGAL 5.5 only, to keep CI short
-cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DFPSMOOTH_EXAMPLES=OFF -DFPSMOOTH_BENCHMARKS=OFF \
+cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DFPSMOOTH_EXAMPLES=OFF -DFPSMOOTH_BENCHMARKS=OFF -DFPSMOOTH_PYTHON=OFF \
   -DCGAL_DIR="$cgal_dir/usr/lib/x86_64-linux-gnu/cmake/CGAL"
 cmake --build "$build" -j"$jobs"
 ctest --test-dir "$build" -j"$jobs" --output-on-failure --timeout 600

@@ -15,7 +15,7 @@ bash "$root/scripts/install_missing.sh" clang-14 libclang-rt-14-dev "${build_pac
 # our index range check, so that one check is off (found by this fuzzer).
 flags="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize=float-cast-overflow"
 flags+=" -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++-14 -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFPSMOOTH_PYTHON=OFF \
   -DBUILD_TESTING=OFF -DFPSMOOTH_FUZZ=ON -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
 cmake --build "$build" -j"$jobs" --target fuzz_read_smooth

@@ -30,6 +30,14 @@ fi
 echo "== running the tests"
 ctest --test-dir "$build" --output-on-failure --timeout 600 -j"$jobs"
 
+echo "== installing the Python module with pip into a virtual environment, offline"
+venv="$build/venv"
+rm -rf "$venv"
+/usr/bin/python3 -m venv --system-site-packages "$venv"
+# the README's pip command; FPSMOOTH_CMAKE_BUILD_DIR lets it reuse this build's objects
+(cd "$root" && FPSMOOTH_CMAKE_BUILD_DIR="$build" "$venv/bin/pip" install --no-build-isolation --no-index --quiet .)
+(cd / && "$venv/bin/python" -c "import fpsmooth, numpy; print('imported', fpsmooth.__name__, 'from', fpsmooth.__file__)")
+
 echo "== installing into a prefix and building a consumer project with find_package"
 prefix="$build/install"
 rm -rf "$prefix" "$build/consumer" "$build/consumer-wrong-version"

@@ -101,7 +101,7 @@ PMP::Feature_preserving_smoothing_result smooth_mesh(Mesh& mesh, const Smooth_op
                     .number_of_iterations(o.iterations)
                     .vertex_update_iterations(o.vertex_steps)
                     .tangential_smoothing(o.tangential)
-                    .normal_filter_iterations(o.normal_passes.value_or(PMP::default_normal_filter_iterations(o.filter)))
+                    .normal_filter_iterations(o.normal_passes)
                     .convergence_tolerance(o.tolerance)
                     .edge_is_constrained_map(constrained)
                     .callback(progress_printer(o.iterations, o.quiet));

@@ -70,7 +70,8 @@ struct Feature_preserving_smoothing_result
 /// \param tmesh the mesh `faces` belong to
 /// \param np an optional sequence of named parameters among the ones listed below; the
 ///        package's own come from `denoising_parameters` (see `combine()` to append them
-///        to a `CGAL::parameters` chain)
+///        to a `CGAL::parameters` chain). A numeric parameter or `normal_filter` may also
+///        be given as a `std::optional`: an empty one is the same as leaving it out.
 ///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{number_of_iterations}
@@ -222,17 +223,17 @@ feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
   const auto fim = fps::face_index_map_of(tmesh, np);
 
   fps::Smoothing_settings settings;
-  settings.iterations = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 30);
-  settings.filter = choose_parameter(get_parameter(np, denoising_np::normal_filter), Normal_filter::FEATURE_WEIGHTED);
+  settings.iterations = fps::parameter_or(get_parameter(np, internal_np::number_of_iterations), 30u);
+  settings.filter = fps::parameter_or(get_parameter(np, denoising_np::normal_filter), Normal_filter::FEATURE_WEIGHTED);
   settings.sigma = fps::optional_parameter(get_parameter(np, denoising_np::sigma));
-  settings.vertex_steps = choose_parameter(get_parameter(np, denoising_np::vertex_update_iterations), 1);
-  settings.normal_passes = choose_parameter(get_parameter(np, denoising_np::normal_filter_iterations),
-                                            default_normal_filter_iterations(settings.filter));
+  settings.vertex_steps = fps::parameter_or(get_parameter(np, denoising_np::vertex_update_iterations), 1u);
+  settings.normal_passes = fps::parameter_or(get_parameter(np, denoising_np::normal_filter_iterations),
+                                             default_normal_filter_iterations(settings.filter));
   settings.spatial_sigma = fps::optional_parameter(get_parameter(np, denoising_np::spatial_sigma));
-  settings.tangential = choose_parameter(get_parameter(np, denoising_np::tangential_smoothing), 0.0);
+  settings.tangential = fps::parameter_or(get_parameter(np, denoising_np::tangential_smoothing), 0.0);
   settings.range_sigma = fps::optional_parameter(get_parameter(np, denoising_np::range_sigma));
   settings.displacement_bound = fps::optional_parameter(get_parameter(np, denoising_np::displacement_bound));
-  settings.tolerance = choose_parameter(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
+  settings.tolerance = fps::parameter_or(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
   constexpr bool want_measures = !is_default_parameter<NamedParameters, denoising_np::face_feature_measure_map_t>::value;
   settings.want_measures = want_measures;
   settings.callback = choose_parameter(get_parameter(np, internal_np::callback), std::function<bool(double)>());

@@ -50,6 +50,26 @@ inline std::optional<double> optional_parameter(CGAL::internal_np::Param_not_fou
   return std::nullopt;
 }
 
+// The value of a named parameter the caller gave, or `fallback` where it was left out or
+// given as an empty `std::optional`.
+template <typename Value, typename Fallback>
+Fallback parameter_or(const Value& value, const Fallback&)
+{
+  return Fallback(value);
+}
+
+template <typename T, typename Fallback>
+Fallback parameter_or(const std::optional<T>& value, const Fallback& fallback)
+{
+  return value ? Fallback(*value) : fallback;
+}
+
+template <typename Fallback>
+Fallback parameter_or(CGAL::internal_np::Param_not_found, const Fallback& fallback)
+{
+  return fallback;
+}
+
 } // namespace Feature_preserving_smoothing
 } // namespace internal
 } // namespace Polygon_mesh_processing

@@ -1,0 +1,86 @@
+"""Feature-preserving smoothing (denoising) of triangle meshes given as numpy arrays.
+
+The same header-only C++ library as the ``fpsmooth`` command-line tool and the CGAL
+function ``CGAL::Polygon_mesh_processing::feature_preserving_smoothing()``, so the results
+are the tool's. ``V`` is an (n, 3) float array of vertex positions (float32 or float64,
+any memory order) and ``F`` an (m, 3) integer array of triangles, each row three vertex
+indices in counter-clockwise order. Inputs are never changed; results are new arrays.
+
+Bad arrays raise ``TypeError`` (a wrong dtype) or ``ValueError`` (a wrong shape, a
+non-finite coordinate, an index out of range, a face repeating a vertex, a non-manifold
+or inconsistently oriented face), never a crash.
+"""
+from ._fpsmooth import add_noise as _add_noise
+from ._fpsmooth import compare as _compare
+from ._fpsmooth import feature_measure as _feature_measure
+from ._fpsmooth import smooth as _smooth
+
+__all__ = ["smooth", "feature_measure", "add_noise", "compare"]
+
+
+def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None, tangential=None,
+           vertex_steps=None, tolerance=None, constrained=None, sharp_angle=None, faces=None, threads=1,
+           spatial_sigma=None, range_sigma=None, displacement_bound=None):
+    """Smooth a triangle mesh, keeping its sharp edges and corners.
+
+    Filters the face normals over 1-ring face neighbourhoods and moves the vertices to fit
+    them, ``iterations`` times. With every argument left out this is the library's default
+    call, ``PMP::feature_preserving_smoothing(mesh)``: 30 iterations of two feature-weighted
+    filter passes and one vertex update, the automatic sigma, and no vertex moving farther
+    than 3 times the noise level estimated from the input (so a clean mesh comes back
+    unchanged). An argument left out (None) takes the library's default.
+
+    Parameters
+    ----------
+    V : (n, 3) float array
+    F : (m, 3) integer array
+    iterations : int, normal-filter passes each followed by the vertex update (default 30)
+    filter : "feature" (default), "mean", "median", "nearest" or "bilateral"
+    sigma : float > 0, sigma of the feature weight (default: automatic)
+    normal_passes : int, filter passes before each vertex update (default 2 for "feature",
+        1 for the others; the paper's method is 1)
+    tangential : float in [0, 1], tangential relaxation after each vertex update (default 0)
+    vertex_steps : int, vertex-update steps per normal pass (default 1)
+    tolerance : float >= 0, stop when no vertex moved more than this many mean edge
+        lengths (default 0: run every iteration)
+    constrained : (n,) bool array, vertices that never move
+    sharp_angle : float in [0, 180], keep the edges sharper than this dihedral angle
+        (degrees) as constraints (CGAL's ``detect_sharp_edges``)
+    faces : (m,) bool array or integer index array, the faces to smooth; only vertices
+        whose faces are all among them move (default: all faces)
+    threads : int, 1 sequential (default), 0 all cores, k at most k threads; the result
+        is the same for every count
+    spatial_sigma, range_sigma : float > 0, the bilateral filter's sigmas (default: automatic)
+    displacement_bound : float >= 0, no vertex moves farther than this from its input
+        position (default: automatic; ``float("inf")``: unbounded, as in the paper)
+
+    Returns
+    -------
+    (n, 3) float64 array of the smoothed positions. The GIL is released while smoothing.
+    """
+    return _smooth(V, F, iterations=iterations, filter=filter, sigma=sigma, normal_passes=normal_passes,
+                   tangential=tangential, vertex_steps=vertex_steps, tolerance=tolerance, constrained=constrained,
+                   sharp_angle=sharp_angle, faces=faces, threads=threads, spatial_sigma=spatial_sigma,
+                   range_sigma=range_sigma, displacement_bound=displacement_bound)
+
+
+def feature_measure(V, F):
+    """The feature measure s of every face (eqs. 7-8 of the paper), as an (m,) float64
+    array: near 0 on smooth regions, large next to sharp edges and under noise."""
+    return _feature_measure(V, F)
+
+
+def add_noise(V, F, level, seed=1, direction="normal"):
+    """Positions moved by zero-mean Gaussian noise of standard deviation ``level`` mean
+    edge lengths, along the vertex normals (``direction="normal"``) or in random
+    directions (``"random"``); the same seed gives the same noise as ``fpsmooth noise``
+    on every machine. Returns a new (n, 3) float64 array."""
+    return _add_noise(V, F, level, seed, direction)
+
+
+def compare(V_ref, V, F):
+    """The tool's error metrics of positions ``V`` against ``V_ref`` (same faces ``F``),
+    as ``fpsmooth compare --json`` prints them: ``mean_normal_angle_degrees``,
+    ``faces_compared``, ``ev``, ``ev_per_mean_edge``, ``ev_per_diagonal``,
+    ``hausdorff_per_diagonal`` and ``volume_change`` (None unless the mesh is closed)."""
+    return _compare(V_ref, V, F)
