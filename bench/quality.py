@@ -78,8 +78,9 @@ def meshlab_args(script):
 # name -> (label, command maker, peer needed); the package's methods first
 METHODS = {
     "default": ("this package, default call", fpsmooth_args(), None),
-    "paper": ("the paper's method (feature-weighted, 1 pass)",
-              fpsmooth_args("--filter", "feature", "--normal-passes", "1"), None),
+    "paper": ("the paper's method (feature-weighted, 1 pass, no displacement bound)",
+              fpsmooth_args("--filter", "feature", "--normal-passes", "1", "--unbounded"), None),
+    "default_unbounded": ("the default without its displacement bound", fpsmooth_args("--unbounded"), None),
     "feature_3": ("feature-weighted, 3 passes", fpsmooth_args("--filter", "feature", "--normal-passes", "3"), None),
     "tangential": ("default + tangential smoothing 0.02", fpsmooth_args("--tangential", "0.02"), None),
     "bilateral": ("bilateral filter (Zheng et al. 2011), automatic sigmas", fpsmooth_args("--filter", "bilateral"),
@@ -273,6 +274,8 @@ def wins(data, methods):
     records = data["records"]
     peers = [m for m in methods if m in METHODS and METHODS[m][2]]
     own = [m for m in methods if m in METHODS and not METHODS[m][2] and m != "default"]
+    if not peers or not own or "default" not in methods:
+        return []
     lines = ["### The default call against the package's other methods and the peers", "",
              "| model | case | default | best other method here | best peer | default / best peer |",
              "|---|---|---:|---|---|---:|"]

@@ -63,7 +63,7 @@ int main(int argc, char** argv)
 
   // the library call runs the same loop: the paper's method, one filter pass per vertex
   // update and no displacement bound (the default runs two passes, a second
-  // feature-weighted pass over `targets`, and bounds each vertex's move by 3 times the
+  // feature-weighted pass over `targets`, and bounds each vertex's move by 4 times the
   // estimated noise level)
   const auto result = PMP::feature_preserving_smoothing(
     reference, PMP::denoising_parameters::number_of_iterations(iterations).normal_filter_iterations(1)

@@ -290,7 +290,7 @@ int main(int argc, char** argv)
                      "sigma of the bilateral filter's centroid-distance weight (default: automatic)")
     ->check(CLI::PositiveNumber);
   auto* bound = smooth->add_option("--displacement-bound", so.displacement_bound,
-                                   "no vertex moves farther than this from its input position (default: 3 x the "
+                                   "no vertex moves farther than this from its input position (default: 4 x the "
                                    "noise level estimated from the input; a clean mesh stays as it is)")
                   ->check(CLI::NonNegativeNumber);
   bool unbounded = false;

@@ -73,7 +73,7 @@ TEST(DoNoHarm, TheEstimateReadsTheLevelOfGaussianNoise)
       const auto result = PMP::feature_preserving_smoothing(mesh, CGAL::parameters::number_of_iterations(1));
       EXPECT_GT(result.noise_level, 0.7 * level * edge) << level << " " << seed;
       EXPECT_LT(result.noise_level, 1.3 * level * edge) << level << " " << seed;
-      EXPECT_DOUBLE_EQ(result.displacement_bound, 3.0 * result.noise_level);
+      EXPECT_DOUBLE_EQ(result.displacement_bound, 4.0 * result.noise_level);
     }
 }
 
@@ -113,7 +113,7 @@ TEST(DoNoHarm, ZeroBoundMovesNothingAndStillReportsTheMeasures)
 TEST(DoNoHarm, TheBoundKeepsTheResultCloseToTheInputOnThinTriangles)
 {
   // joint: long thin triangles, where free vertices fold faces over; bounded, every
-  // vertex stays within 3 estimated noise deviations of where the noise put it
+  // vertex stays within 4 estimated noise deviations of where the noise put it
   const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/joint.off");
   fpsmooth::Mesh noisy = clean;
   fpsmooth::add_gaussian_noise(noisy, 0.1, fpsmooth::mean_edge_length(clean), 1, fpsmooth::Noise_direction::NORMAL);

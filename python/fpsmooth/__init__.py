@@ -27,7 +27,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
     them, ``iterations`` times. With every argument left out this is the library's default
     call, ``PMP::feature_preserving_smoothing(mesh)``: 30 iterations of two feature-weighted
     filter passes and one vertex update, the automatic sigma, and no vertex moving farther
-    than 3 times the noise level estimated from the input (so a clean mesh comes back
+    than 4 times the noise level estimated from the input (so a clean mesh comes back
     unchanged). An argument left out (None) takes the library's default.
 
     Parameters

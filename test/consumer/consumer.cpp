@@ -1,5 +1,6 @@
 // Smooths a noisy octahedron-like mesh with the installed headers and checks that
-// the call ran and moved the raised vertex back toward the others.
+// the call ran and moved the raised vertex back toward the others, with a parameter of the
+// package's own.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
@@ -26,7 +27,9 @@ int main()
       mesh.add_face(v[i][j], v[i + 1][j + 1], v[i][j + 1]);
     }
   const double before = mesh.point(v[1][1]).z();
-  const auto result = PMP::feature_preserving_smoothing(mesh, CGAL::parameters::number_of_iterations(10));
+  // one raised vertex is no measurable noise, so the automatic bound would keep it: give one
+  const auto result = PMP::feature_preserving_smoothing(
+    mesh, PMP::denoising_parameters::displacement_bound(1.0).number_of_iterations(10));
   const double after = mesh.point(v[1][1]).z();
   std::cout << "consumer: " << result.iterations << " iterations, raised vertex " << before << " -> " << after << "\n";
   return (result.iterations == 10 && after < before) ? EXIT_SUCCESS : EXIT_FAILURE;

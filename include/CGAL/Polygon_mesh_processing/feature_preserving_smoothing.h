@@ -54,7 +54,7 @@ struct Feature_preserving_smoothing_result
 /// `normal_filter_iterations(1)`. Other filters, the bilateral filter of Zheng et al.
 /// 2011 among them, are chosen with `normal_filter`.
 /// No vertex moves farther from its input position than `displacement_bound`, by default
-/// three times the noise level estimated from the input: a mesh without noise comes back
+/// four times the noise level estimated from the input: a mesh without noise comes back
 /// as it went in (with `iterations` 0), a noisy one is smoothed only as far as its noise
 /// explains. The paper's method lets vertices move freely (`displacement_bound(infinity)`).
 /// Only vertices move whose faces all belong to `faces` and that are not constrained;
@@ -123,7 +123,7 @@ struct Feature_preserving_smoothing_result
 ///     \cgalParamDescription{no vertex ends farther than this distance from where it was: the
 ///                           result stays within the band of the input that noise can explain}
 ///     \cgalParamType{double}
-///     \cgalParamDefault{automatic: 3 times the noise level estimated from the input (the smaller of a
+///     \cgalParamDefault{automatic: 4 times the noise level estimated from the input (the smaller of a
 ///                       nearest-normal and a bi-Laplacian estimate, see doc/algorithm.md), so that a
 ///                       mesh without noise is returned as it is; `std::numeric_limits<double>::infinity()`
 ///                       lets vertices move freely, as in the paper}

@@ -38,10 +38,11 @@ constexpr double quadric_fit_noise_response = 1.0;
 // whose computed normals differ in the last bits), not noise.
 constexpr double rounding_noise_floor = 1e-9;
 
-// The automatic displacement bound is this many times the estimated noise level: a
-// vertex displaced by Gaussian noise is within 3 standard deviations of the surface
-// 997 times in 1000.
-constexpr double automatic_displacement_bound_factor = 3.0;
+// The automatic displacement bound is this many times the estimated noise level: noise
+// along the normals wants 3 (fewer cost accuracy), noise in random directions 5 or more
+// (the estimate sees its normal part only); 4 is the compromise measured in
+// doc/algorithm.md, "Do no harm".
+constexpr double automatic_displacement_bound_factor = 4.0;
 
 // The face term of the estimate: the median over the faces T with a neighbour of
 // |n(T) - e(T)| l(T), the distance from the normal to the nearest normal of the 1-ring
