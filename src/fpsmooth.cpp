@@ -28,6 +28,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include <unistd.h>
@@ -253,28 +254,61 @@ int run_demo(const std::string& dir)
   return 0;
 }
 
-} // namespace
-
-int main(int argc, char** argv)
+// A number option's check: finite (NaN and infinity refused, whatever the bounds) and
+// within [lowest, highest], or above `lowest` when `open_below`; the message says so in
+// words a user reads ("must be a positive number", "must be between 0 and 180").
+CLI::Validator finite_number(double lowest, double highest = std::numeric_limits<double>::max(),
+                             bool open_below = false)
 {
-  install_interrupt_cleanup();
-  CLI::App app{"fpsmooth: feature-preserving smoothing (denoising) of triangle meshes", "fpsmooth"};
-  app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("fpsmooth ") + FPSMOOTH_VERSION);
-  std::function<int()> command;
+  auto text = [](double x) {
+    std::ostringstream os;
+    os << x;
+    return os.str();
+  };
+  std::string wanted;
+  if(highest == std::numeric_limits<double>::max())
+    wanted = open_below && lowest == 0 ? "a positive number" : lowest == 0 ? "a non-negative number"
+                                                                          : "a number of at least " + text(lowest);
+  else
+    wanted = "a number between " + text(lowest) + " and " + text(highest);
+  return CLI::Validator(
+    [=](std::string& value) -> std::string {
+      double x = 0;
+      std::size_t used = 0;
+      try
+      {
+        x = std::stod(value, &used);
+      }
+      catch(const std::exception&)
+      {
+        used = 0;
+      }
+      const bool in_range = used == value.size() && std::isfinite(x) && x <= highest &&
+                            (open_below ? x > lowest : x >= lowest);
+      return in_range ? std::string() : "must be " + wanted + ", not '" + value + "'";
+    },
+    wanted);
+}
 
-  Smooth_options so;
-  std::string in, out, filter = "feature";
-  bool in_place = false, triangulate = false;
+CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
+{
   auto* smooth = app.add_subcommand("smooth", "smooth a mesh, keeping its sharp features");
-  smooth->add_option("IN", in, "input mesh (.off, .obj, .ply, .stl)")->required();
-  smooth->add_option("OUT", out, "output mesh; its extension sets the format")->required();
-  smooth->add_option("--filter", filter, "normal filter")->check(CLI::IsMember({"feature", "mean", "median", "nearest", "bilateral"}))
+  struct Arguments
+  {
+    Smooth_options options;
+    std::string in, out, filter = "feature";
+    bool in_place = false, triangulate = false, unbounded = false;
+  };
+  auto a = std::make_shared<Arguments>();
+  Smooth_options& so = a->options;
+  smooth->add_option("IN", a->in, "input mesh (.off, .obj, .ply, .stl)")->required();
+  smooth->add_option("OUT", a->out, "output mesh; its extension sets the format")->required();
+  smooth->add_option("--filter", a->filter, "normal filter")->check(CLI::IsMember(filter_names))
     ->capture_default_str();
   smooth->add_option("--iterations", so.iterations, "normal-filter passes")->check(CLI::Range(1u, 1000000u))
     ->capture_default_str();
   smooth->add_option("--sigma", so.sigma, "sigma of the feature weight (default: automatic)")
-    ->check(CLI::PositiveNumber);
+    ->check(finite_number(0, std::numeric_limits<double>::max(), true));
   smooth->add_option("--vertex-steps", so.vertex_steps, "vertex-update steps per normal pass")
     ->check(CLI::Range(1u, 1000u))->capture_default_str();
   smooth->add_option("--normal-passes", so.normal_passes,
@@ -282,81 +316,110 @@ int main(int argc, char** argv)
     ->check(CLI::Range(1u, 1000u));
   smooth->add_option("--tangential", so.tangential,
                      "tangential smoothing after each vertex update (0: off; 0.02 helps noise in random directions)")
-    ->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  smooth->add_option("--range-sigma", so.range_sigma,
-                     "sigma of the bilateral filter's normal-difference weight (default: automatic)")
-    ->check(CLI::PositiveNumber);
+    ->check(finite_number(0, 1))->capture_default_str();
   smooth->add_option("--spatial-sigma", so.spatial_sigma,
                      "sigma of the bilateral filter's centroid-distance weight (default: automatic)")
-    ->check(CLI::PositiveNumber);
+    ->check(finite_number(0, std::numeric_limits<double>::max(), true));
+  smooth->add_option("--range-sigma", so.range_sigma,
+                     "sigma of the bilateral filter's normal-difference weight (default: automatic)")
+    ->check(finite_number(0, std::numeric_limits<double>::max(), true));
   auto* bound = smooth->add_option("--displacement-bound", so.displacement_bound,
                                    "no vertex moves farther than this from its input position (default: 4 x the "
                                    "noise level estimated from the input; a clean mesh stays as it is)")
-                  ->check(CLI::NonNegativeNumber);
-  bool unbounded = false;
-  smooth->add_flag("--unbounded", unbounded, "let vertices move freely, as in the paper (no displacement bound)")
+                  ->check(finite_number(0));
+  smooth->add_flag("--unbounded", a->unbounded, "let vertices move freely, as in the paper (no displacement bound)")
     ->excludes(bound);
   smooth->add_option("--tolerance", so.tolerance, "stop when no vertex moves more than this many mean edge lengths")
-    ->check(CLI::NonNegativeNumber)->capture_default_str();
+    ->check(finite_number(0))->capture_default_str();
   smooth->add_option("--sharp-angle", so.sharp_angle, "keep edges sharper than this dihedral angle (degrees) as constraints")
-    ->check(CLI::Range(0.0, 180.0));
+    ->check(finite_number(0, 180));
   smooth->add_option("--feature-out", so.feature_out,
                      "also write the result with its feature measure s per face: .ply (face colours and "
                      "'quality') or .vtk (cell data)");
   smooth->add_option("--threads", so.threads, "worker threads (0: all cores, 1: sequential)")
     ->check(CLI::Range(0, 1024))->capture_default_str();
-  smooth->add_flag("--in-place", in_place, "allow OUT to be IN");
-  smooth->add_flag("--triangulate", triangulate, "split polygons into triangles instead of refusing them");
+  smooth->add_flag("--in-place", a->in_place, "allow OUT to be IN");
+  smooth->add_flag("--triangulate", a->triangulate, "split polygons into triangles instead of refusing them");
   smooth->add_flag("--quiet", so.quiet, "no progress or summary on stderr");
-  smooth->callback([&] {
-    so.filter = filter_names.at(filter);
-    if(unbounded)
-      so.displacement_bound = std::numeric_limits<double>::infinity();
-    command = [&] { return run_smooth(in, out, in_place, triangulate, so); };
+  smooth->callback([a, &command] {
+    a->options.filter = filter_names.at(a->filter);
+    if(a->unbounded)
+      a->options.displacement_bound = std::numeric_limits<double>::infinity();
+    command = [a] { return run_smooth(a->in, a->out, a->in_place, a->triangulate, a->options); };
   });
+  return smooth;
+}
 
-  double level = 0;
-  std::uint64_t seed = 1;
-  std::string direction = "normal";
+CLI::App* add_noise_command(CLI::App& app, std::function<int()>& command)
+{
   auto* noise = app.add_subcommand("noise", "add Gaussian noise of a given level (in mean edge lengths)");
-  noise->add_option("IN", in, "input mesh")->required();
-  noise->add_option("OUT", out, "noisy output mesh")->required();
-  noise->add_option("--level", level, "standard deviation in mean edge lengths")->required()
-    ->check(CLI::Range(0.0, 100.0));
-  noise->add_option("--seed", seed, "random seed")->capture_default_str();
-  noise->add_option("--direction", direction, "along the vertex normal or in a random direction")
+  struct Arguments
+  {
+    std::string in, out, direction = "normal";
+    double level = 0;
+    std::uint64_t seed = 1;
+    bool triangulate = false;
+  };
+  auto a = std::make_shared<Arguments>();
+  noise->add_option("IN", a->in, "input mesh")->required();
+  noise->add_option("OUT", a->out, "noisy output mesh")->required();
+  noise->add_option("--level", a->level, "standard deviation in mean edge lengths")->required()
+    ->check(finite_number(0, 100));
+  noise->add_option("--seed", a->seed, "random seed")->capture_default_str();
+  noise->add_option("--direction", a->direction, "along the vertex normal or in a random direction")
     ->check(CLI::IsMember({"normal", "random"}))->capture_default_str();
-  noise->add_flag("--triangulate", triangulate, "split polygons into triangles instead of refusing them");
-  noise->callback([&] { command = [&] { return run_noise(in, out, level, seed, direction, triangulate); }; });
+  noise->add_flag("--triangulate", a->triangulate, "split polygons into triangles instead of refusing them");
+  noise->callback([a, &command] {
+    command = [a] { return run_noise(a->in, a->out, a->level, a->seed, a->direction, a->triangulate); };
+  });
+  return noise;
+}
 
-  bool json = false;
+CLI::App* add_compare_command(CLI::App& app, std::function<int()>& command)
+{
   auto* compare = app.add_subcommand("compare", "error metrics of RESULT against REFERENCE (faces matched by index)");
-  compare->add_option("REFERENCE", in, "ground-truth mesh")->required();
-  compare->add_option("RESULT", out, "mesh to evaluate, with the same faces")->required();
-  compare->add_flag("--json", json, "print one JSON object");
-  compare->callback([&] { command = [&] { return run_compare(in, out, json); }; });
+  struct Arguments
+  {
+    std::string reference, result;
+    bool json = false;
+  };
+  auto a = std::make_shared<Arguments>();
+  compare->add_option("REFERENCE", a->reference, "ground-truth mesh")->required();
+  compare->add_option("RESULT", a->result, "mesh to evaluate, with the same faces")->required();
+  compare->add_flag("--json", a->json, "print one JSON object");
+  compare->callback([a, &command] { command = [a] { return run_compare(a->reference, a->result, a->json); }; });
+  return compare;
+}
 
+CLI::App* add_histogram_command(CLI::App& app, std::function<int()>& command)
+{
   auto* histogram = app.add_subcommand("histogram", "draw the histogram of the feature measure s of a mesh "
                                                   "with the automatic sigma marked (the paper's Fig. 4)");
-  histogram->add_option("IN", in, "mesh")->required();
-  histogram->add_option("OUT", out, "histogram image (.svg)")->required();
-  histogram->add_flag("--triangulate", triangulate, "split polygons into triangles instead of refusing them");
-  histogram->callback([&] { command = [&] { return run_histogram(in, out, triangulate); }; });
+  struct Arguments
+  {
+    std::string in, out;
+    bool triangulate = false;
+  };
+  auto a = std::make_shared<Arguments>();
+  histogram->add_option("IN", a->in, "mesh")->required();
+  histogram->add_option("OUT", a->out, "histogram image (.svg)")->required();
+  histogram->add_flag("--triangulate", a->triangulate, "split polygons into triangles instead of refusing them");
+  histogram->callback([a, &command] { command = [a] { return run_histogram(a->in, a->out, a->triangulate); }; });
+  return histogram;
+}
 
-  std::string dir = "fpsmooth-demo";
+CLI::App* add_demo_command(CLI::App& app, std::function<int()>& command)
+{
   auto* demo = app.add_subcommand("demo", "smooth the paper's noisy cube with every filter and print the errors");
-  demo->add_option("DIR", dir, "folder for the meshes")->capture_default_str();
-  demo->callback([&] { command = [&] { return run_demo(dir); }; });
+  auto dir = std::make_shared<std::string>("fpsmooth-demo");
+  demo->add_option("DIR", *dir, "folder for the meshes")->capture_default_str();
+  demo->callback([dir, &command] { command = [dir] { return run_demo(*dir); }; });
+  return demo;
+}
 
-  try
-  {
-    app.parse(argc, argv);
-  }
-  catch(const CLI::ParseError& e)
-  {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 1;
-  }
+// Runs the chosen command; usage errors exit 1, file errors and failures 2.
+int run_command(const std::function<int()>& command)
+{
   try
   {
     return command();
@@ -366,14 +429,35 @@ int main(int argc, char** argv)
     std::cerr << "fpsmooth: " << e.what() << "\n";
     return 1;
   }
-  catch(const File_error& e)
+  catch(const std::exception& e) // File_error included: its message names the file
   {
-    std::cerr << "fpsmooth: " << e.what() << "\n";
+    const bool file_error = dynamic_cast<const File_error*>(&e) != nullptr;
+    std::cerr << "fpsmooth: " << (file_error ? "" : "error: ") << e.what() << "\n";
     return 2;
   }
-  catch(const std::exception& e)
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  install_interrupt_cleanup();
+  CLI::App app{"fpsmooth: feature-preserving smoothing (denoising) of triangle meshes", "fpsmooth"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("fpsmooth ") + FPSMOOTH_VERSION);
+  std::function<int()> command;
+  add_smooth_command(app, command);
+  add_noise_command(app, command);
+  add_compare_command(app, command);
+  add_histogram_command(app, command);
+  add_demo_command(app, command);
+  try
   {
-    std::cerr << "fpsmooth: error: " << e.what() << "\n";
-    return 2;
+    app.parse(argc, argv);
   }
+  catch(const CLI::ParseError& e)
+  {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+  return run_command(command);
 }

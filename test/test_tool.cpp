@@ -540,13 +540,20 @@ TEST_F(Tool, OutputFolderMissing)
 }
 TEST_F(Tool, BadOptionValuesAreUsageErrors)
 {
-  for(const std::string options : {"--iterations 0", "--filter bogus", "--sigma -1", "--sigma abc",
-                                   "--vertex-steps 0", "--tolerance -1", "--sharp-angle 200", "--threads -2"})
+  for(const std::string options :
+      {"--iterations 0", "--filter bogus", "--sigma -1", "--sigma abc", "--sigma nan", "--sigma inf", "--sigma 1e999",
+       "--vertex-steps 0", "--tolerance -1", "--tolerance nan", "--sharp-angle 200", "--sharp-angle nan",
+       "--threads -2", "--range-sigma nan", "--spatial-sigma -inf", "--tangential nan", "--displacement-bound -1",
+       "--displacement-bound nan", "--unbounded --displacement-bound 1"})
   {
     const Tool_run r = run("smooth " + path("cube.off") + " " + path("out.off") + " " + options);
     EXPECT_EQ(r.code, 1) << options << ": " << r.err;
     EXPECT_FALSE(fs::exists(path("out.off"))) << options;
+    EXPECT_EQ(r.err.find("1797693"), std::string::npos) << options << ": " << r.err; // no 300-digit bound
   }
+  const Tool_run negative = run("smooth " + path("cube.off") + " " + path("out.off") + " --sigma -1");
+  EXPECT_NE(negative.err.find("must be a positive number"), std::string::npos) << negative.err;
+  EXPECT_EQ(run("noise " + path("cube.off") + " " + path("n.off") + " --level nan").code, 1);
   EXPECT_EQ(run("smooth " + path("cube.off")).code, 1);
   EXPECT_EQ(run("noise " + path("cube.off") + " " + path("n.off")).code, 1); // --level is required
   EXPECT_EQ(run("frobnicate").code, 1);
