@@ -198,9 +198,12 @@ def literature_jobs(folder):
     jobs = []
     for sub, noisy, truth, label in LITERATURE:
         n, t = os.path.join(folder, sub, noisy), os.path.join(folder, sub, truth)
-        if os.path.exists(n) and os.path.exists(t):
-            jobs.append({"reference": t, "noisy": n, "key": label.replace(" ", "_").replace("(", "").replace(")", ""),
-                         "label": label})
+        missing = [p for p in (n, t) if not os.path.exists(p)]
+        if missing:
+            print(f"note: {label} left out: no {', '.join(missing)}", file=sys.stderr)
+            continue
+        jobs.append({"reference": t, "noisy": n, "key": label.replace(" ", "_").replace("(", "").replace(")", ""),
+                     "label": label})
     return jobs
 
 
@@ -332,9 +335,9 @@ def main():
     p.add_argument("--cases", default=CASES, help="direction:level pairs, level in mean edge lengths")
     p.add_argument("--seeds", default="1,2,3,4,5")
     p.add_argument("--methods", default=",".join(METHODS))
-    p.add_argument("--literature", default=os.path.join(os.path.dirname(os.path.abspath(__file__)),
-                                                        "..", "..", "shared", "data", "literature"),
-                   help="folder of the published inputs ('' to skip them)")
+    p.add_argument("--literature", default="",
+                   help="folder of the published inputs: guided-denoising/, mesh-tgv/ and gcn-denoiser/ "
+                        "with the noisy and ground-truth files of those projects (default: none)")
     p.add_argument("--jobs", type=int, default=2, help="noisy files processed at once")
     p.add_argument("--json", help="write the raw figures here")
     p.add_argument("--from-json", help="skip the runs: make the tables and plots from this raw file")
@@ -375,6 +378,9 @@ def benchmark(a):
                               data["cases"], data["seeds"])
         if a.literature:
             jobs += literature_jobs(a.literature)
+        else:
+            print("note: the published inputs are left out: give their folder with --literature DIR",
+                  file=sys.stderr)
         start = time.perf_counter()
         with ThreadPoolExecutor(a.jobs) as pool:
             for done, (job, results) in enumerate(zip(jobs, pool.map(lambda j: run_case(tools, methods, j), jobs))):
