@@ -25,7 +25,15 @@ endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-find_package(CGAL REQUIRED)
+# A missing build dependency stops here, naming the Debian package that brings it.
+function(fps_require found what package)
+  if(NOT ${found})
+    message(FATAL_ERROR "${what} not found: install Debian's ${package} "
+                        "(apt-get install --no-install-recommends ${package}), or run scripts/setup.sh")
+  endif()
+endfunction()
+find_package(CGAL QUIET)
+fps_require(CGAL_FOUND "CGAL" libcgal-dev)
 find_package(Eigen3 3.3 QUIET)
 include(CGAL_Eigen3_support)
 find_package(TBB QUIET)
@@ -42,6 +50,10 @@ target_link_libraries(FeaturePreservingSmoothing INTERFACE CGAL::CGAL)
 
 # The pieces of the command-line tool that the tests use too.
 find_package(CLI11 QUIET)
+if(NOT TARGET CLI11::CLI11)
+  find_path(FPS_CLI11_INCLUDE_DIR CLI/CLI.hpp)
+  fps_require(FPS_CLI11_INCLUDE_DIR "CLI11 (CLI/CLI.hpp), the tool's command-line parser" libcli11-dev)
+endif()
 add_library(fpsmooth_tools STATIC src/mesh_io.cpp src/soup_check.cpp src/noise.cpp src/metrics.cpp src/demo_cube.cpp
   src/feature_output.cpp)
 target_include_directories(fpsmooth_tools PUBLIC src)

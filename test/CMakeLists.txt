@@ -1,4 +1,5 @@
-find_package(GTest REQUIRED)
+find_package(GTest QUIET)
+fps_require(GTest_FOUND "GoogleTest" libgtest-dev)
 include(GoogleTest)
 
 add_executable(fpsmooth_tests
@@ -16,7 +17,9 @@ add_dependencies(fpsmooth_tests fpsmooth)
 # any FaceGraph: the smoothing is tested on an OpenMesh TriMesh too (Debian libopenmesh-dev)
 option(FPSMOOTH_TEST_OPENMESH "Test on OpenMesh's TriMesh as well" ON)
 if(FPSMOOTH_TEST_OPENMESH)
-  find_package(OpenMesh CONFIG REQUIRED) # its own config, not CGAL's FindOpenMesh module
+  find_package(OpenMesh CONFIG QUIET) # its own config, not CGAL's FindOpenMesh module
+  fps_require(OpenMesh_FOUND "OpenMesh (tested as a FaceGraph; -DFPSMOOTH_TEST_OPENMESH=OFF skips it)"
+              libopenmesh-dev)
   target_link_libraries(fpsmooth_tests PRIVATE OpenMeshCore)
   target_compile_definitions(fpsmooth_tests PRIVATE FPSMOOTH_TEST_OPENMESH _USE_MATH_DEFINES)
   # OpenMesh's PropertyT<Vec3d>::push_back() appends a default (uninitialised) Vec3d

@@ -38,6 +38,19 @@ constexpr unsigned int default_normal_filter_iterations(Normal_filter filter)
   return filter == Normal_filter::FEATURE_WEIGHTED ? 2 : 1;
 }
 
+/// \ingroup PkgFeaturePreservingSmoothingRef
+/// What a call of `feature_preserving_smoothing()` did: the values it chose (or was given)
+/// and how many iterations ran. The filters read their sigmas from it.
+struct Feature_preserving_smoothing_result
+{
+  unsigned int iterations = 0; ///< iterations run (fewer than asked when the tolerance stopped the loop)
+  double sigma = 0;            ///< sigma of eq. 11 used by the feature-weighted filter (given or automatic)
+  double spatial_sigma = 0;    ///< the bilateral filter's centroid-distance sigma (given or automatic)
+  double range_sigma = 0;      ///< the bilateral filter's normal-difference sigma (given or automatic)
+  double noise_level = 0;      ///< the estimated noise level of the input, a length (0 when `displacement_bound` was given)
+  double displacement_bound = 0; ///< the largest distance a vertex was allowed to move (given or automatic)
+};
+
 /// Tags of the package's own named parameters. They live here, not in
 /// `CGAL::internal_np`, so that they never collide with CGAL's list.
 namespace denoising_np {

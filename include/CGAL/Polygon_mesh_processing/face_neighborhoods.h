@@ -6,6 +6,7 @@
 
 #include <CGAL/Polygon_mesh_processing/denoising_parameters.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compressed_rows.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/face_fans.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/index_maps.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -15,7 +16,6 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -62,67 +62,6 @@ private:
   std::vector<face_descriptor> faces_;
   internal::Feature_preserving_smoothing::Compressed_rows rows_;
 };
-
-namespace internal {
-namespace Feature_preserving_smoothing {
-
-constexpr std::size_t no_index = (std::numeric_limits<std::size_t>::max)();
-
-// Maps the index of every face of `tmesh` (through `fim`) to its position in `face_list`,
-// or to `no_index` for a face outside `face_list`.
-template <typename TriangleMesh, typename FaceIndexMap, typename FaceList>
-std::vector<std::size_t> positions_in_list(const TriangleMesh& tmesh, FaceIndexMap fim,
-                                           const FaceList& face_list)
-{
-  std::size_t size = 0;
-  for(auto f : faces(tmesh))
-    size = (std::max)(size, std::size_t(get(fim, f)) + 1);
-  std::vector<std::size_t> position(size, no_index);
-  for(std::size_t i = 0; i < face_list.size(); ++i)
-    position[get(fim, face_list[i])] = i;
-  return position;
-}
-
-// Appends to `out` the faces of the set met when turning around the target vertex of
-// `h` from face(h), in both directions, stopping at a border, a constrained edge or a
-// face outside the set. `face_position(f)` is `no_index` for faces outside the set.
-template <typename TriangleMesh, typename EdgeIsConstrainedMap, typename FacePosition>
-void collect_fan_around_target(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h,
-                               const TriangleMesh& tmesh, EdgeIsConstrainedMap ecm,
-                               const FacePosition& face_position, std::vector<Index>& out)
-{
-  const auto start_face = face(h, tmesh);
-  // the step limit only guards against corrupted combinatorics
-  const std::size_t max_steps = num_faces(tmesh) + 1;
-
-  // turns across the edge of next(g), then of g: returns whether a full turn happened
-  auto turn = [&](bool across_next) {
-    auto g = h;
-    for(std::size_t step = 0; step < max_steps; ++step)
-    {
-      const auto crossed = across_next ? next(g, tmesh) : g;
-      if(get(ecm, edge(crossed, tmesh)))
-        return false;
-      const auto opp = opposite(crossed, tmesh);
-      if(is_border(opp, tmesh))
-        return false;
-      const auto f = face(opp, tmesh);
-      if(f == start_face)
-        return true;
-      const std::size_t p = face_position(f);
-      if(p == no_index)
-        return false;
-      out.push_back(Index(p));
-      g = across_next ? opp : prev(opp, tmesh);
-    }
-    return false;
-  };
-  if(!turn(true))
-    turn(false);
-}
-
-} // namespace Feature_preserving_smoothing
-} // namespace internal
 
 /// \ingroup PkgFeaturePreservingSmoothingRef
 /// \brief computes the 1-ring face neighbourhood N(T) of every triangle T of `faces`:

@@ -29,18 +29,6 @@ namespace CGAL {
 namespace Polygon_mesh_processing {
 
 /// \ingroup PkgFeaturePreservingSmoothingRef
-/// What a call of `feature_preserving_smoothing()` did.
-struct Feature_preserving_smoothing_result
-{
-  unsigned int iterations = 0; ///< iterations run (fewer than asked when the tolerance stopped the loop)
-  double sigma = 0;            ///< sigma of eq. 11 used by the feature-weighted filter (given or automatic)
-  double spatial_sigma = 0;    ///< the bilateral filter's centroid-distance sigma (given or automatic)
-  double range_sigma = 0;      ///< the bilateral filter's normal-difference sigma (given or automatic)
-  double noise_level = 0;      ///< the estimated noise level of the input, a length (0 when `displacement_bound` was given)
-  double displacement_bound = 0; ///< the largest distance a vertex was allowed to move (given or automatic)
-};
-
-/// \ingroup PkgFeaturePreservingSmoothingRef
 /// \brief smooths the shape of a triangle mesh while keeping its sharp edges and corners,
 /// by filtering face normals and moving vertices to fit them.
 ///
@@ -245,7 +233,7 @@ feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
     fps::make_working_mesh(tmesh, neighborhoods.faces(), vpm, vcm, vim, fim);
 
   std::vector<double> measures;
-  const fps::Smoothing_outcome outcome =
+  const Feature_preserving_smoothing_result outcome =
     fps::run_smoothing<ConcurrencyTag>(wm, neighborhoods.rows(), settings, measures);
   if(outcome.iterations > 0) // else the positions stay bit for bit
     fps::write_positions<TriangleMesh, decltype(vpm), Point>(wm, vpm);
@@ -256,8 +244,7 @@ feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
     for(std::size_t i = 0; i < neighborhoods.size(); ++i)
       put(measure_map, neighborhoods.face(i), measures.empty() ? 0.0 : measures[i]);
   }
-  return {outcome.iterations, outcome.sigma, outcome.spatial_sigma, outcome.range_sigma, outcome.noise_level,
-          outcome.displacement_bound};
+  return outcome;
 }
 
 /// \ingroup PkgFeaturePreservingSmoothingRef

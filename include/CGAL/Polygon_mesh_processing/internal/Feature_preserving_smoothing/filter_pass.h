@@ -89,15 +89,6 @@ inline double median_nearest_normal_distance(const Compressed_rows& neighbors, c
   return values.empty() ? 0.0 : lower_median(values);
 }
 
-// What the filters read besides the mesh: sigma of eq. 11 (feature-weighted filter) and
-// the two sigmas of the bilateral filter.
-struct Filter_sigmas
-{
-  double feature = 0;
-  double spatial = 0;
-  double range = 0;
-};
-
 // eqs. 10-11 for the faces of blocks [first_block, last_block) of statistics_lanes faces:
 // face_statistics() a block at a time (face_statistics_block()), the last, partial block
 // face by face, then the blend face by face. Which faces go through a block depends on
@@ -128,13 +119,14 @@ inline void feature_weighted_normals(std::size_t first_block, std::size_t last_b
   }
 }
 
-// The filtered normal of every face by `filter`. The feature-weighted filter reads
-// `sigmas.feature`, and writes the feature measure of every face into `measures` as it goes: one
+// The filtered normal of every face by `filter`, with the sigmas of `sigmas` (eq. 11's
+// `sigma`, the bilateral filter's `spatial_sigma` and `range_sigma`). The feature-weighted filter reads
+// `sigmas.sigma`, and writes the feature measure of every face into `measures` as it goes: one
 // walk over each neighbourhood gives m, e and s (face_statistics()). Degenerate faces
 // get a zero target.
 template <typename ConcurrencyTag>
 void filter_face_normals_pass(Normal_filter filter, const Compressed_rows& neighbors,
-                              const Face_geometry& geometry, const Filter_sigmas& sigmas,
+                              const Face_geometry& geometry, const Feature_preserving_smoothing_result& sigmas,
                               std::vector<double>& measures, std::vector<Vec3>& targets)
 {
   const std::vector<Vec3>& normals = geometry.normals;
@@ -144,7 +136,7 @@ void filter_face_normals_pass(Normal_filter filter, const Compressed_rows& neigh
     measures.resize(normals.size());
     const std::size_t blocks = (normals.size() + statistics_lanes - 1) / statistics_lanes;
     parallel_for<ConcurrencyTag>(blocks, [&](std::size_t first, std::size_t last) {
-      feature_weighted_normals(first, last, neighbors, geometry, sigmas.feature, measures, targets);
+      feature_weighted_normals(first, last, neighbors, geometry, sigmas.sigma, measures, targets);
     });
     return;
   }
@@ -168,8 +160,8 @@ void filter_face_normals_pass(Normal_filter filter, const Compressed_rows& neigh
         case Normal_filter::FEATURE_WEIGHTED: // above
           break;
         case Normal_filter::BILATERAL:
-          targets[i] = bilateral_normal(i, nb, normals, geometry.areas, geometry.centroids, sigmas.spatial,
-                                        sigmas.range);
+          targets[i] = bilateral_normal(i, nb, normals, geometry.areas, geometry.centroids, sigmas.spatial_sigma,
+                                        sigmas.range_sigma);
           break;
       }
     }

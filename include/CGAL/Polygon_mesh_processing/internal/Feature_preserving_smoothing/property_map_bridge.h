@@ -2,12 +2,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
 // Copies between the user's property maps and the flat arrays of the kernels, for the
-// public building blocks.
+// public building blocks. `FaceNeighborhoods` is a `Face_neighborhoods` (any type with
+// its `size()`, `face(i)` and `neighbors(i)`).
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_PROPERTY_MAP_BRIDGE_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_PROPERTY_MAP_BRIDGE_H
 
-#include <CGAL/Polygon_mesh_processing/face_neighborhoods.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/face_geometry.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
 
@@ -23,8 +23,8 @@ namespace internal {
 namespace Feature_preserving_smoothing {
 
 // The normals of the faces of `neighborhoods`, normalised (zero if null).
-template <typename TriangleMesh, typename FaceNormalMap>
-std::vector<Vec3> read_face_normals(const Face_neighborhoods<TriangleMesh>& neighborhoods,
+template <typename FaceNeighborhoods, typename FaceNormalMap>
+std::vector<Vec3> read_face_normals(const FaceNeighborhoods& neighborhoods,
                                     FaceNormalMap face_normals)
 {
   std::vector<Vec3> normals(neighborhoods.size());
@@ -34,8 +34,8 @@ std::vector<Vec3> read_face_normals(const Face_neighborhoods<TriangleMesh>& neig
 }
 
 // The current geometry (normal, area, centroid) of the faces of `neighborhoods`.
-template <typename TriangleMesh, typename VertexPointMap>
-Face_geometry read_face_geometry(const Face_neighborhoods<TriangleMesh>& neighborhoods,
+template <typename FaceNeighborhoods, typename TriangleMesh, typename VertexPointMap>
+Face_geometry read_face_geometry(const FaceNeighborhoods& neighborhoods,
                                  const TriangleMesh& tmesh, VertexPointMap vpm)
 {
   Face_geometry geometry;
@@ -52,8 +52,8 @@ Face_geometry read_face_geometry(const Face_neighborhoods<TriangleMesh>& neighbo
 }
 
 // Writes `values[i]` for the face numbered i, as the value type of `output`.
-template <typename TriangleMesh, typename OutputMap>
-void write_face_vectors(const Face_neighborhoods<TriangleMesh>& neighborhoods,
+template <typename FaceNeighborhoods, typename OutputMap>
+void write_face_vectors(const FaceNeighborhoods& neighborhoods,
                         const std::vector<Vec3>& values, OutputMap output)
 {
   using Vector = typename boost::property_traits<OutputMap>::value_type;
@@ -63,8 +63,8 @@ void write_face_vectors(const Face_neighborhoods<TriangleMesh>& neighborhoods,
 
 // Runs `kernel(i, neighbors of i, normals)` for every face i over the normals read from
 // `face_normals`, and writes the results into `output`.
-template <typename TriangleMesh, typename FaceNormalMap, typename OutputMap, typename Kernel>
-void filter_each_face(const Face_neighborhoods<TriangleMesh>& neighborhoods, FaceNormalMap face_normals,
+template <typename FaceNeighborhoods, typename FaceNormalMap, typename OutputMap, typename Kernel>
+void filter_each_face(const FaceNeighborhoods& neighborhoods, FaceNormalMap face_normals,
                       OutputMap output, const Kernel& kernel)
 {
   const std::vector<Vec3> normals = read_face_normals(neighborhoods, face_normals);

@@ -38,27 +38,18 @@ struct Smoothing_settings
   std::function<bool(double)> callback; // told the fraction done after each iteration; false stops
 };
 
-struct Smoothing_outcome
-{
-  unsigned int iterations = 0; // normal passes run
-  double sigma = 0;            // sigma of eq. 11 used by the feature-weighted filter
-  double spatial_sigma = 0;    // the bilateral filter's centroid-distance sigma
-  double range_sigma = 0;      // the bilateral filter's normal-difference sigma
-  double noise_level = 0;      // the estimated noise level (0 when the bound was given)
-  double displacement_bound = 0;
-};
-
 // The sigmas of the bilateral filter the user left automatic, from the input: the mean
 // distance between neighbouring centroids (as Zheng et al. 2011) and a multiple of the
 // median distance to the nearest neighbour normal, which measures the noise and not the
 // features (on a clean CAD mesh it is nearly 0, so the filter keeps it as it is).
 inline void choose_bilateral_sigmas(const Smoothing_settings& settings, const Compressed_rows& neighbors,
-                                    const Face_geometry& geometry, Filter_sigmas& sigmas)
+                                    const Face_geometry& geometry,
+                                    Feature_preserving_smoothing_result& sigmas)
 {
   if(!settings.spatial_sigma)
-    sigmas.spatial = mean_neighbor_centroid_distance(neighbors, geometry);
+    sigmas.spatial_sigma = mean_neighbor_centroid_distance(neighbors, geometry);
   if(!settings.range_sigma)
-    sigmas.range = automatic_range_sigma_factor * median_nearest_normal_distance(neighbors, geometry.normals);
+    sigmas.range_sigma = automatic_range_sigma_factor * median_nearest_normal_distance(neighbors, geometry.normals);
 }
 
 // The arrays one iteration works on, allocated in the first iteration and reused by the
@@ -78,7 +69,7 @@ struct Iteration_buffers
 template <typename ConcurrencyTag, typename TriangleMesh>
 void choose_displacement_bound(const Smoothing_settings& settings, const Working_mesh<TriangleMesh>& wm,
                                const Compressed_rows& neighbors, const Face_geometry& geometry,
-                               Smoothing_outcome& outcome)
+                               Feature_preserving_smoothing_result& outcome)
 {
   if(settings.displacement_bound)
   {
@@ -99,7 +90,7 @@ void choose_displacement_bound(const Smoothing_settings& settings, const Working
 // normals.
 template <typename ConcurrencyTag>
 void filter_normals(const Smoothing_settings& settings, const Compressed_rows& neighbors,
-                    const Filter_sigmas& sigmas, Iteration_buffers& buffers, std::vector<double>& measures)
+                    const Feature_preserving_smoothing_result& sigmas, Iteration_buffers& buffers, std::vector<double>& measures)
 {
   Face_geometry& geometry = buffers.geometry;
   filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, sigmas, measures, buffers.targets);
@@ -121,15 +112,13 @@ void filter_normals(const Smoothing_settings& settings, const Compressed_rows& n
 // The automatic sigma is chosen once, from the feature measures of the input. A
 // callback that returns false stops the loop after a complete iteration.
 template <typename ConcurrencyTag, typename TriangleMesh>
-Smoothing_outcome run_smoothing(Working_mesh<TriangleMesh>& wm, const Compressed_rows& neighbors,
+Feature_preserving_smoothing_result run_smoothing(Working_mesh<TriangleMesh>& wm, const Compressed_rows& neighbors,
                                 const Smoothing_settings& settings, std::vector<double>& measures)
 {
-  Smoothing_outcome outcome;
-  Filter_sigmas sigmas{settings.sigma.value_or(0.0), settings.spatial_sigma.value_or(0.0),
-                       settings.range_sigma.value_or(0.0)};
-  outcome.sigma = sigmas.feature;
-  outcome.spatial_sigma = sigmas.spatial;
-  outcome.range_sigma = sigmas.range;
+  Feature_preserving_smoothing_result outcome;
+  outcome.sigma = settings.sigma.value_or(0.0);
+  outcome.spatial_sigma = settings.spatial_sigma.value_or(0.0);
+  outcome.range_sigma = settings.range_sigma.value_or(0.0);
   const bool feature_weighted = settings.filter == Normal_filter::FEATURE_WEIGHTED;
   const double move_tolerance = settings.tolerance * wm.mean_edge_length;
 
@@ -156,10 +145,10 @@ Smoothing_outcome run_smoothing(Working_mesh<TriangleMesh>& wm, const Compressed
     if(choose_sigma || (settings.want_measures && !feature_weighted))
       compute_feature_measures<ConcurrencyTag>(neighbors, geometry.normals, measures);
     if(choose_sigma)
-      sigmas.feature = automatic_sigma(measures, geometry.normals);
+      outcome.sigma = automatic_sigma(measures, geometry.normals);
     if(it == 0 && settings.filter == Normal_filter::BILATERAL)
-      choose_bilateral_sigmas(settings, neighbors, geometry, sigmas);
-    filter_normals<ConcurrencyTag>(settings, neighbors, sigmas, buffers, measures);
+      choose_bilateral_sigmas(settings, neighbors, geometry, outcome);
+    filter_normals<ConcurrencyTag>(settings, neighbors, outcome, buffers, measures);
     double largest_move = 0;
     for(unsigned int step = 0; step < settings.vertex_steps; ++step)
     {
@@ -175,9 +164,6 @@ Smoothing_outcome run_smoothing(Working_mesh<TriangleMesh>& wm, const Compressed
                                                            buffers.squared_moves);
     }
     outcome.iterations = it + 1;
-    outcome.sigma = sigmas.feature;
-    outcome.spatial_sigma = sigmas.spatial;
-    outcome.range_sigma = sigmas.range;
     if(largest_move <= move_tolerance && settings.tolerance > 0)
       break;
     if(settings.callback && !settings.callback(double(it + 1) / settings.iterations))

@@ -4,8 +4,8 @@
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_WORKING_MESH_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_WORKING_MESH_H
 
-#include <CGAL/Polygon_mesh_processing/face_neighborhoods.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compressed_rows.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/face_fans.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/face_geometry.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
 
