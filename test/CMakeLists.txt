@@ -7,7 +7,8 @@ add_executable(fpsmooth_tests
   test_smoothing.cpp
   test_tool.cpp
   test_robustness.cpp
-  test_do_no_harm.cpp)
+  test_do_no_harm.cpp
+  test_face_statistics_lanes.cpp)
 target_link_libraries(fpsmooth_tests PRIVATE fpsmooth_tools GTest::gtest_main)
 target_compile_options(fpsmooth_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(fpsmooth_tests PRIVATE
@@ -26,3 +27,11 @@ if(FPSMOOTH_TEST_OPENMESH)
   set_source_files_properties(test_smoothing.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
 gtest_discover_tests(fpsmooth_tests DISCOVERY_TIMEOUT 60)
+
+# The lanes against the scalar path again, compiled with floating-point contraction on
+# (fused multiply-adds where the target has them), which the headers must survive: the
+# kernel headers turn contraction off for their own code (face_statistics_block.h).
+add_executable(fpsmooth_lane_tests_contracted test_face_statistics_lanes.cpp)
+target_link_libraries(fpsmooth_lane_tests_contracted PRIVATE FeaturePreservingSmoothing GTest::gtest_main)
+target_compile_options(fpsmooth_lane_tests_contracted PRIVATE -ffp-contract=fast)
+gtest_discover_tests(fpsmooth_lane_tests_contracted TEST_PREFIX "contracted." DISCOVERY_TIMEOUT 60)

@@ -15,6 +15,7 @@
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_FACE_STATISTICS_BLOCK_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_FACE_STATISTICS_BLOCK_H
 
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compiler_pragmas.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compressed_rows.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/normal_filters.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/sorting_network.h>
@@ -31,6 +32,8 @@
 #define CGAL_FPS_HAS_BLOCK_STATISTICS 1
 #include <immintrin.h>
 #endif
+
+CGAL_FPS_BEGIN_UNFUSED_ARITHMETIC
 
 namespace CGAL {
 namespace Polygon_mesh_processing {
@@ -248,5 +251,7 @@ inline void face_statistics_block(std::size_t first, const Compressed_rows& neig
 } // namespace internal
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
+
+CGAL_FPS_END_UNFUSED_ARITHMETIC
 
 #endif

@@ -8,6 +8,7 @@
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_NORMAL_FILTERS_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_NORMAL_FILTERS_H
 
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compiler_pragmas.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compressed_rows.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/sorting_network.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
@@ -16,6 +17,8 @@
 #include <cmath>
 #include <limits>
 #include <vector>
+
+CGAL_FPS_BEGIN_UNFUSED_ARITHMETIC
 
 namespace CGAL {
 namespace Polygon_mesh_processing {
@@ -244,5 +247,7 @@ inline Vec3 bilateral_normal(std::size_t i, Index_span neighbors, const std::vec
 } // namespace internal
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
+
+CGAL_FPS_END_UNFUSED_ARITHMETIC
 
 #endif

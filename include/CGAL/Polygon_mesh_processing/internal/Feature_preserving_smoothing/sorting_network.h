@@ -15,6 +15,8 @@
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_SORTING_NETWORK_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_SORTING_NETWORK_H
 
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compiler_pragmas.h>
+
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -85,7 +87,7 @@ template <std::size_t n, typename Value>
 void sort_by_network(Value* v)
 {
   static constexpr Comparator_list network = sorting_network(n);
-#pragma GCC unroll 256
+  CGAL_FPS_UNROLL_FULLY
   for(std::size_t c = 0; c < network.size; ++c)
   {
     const Value a = v[network.items[c].low], b = v[network.items[c].high];
