@@ -7,6 +7,7 @@
 // from a file with the same rows, so the results are the tool's.
 
 #include "feature_output.h"
+#include "filter_names.h"
 #include "metrics.h"
 #include "noise.h"
 
@@ -141,13 +142,6 @@ std::vector<bool> mask_of(const py::array& a, std::size_t count, const char* nam
   return mask;
 }
 
-const std::map<std::string, PMP::Normal_filter> filter_names = {
-  {"feature", PMP::Normal_filter::FEATURE_WEIGHTED},
-  {"mean", PMP::Normal_filter::MEAN},
-  {"median", PMP::Normal_filter::ANGLE_MEDIAN},
-  {"nearest", PMP::Normal_filter::NEAREST},
-  {"bilateral", PMP::Normal_filter::BILATERAL}};
-
 struct Smooth_arguments
 {
   std::optional<unsigned int> iterations, normal_passes, vertex_steps;
@@ -230,8 +224,8 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
   a.displacement_bound = displacement_bound;
   if(filter)
   {
-    const auto named = filter_names.find(*filter);
-    if(named == filter_names.end())
+    const auto named = fpsmooth::filter_names().find(*filter);
+    if(named == fpsmooth::filter_names().end())
       throw py::value_error("filter must be one of feature, mean, median, nearest, bilateral, not '" + *filter + "'");
     a.filter = named->second;
   }

@@ -5,6 +5,7 @@
 
 #include "demo_cube.h"
 #include "feature_output.h"
+#include "filter_names.h"
 #include "mesh_io.h"
 #include "metrics.h"
 #include "noise.h"
@@ -43,13 +44,6 @@ namespace dp = PMP::denoising_parameters;
 using namespace fpsmooth;
 
 namespace {
-
-const std::map<std::string, PMP::Normal_filter> filter_names = {
-  {"feature", PMP::Normal_filter::FEATURE_WEIGHTED},
-  {"mean", PMP::Normal_filter::MEAN},
-  {"median", PMP::Normal_filter::ANGLE_MEDIAN},
-  {"nearest", PMP::Normal_filter::NEAREST},
-  {"bilateral", PMP::Normal_filter::BILATERAL}};
 
 struct Smooth_options
 {
@@ -242,7 +236,7 @@ int run_demo(const std::string& dir)
   {
     Mesh mesh = noisy;
     Smooth_options o;
-    o.filter = filter_names.at(name);
+    o.filter = fpsmooth::filter_names().at(name);
     o.quiet = true;
     const auto start = std::chrono::steady_clock::now();
     smooth_mesh(mesh, o);
@@ -303,7 +297,7 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
   Smooth_options& so = a->options;
   smooth->add_option("IN", a->in, "input mesh (.off, .obj, .ply, .stl)")->required();
   smooth->add_option("OUT", a->out, "output mesh; its extension sets the format")->required();
-  smooth->add_option("--filter", a->filter, "normal filter")->check(CLI::IsMember(filter_names))
+  smooth->add_option("--filter", a->filter, "normal filter")->check(CLI::IsMember(fpsmooth::filter_names()))
     ->capture_default_str();
   smooth->add_option("--iterations", so.iterations, "normal-filter passes")->check(CLI::Range(1u, 1000000u))
     ->capture_default_str();
@@ -342,7 +336,7 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
   smooth->add_flag("--triangulate", a->triangulate, "split polygons into triangles instead of refusing them");
   smooth->add_flag("--quiet", so.quiet, "no progress or summary on stderr");
   smooth->callback([a, &command] {
-    a->options.filter = filter_names.at(a->filter);
+    a->options.filter = fpsmooth::filter_names().at(a->filter);
     if(a->unbounded)
       a->options.displacement_bound = std::numeric_limits<double>::infinity();
     command = [a] { return run_smooth(a->in, a->out, a->in_place, a->triangulate, a->options); };

@@ -6,6 +6,8 @@ add_executable(fpsmooth_tests
   test_building_blocks.cpp
   test_smoothing.cpp
   test_tool.cpp
+  test_reading.cpp
+  test_metrics.cpp
   test_robustness.cpp
   test_do_no_harm.cpp
   test_face_statistics_lanes.cpp)
@@ -13,7 +15,8 @@ target_link_libraries(fpsmooth_tests PRIVATE fpsmooth_tools GTest::gtest_main)
 target_compile_options(fpsmooth_tests PRIVATE -Wall -Wextra)
 target_compile_definitions(fpsmooth_tests PRIVATE
   FPSMOOTH_BINARY="$<TARGET_FILE:fpsmooth>"
-  FPSMOOTH_TEST_DATA="${FPS_TEST_DATA}/data/meshes")
+  FPSMOOTH_TEST_DATA="${FPS_TEST_DATA}/data/meshes"
+  FPSMOOTH_FUZZ_CORPUS="${CMAKE_SOURCE_DIR}/fuzz/corpus")
 add_dependencies(fpsmooth_tests fpsmooth)
 # any FaceGraph: the smoothing is tested on an OpenMesh TriMesh too (Debian libopenmesh-dev)
 option(FPSMOOTH_TEST_OPENMESH "Test on OpenMesh's TriMesh as well" ON)

@@ -1,0 +1,402 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The reader (src/mesh_io.cpp) called directly: every guard of doc/robustness.md refuses
+// its file with a File_error naming the file and the reason, repairs are reported, and
+// every file of fuzz/corpus/ is read or refused cleanly. The flat soup check against
+// CGAL's. (The tool's exit codes and messages: test_tool.cpp.)
+
+#include "mesh_io.h"
+#include "soup_check.h"
+#include "temporary_folder.h"
+#include "test_meshes.h"
+
+#include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using fpsmooth::Mesh;
+using test_meshes::Point;
+
+namespace {
+
+class Reading : public Temporary_folder_test
+{
+protected:
+  // reads `name` from the test folder; `repairs` receives what was repaired, one line each
+  Mesh read(const std::string& name, bool triangulate = false, std::string* repairs = nullptr) const
+  {
+    fpsmooth::Read_options options;
+    options.triangulate = triangulate;
+    options.report_repair = [repairs](const std::string& what) {
+      if(repairs)
+        *repairs += what + "\n";
+    };
+    return fpsmooth::read_triangle_mesh(path(name), options);
+  }
+
+  // reading `name` must throw a File_error naming the file and `reason`, in one line
+  void expect_refused(const std::string& name, const std::string& reason, bool triangulate = false) const
+  {
+    try
+    {
+      read(name, triangulate);
+      ADD_FAILURE() << name << " was read";
+    }
+    catch(const fpsmooth::File_error& e)
+    {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(name), std::string::npos) << what;
+      EXPECT_NE(what.find(reason), std::string::npos) << what;
+      EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+    }
+  }
+};
+std::string big_endian(std::int32_t value)
+{
+  const auto u = std::uint32_t(value);
+  return {char(u >> 24), char(u >> 16), char(u >> 8), char(u)};
+}
+std::string big_endian_float(float value)
+{
+  std::int32_t bits;
+  std::memcpy(&bits, &value, 4);
+  return big_endian(bits);
+}
+// a binary OFF triangle whose face claims `face_size` indices
+std::string binary_off_triangle(std::int32_t vertices, std::int32_t faces, std::int32_t face_size)
+{
+  std::string s = "OFF BINARY\n" + big_endian(vertices) + big_endian(faces) + big_endian(0);
+  for(float c : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f})
+    s += big_endian_float(c);
+  return s + big_endian(face_size) + big_endian(0) + big_endian(1) + big_endian(2) + big_endian(0);
+}
+
+} // namespace
+
+TEST_F(Reading, EmptyFile)
+{
+  write("empty.off", "");
+  expect_refused("empty.off", "is empty");
+}
+TEST_F(Reading, BinaryGarbage)
+{
+  write("garbage.off", std::string("\x01\x02\xff\xfe garbage \x00\x7f", 16));
+  expect_refused("garbage.off", "malformed");
+}
+TEST_F(Reading, TruncatedFile)
+{
+  write("truncated.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n");
+  expect_refused("truncated.off", "malformed or truncated");
+  // a COFF file that ends early made CGAL read colours past the end (a fuzzer find)
+  write("colors.off", "COFF!2 2 0\n");
+  expect_refused("colors.off", "promises 2 vertices and the file ends after 0");
+  write("faces.off", "COFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  expect_refused("faces.off", "promises 2 faces and the file ends after 1");
+}
+TEST_F(Reading, NanCoordinate)
+{
+  write("nan.obj", "v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n");
+  expect_refused("nan.obj", "nan.obj: ");
+}
+TEST_F(Reading, InfiniteCoordinate)
+{
+  write("inf.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1e999 0\n3 0 1 2\n");
+  expect_refused("inf.off", "inf.off: ");
+}
+TEST_F(Reading, IndexOutOfRange)
+{
+  write("index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
+  expect_refused("index.off", "index.off: ");
+}
+TEST_F(Reading, QuadFace)
+{
+  write("quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
+  expect_refused("quad.off", "only triangle meshes");
+}
+TEST_F(Reading, NonManifoldEdgeIsRepairedAndSaidSo)
+{
+  write("fin.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
+  std::string repairs;
+  EXPECT_EQ(read("fin.off", false, &repairs).num_faces(), 3u);
+  EXPECT_NE(repairs.find("not a clean oriented manifold mesh, repaired"), std::string::npos) << repairs;
+  EXPECT_NE(repairs.find("points added to split non-manifold vertices"), std::string::npos) << repairs;
+}
+TEST_F(Reading, NonManifoldVertexIsSplit)
+{
+  // a bow tie: two triangles sharing vertex 0 only
+  write("bowtie.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n3 0 1 2\n3 0 3 4\n");
+  std::string repairs;
+  EXPECT_EQ(read("bowtie.off", false, &repairs).num_vertices(), 6u);
+  EXPECT_NE(repairs.find("1 point added to split non-manifold vertices"), std::string::npos) << repairs;
+}
+TEST_F(Reading, InconsistentOrientationIsRepaired)
+{
+  write("flip.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 2 3\n");
+  std::string repairs;
+  read("flip.off", false, &repairs);
+  EXPECT_NE(repairs.find("faces oriented consistently"), std::string::npos) << repairs;
+}
+TEST_F(Reading, UnrepairableInputIsRefused)
+{
+  write("degenerate.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 0 1\n3 2 2 2\n");
+  expect_refused("degenerate.off", "could not be repaired");
+}
+TEST_F(Reading, PolygonsAreTriangulatedOnRequest)
+{
+  write("quads.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0.2\nf 1 2 3 4\nf 2 5 6 3\n");
+  std::string repairs;
+  EXPECT_EQ(read("quads.obj", true, &repairs).num_faces(), 4u);
+  EXPECT_NE(repairs.find("triangulated its polygons: 2 faces became 4 triangles"), std::string::npos) << repairs;
+  // a corner on a straight side (collinear with its neighbours) is still a simple polygon
+  write("side.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 2 1 0\nv 0 1 0\nf 1 2 3 4 5\n");
+  EXPECT_EQ(read("side.obj", true).num_faces(), 3u);
+}
+TEST_F(Reading, PolygonsThatCannotBeTriangulatedAreRefused)
+{
+  // reduced from fuzzer finds that CGAL's triangulate_faces does not survive: polygons
+  // whose projection crosses itself, and a polygon with collinear corners (no area)
+  write("crossing.obj", "v 1 1 1\nv 1 -1 -24\nv -1 1 1\nv -1 -1 1\nv 1 -1 -2\nv 1 -1 -24\n"
+                        "f 1 2 3 4\nf 1 4 3 5 6\n");
+  expect_refused("crossing.obj", "is not a simple polygon", true);
+  write("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nv 0 1 0\nf 1 2 3 4\nf 1 4 5\n");
+  expect_refused("flat.obj", "is not a simple polygon (no area", true);
+  // simple when seen along the y axis, crossing itself along its normal, as
+  // triangulate_faces projects it (a campaign find: a null face in the triangulation)
+  write("skew.obj", "v 1 1 1\nv -1 -1 1\nv 0 1 0\nv -3 3 -1\nv 1 -1 -1\nf 1 2 3 4 5\n");
+  expect_refused("skew.obj", "face 0 is not a simple polygon", true);
+}
+TEST_F(Reading, ValidMeshKeepsCoincidentAndUnreferencedVertices)
+{
+  // vertex 4 sits on vertex 0 (a seam), vertex 5 is referenced by no face
+  write("seam.off", "OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 0\n9 9 9\n3 0 1 2\n3 2 1 4\n");
+  std::string repairs;
+  const Mesh mesh = read("seam.off", false, &repairs);
+  EXPECT_EQ(repairs, "");
+  EXPECT_EQ(mesh.num_vertices(), 6u);
+  EXPECT_EQ(mesh.point(Mesh::Vertex_index(5)), Point(9, 9, 9));
+}
+TEST_F(Reading, MixedLineEndingsAreRead)
+{
+  write("crlf.off", "OFF\r\n3 1 0\r\n0 0 0\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n");
+  EXPECT_NO_THROW(read("crlf.off"));
+}
+TEST_F(Reading, AbsurdCountsAreRefusedWithoutAllocating)
+{
+  // CGAL's OFF reader would allocate what these promise (10^9 faces: 23 GB)
+  write("huge.off", "OFF\n1000000000000 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  expect_refused("huge.off", "more than a file of 48 bytes can hold");
+  write("faces.off", "OFF\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  expect_refused("faces.off", "promises 3 vertices and 1000000000 faces");
+  write("face_size.off", "OFF\n3 1 0\n0 0 0 # a comment\n\n1 0 0\n0 1 0\n1000000000 0 1 2\n");
+  expect_refused("face_size.off", "OFF face 0 promises 1000000000 vertices and lists 3");
+  write("negative.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-3 0 1 2\n");
+  expect_refused("negative.off", "negative.off: is malformed");
+  write("huge.ply", "ply\nformat ascii 1.0\nelement vertex 1000000000000\nproperty float x\nproperty float y\n"
+                    "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n"
+                    "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  expect_refused("huge.ply", "huge.ply: ");
+  std::string stl(80, '\0');
+  stl += std::string("\xff\xff\xff\x7f", 4) + std::string(50, '\0');
+  write("huge.stl", stl);
+  expect_refused("huge.stl", "huge.stl: ");
+}
+
+TEST_F(Reading, PlyListsWith32BitCountsAreRefused)
+{
+  // one list claiming 4 x 10^9 entries made CGAL's reader fill 16 GB (a fuzzer find)
+  write("uint.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                    "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n"
+                    "0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n");
+  expect_refused("uint.ply", "with a count of type 'uint'");
+}
+TEST_F(Reading, PlyPropertiesOfUnknownTypeAreRefused)
+{
+  // CGAL drops such a property silently; an element left without properties then loops
+  // over its count without reading (a fuzzer find)
+  write("unknown.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                       "property float z\nelement junk 9\nproperty doubl w\nelement face 1\n"
+                       "property list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  expect_refused("unknown.ply", "has the unknown type 'doubl'");
+}
+TEST_F(Reading, BinaryOffCountsAreChecked)
+{
+  write("ok.off", binary_off_triangle(3, 1, 3));
+  EXPECT_NO_THROW(read("ok.off"));
+  // a face promising 2 * 10^9 indices made CGAL's reader fill 16 GB
+  write("face.off", binary_off_triangle(3, 1, 2000000000));
+  expect_refused("face.off", "binary OFF face 0 promises 2000000000 vertices");
+  write("vertices.off", binary_off_triangle(2000000000, 1, 3));
+  expect_refused("vertices.off", "promises 2000000000 vertices and 1 faces");
+  // CGAL scans keywords byte by byte: a NUL ends "OFF" and "BINARY" as a space would, and
+  // the rest of the BINARY line is skipped (a fuzzer find: 117 million vertices, 2.8 GB)
+  write("nul.off", std::string("OFF\0BINARY\0junk\n", 16) + big_endian(0x07070707) + big_endian(1) + big_endian(0));
+  expect_refused("nul.off", "promises 117901063 vertices and 1 faces");
+  write("nul_ok.off", std::string("OFF\0BINARY\0junk\n", 16) + binary_off_triangle(3, 1, 3).substr(11));
+  EXPECT_NO_THROW(read("nul_ok.off"));
+  // the dimension of an nOFF header comes before the counts
+  write("dimension.off", "nOFF\n3\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  expect_refused("dimension.off", "promises 3 vertices and 1000000000 faces");
+}
+TEST_F(Reading, OffColoursAndTexturesAreChecked)
+{
+  // CGAL 5.5 reads COFF colours and STOFF textures past the end of a short record (fuzzer finds)
+  const std::string faces = "3 0 1 2\n";
+  write("colors.off", "COFF\n3 1 0\n0 0 0 255 0 0\n1 0 0 0 255 0 255\n0 1 0 7\n" + faces);
+  EXPECT_NO_THROW(read("colors.off"));
+  write("two.off", "COFF\n3 1 0\n0 0 0 255 0\n1 0 0\n0 1 0\n" + faces);
+  expect_refused("two.off", "OFF vertex 0 has 2 colour components");
+  write("short.off", "COFF\n3 1 0\n0 0\n1 0 0\n0 1 0\n" + faces);
+  expect_refused("short.off", "OFF vertex 0 has 2 numbers, fewer than its header promises");
+  write("later.off", "COFF\n3 1 0\n0 0 0 1 1 1\n1 0 0\n0 1 0\n" + faces);
+  expect_refused("later.off", "OFF vertex 1 has 0 colour components");
+  write("index.off", "COFF\n3 1 0\n0 0 0 -4\n1 0 0 -4\n0 1 0 -4\n" + faces);
+  expect_refused("index.off", "OFF vertex 0 has 1 colour components");
+  write("face.off", "COFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 9 9\n");
+  expect_refused("face.off", "OFF face 0 has 2 colour components");
+  write("texture.off", "STOFF\n 5 0\n1\x07\x1f""char\x07\x07""3d\n");
+  expect_refused("texture.off", "has texture coordinates (an ST header)");
+  // CGAL reads the counts as integers: "0+1" is two of them, so this header is complete
+  write("texture_counts.off", "STOFF\n 5 0+1\x07\x1f""char\x07\x07""3d");
+  expect_refused("texture_counts.off", "has texture coordinates (an ST header)");
+  write("counts.off", "OFF\n3 1+0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_NO_THROW(read("counts.off"));
+}
+TEST_F(Reading, HugeIndexIsRefused)
+{
+  write("index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 123456789012345678\n");
+  expect_refused("index.obj", "index.obj: ");
+}
+
+TEST(SoupCheck, AgreesWithCgalOnRandomAndStructuredSoups)
+{
+  // the flat check must answer as PMP::is_polygon_soup_a_polygon_mesh() does, or
+  // polygon_soup_to_polygon_mesh() would be fed a soup it cannot build
+  using Polygons = std::vector<std::vector<std::size_t>>;
+  std::mt19937 engine(5);
+  std::size_t meshes = 0;
+  const auto expect_agreement = [&](const Polygons& polygons, std::size_t points) {
+    const bool cgal = CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons);
+    EXPECT_EQ(fpsmooth::is_polygon_soup_a_polygon_mesh(polygons, points), cgal);
+    meshes += cgal ? 1 : 0;
+  };
+  // pieces of an octahedron (a closed manifold), possibly flipped, doubled or glued at a vertex
+  const Polygons octahedron = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
+  for(int trial = 0; trial < 4000; ++trial)
+  {
+    Polygons soup;
+    for(const auto& f : octahedron)
+      if(engine() % 4 != 0 || trial % 2 == 0)
+        soup.push_back(f);
+    if(engine() % 3 == 0 && !soup.empty())
+    {
+      auto& flipped = soup[engine() % soup.size()];
+      std::reverse(flipped.begin(), flipped.end());
+    }
+    if(engine() % 4 == 0 && !soup.empty())
+    {
+      const std::vector<std::size_t> doubled = soup[engine() % soup.size()];
+      soup.push_back(doubled);
+    }
+    if(engine() % 4 == 0) // a second octahedron sharing vertex 4 (a bowtie) or not
+    {
+      const std::size_t shift = engine() % 2 == 0 ? 5 : 6;
+      for(const auto& f : octahedron)
+      {
+        std::vector<std::size_t> g;
+        for(std::size_t v : f)
+          g.push_back(v == 4 && shift == 5 ? 4 : v + 6);
+        soup.push_back(g);
+      }
+    }
+    if(engine() % 5 == 0) // a random polygon, maybe a quad, maybe with a repeated vertex
+    {
+      std::vector<std::size_t> g(3 + engine() % 2);
+      for(auto& v : g)
+        v = engine() % 12;
+      soup.push_back(g);
+    }
+    expect_agreement(soup, 12);
+  }
+  EXPECT_GT(meshes, 500u); // both answers occur often
+  // a fan of 200 triangles around vertex 0 (the sorted path of the check), then cut open
+  Polygons fan;
+  for(std::size_t k = 0; k < 200; ++k)
+    fan.push_back({0, 1 + k, 1 + (k + 1) % 200});
+  expect_agreement(fan, 201);
+  fan.erase(fan.begin() + 50);
+  expect_agreement(fan, 201);
+  fan.erase(fan.begin() + 120);
+  expect_agreement(fan, 201);
+}
+
+// Every input the fuzzer kept (fuzz/corpus/: its seeds and a file for each cause it
+// found, named after it) goes through what fuzz/fuzz_read_smooth.cpp does with it: the
+// first byte picks the format and --triangulate, the rest is the file; what is read is
+// smoothed. Each must be read into finite positions or refused with a File_error naming
+// the file, never crash or throw anything else (the sanitizers run the same in CI).
+class Fuzz_corpus : public ::testing::TestWithParam<std::string>
+{};
+
+std::vector<std::string> corpus_files()
+{
+  std::vector<std::string> files;
+  for(const auto& entry : fs::directory_iterator(FPSMOOTH_FUZZ_CORPUS))
+    if(entry.is_regular_file())
+      files.push_back(entry.path().filename().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST_P(Fuzz_corpus, IsReadOrRefusedCleanly)
+{
+  std::ifstream in(std::string(FPSMOOTH_FUZZ_CORPUS) + "/" + GetParam(), std::ios::binary);
+  const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(data.empty());
+  static const char* const extensions[] = {".off", ".obj", ".ply", ".stl"};
+  const unsigned char selector = static_cast<unsigned char>(data[0]);
+  const fs::path file = fs::temp_directory_path() / ("fpsmooth_corpus_" + std::to_string(::getpid()) + "_" +
+                                                     GetParam() + extensions[selector % 4]);
+  std::ofstream(file, std::ios::binary) << data.substr(1);
+  fpsmooth::Read_options options;
+  options.triangulate = (selector & 4) != 0;
+  try
+  {
+    Mesh mesh = fpsmooth::read_triangle_mesh(file.string(), options);
+    EXPECT_TRUE(mesh.is_valid(false));
+    CGAL::Polygon_mesh_processing::feature_preserving_smoothing(mesh, CGAL::parameters::number_of_iterations(3));
+    for(auto v : mesh.vertices())
+      for(int k = 0; k < 3; ++k)
+        EXPECT_TRUE(std::isfinite(mesh.point(v)[k]));
+  }
+  catch(const fpsmooth::File_error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find(file.filename().string()), std::string::npos) << e.what();
+  }
+  fs::remove(file);
+}
+
+INSTANTIATE_TEST_SUITE_P(Corpus, Fuzz_corpus, ::testing::ValuesIn(corpus_files()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = info.param;
+                           for(char& c : name)
+                             if(!std::isalnum(static_cast<unsigned char>(c)))
+                               c = '_';
+                           return name;
+                         });
