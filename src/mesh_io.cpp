@@ -69,8 +69,8 @@ std::string token_count(double count)
   return buffer;
 }
 
-// Headers CGAL 5.5's PLY reader does not survive, all found by fuzzing, are refused before
-// CGAL sees them: a "property" before any "element" (it indexes the last element of an
+// Headers CGAL 5.5's PLY reader does not survive are refused before CGAL sees them
+// (fuzz/corpus/ply_*): a "property" before any "element" (it indexes the last element of an
 // empty list), vertex coordinates x, y, z of a type other than float or double (it
 // dereferences a failed cast), an element count that is not a plain number or belongs to
 // an element without properties (it reads "-5" as 2^64 - 5 and loops over items that
@@ -166,8 +166,8 @@ std::int64_t read_big_endian_int32(std::istream& in)
 }
 
 // What the header of an OFF file announces, scanned as CGAL 5.5's File_header_OFF scans
-// it: character by character, not word by word (a fuzzer find: "OFF\0BINARY\0..." is a
-// binary header to CGAL, one word to a word reader).
+// it: character by character, not word by word ("OFF\0BINARY\0..." is a binary header to
+// CGAL, one word to a word reader: fuzz/corpus/off_binary_keyword_after_nul).
 struct Off_header
 {
   bool recognised = false; // an OFF or SKEL keyword: CGAL goes on to read counts
@@ -281,7 +281,7 @@ std::vector<double> off_record_numbers(const std::string& record)
 
 // CGAL 5.5 reads the colour of a COFF record from the numbers left after the coordinates
 // (or the indices) without checking how many there are, and once one record has a colour
-// it reads one from every later record (fuzzer finds): the colour must be 3 or 4
+// it reads one from every later record (fuzz/corpus/off_coff_truncated_records): the colour must be 3 or 4
 // components, or one index into its 149-entry colour map, on every record after the first
 // coloured one.
 void check_off_color(const std::string& path, const std::string& what, const std::vector<double>& numbers,
@@ -298,8 +298,8 @@ void check_off_color(const std::string& path, const std::string& what, const std
 }
 
 // CGAL 5.5 reads a missing COFF record as one with a huge number of colour entries and
-// reads them past the end (a fuzzer find): a file that ends before its records do is
-// refused here, whatever its header.
+// reads them past the end (fuzz/corpus/off_coff_truncated_records): a file that ends
+// before its records do is refused here, whatever its header.
 [[noreturn]] void throw_truncated(const std::string& path, const std::string& what, std::size_t promised,
                                   std::size_t found)
 {
@@ -342,8 +342,8 @@ void check_off_records(const std::string& path, std::istream& in, const Off_head
 }
 
 // CGAL 5.5's OFF reader allocates what the file's counts promise before reading it: one
-// face list per announced face, one index per announced face size (measured: a 60-byte
-// header promising 10^9 faces took 23 GB and 89 s). Every count must fit in the file: the
+// face list per announced face, one index per announced face size (doc/robustness.md:
+// gigabytes for a header of a few bytes). Every count must fit in the file: the
 // vertex and face counts, and each face's size in the indices its line actually holds.
 void check_off_counts(const std::string& path)
 {
@@ -354,11 +354,11 @@ void check_off_counts(const std::string& path)
     return; // not an OFF header: CGAL's reader refuses it
   if(header.binary)
     return check_binary_off_counts(path, in, header, file_size);
-  if(header.textures) // before the counts: a truncated header must not skip this (a fuzzer find)
+  if(header.textures) // before the counts: a truncated header must not skip this (off_texture_short_record)
     throw File_error(path, "has texture coordinates (an ST header), which CGAL 5.5's OFF reader reads from "
                            "uninitialised indices; remove the ST prefix and the texture columns");
-  // the counts as CGAL reads them, one integer at a time ("5 0+1" is 5, 0 and +1; a fuzzer
-  // find: read as words, it looked like two counts); wider than CGAL's int, so that a
+  // the counts as CGAL reads them, one integer at a time ("5 0+1" is 5, 0 and +1, not two
+  // counts: fuzz/corpus/off_stoff_counts_run_together); wider than CGAL's int, so that a
   // count past its range gets the message below
   long long counts[3] = {0, 0, 0};
   for(int k = header.dimensional ? -1 : 0; k < (header.edges ? 3 : 2); ++k)
@@ -490,9 +490,9 @@ bool write_mesh_stream(const Mesh& mesh, const std::string& path, const std::str
 
 // Whether face `f` is a simple polygon as CGAL's triangulate_faces sees it: projected
 // along its compute_face_normal(), with the orientation predicate of
-// Projection_traits_3 that the constrained triangulation uses (a fuzzer find: a
-// non-planar pentagon simple when seen along a coordinate axis crosses itself along its
-// normal, and the triangulation dereferences a null face). Edges that touch, overlap or
+// Projection_traits_3 that the constrained triangulation uses (a non-planar pentagon
+// simple when seen along a coordinate axis crosses itself along its normal, and the
+// triangulation dereferences a null face: fuzz/corpus/obj_triangulate_skew_pentagon). Edges that touch, overlap or
 // cross, and corners that fold back, make it not simple; so does a null normal.
 bool is_simple_polygon(const Mesh& mesh, Mesh::Face_index f)
 {
@@ -531,10 +531,11 @@ bool is_simple_polygon(const Mesh& mesh, Mesh::Face_index f)
 }
 
 // Splits the polygons of `mesh` into triangles with CGAL's triangulate_faces, after
-// refusing what it does not survive (all found by fuzzing): a polygon that is not simple
-// in its own plane (no area, or edges crossing) breaks or throws in its projected
-// triangulation; two polygons sharing two edges can both get the same diagonal, which
-// leaves an invalid halfedge structure.
+// refusing what it does not survive: a polygon that is not simple in its own plane (no
+// area, or edges crossing) breaks or throws in its projected triangulation
+// (fuzz/corpus/obj_triangulate_crossing_polygon); two polygons sharing two edges can both
+// get the same diagonal, which leaves an invalid halfedge structure
+// (obj_triangulate_duplicate_diagonal).
 void triangulate_polygons(const std::string& path, Mesh& mesh)
 {
   for(auto f : mesh.faces())

@@ -12,9 +12,9 @@ namespace fpsmooth {
 // an oriented manifold polygon mesh, with the answer of CGAL's
 // PMP::is_polygon_soup_a_polygon_mesh(): every polygon has at least three distinct
 // vertices, no oriented edge is used twice, and the polygons around every vertex form a
-// single fan. CGAL's check builds a std::set of edges and a vector per vertex (measured:
-// 450 bytes per face, 373 MB for 830 thousand faces, the peak of a whole smoothing run);
-// this one sorts packed edges and walks flat corner lists, about 60 bytes per face.
+// single fan. CGAL's check builds a std::set of edges and a vector per vertex, the peak of
+// memory of a whole smoothing run; this one sorts packed edges and walks flat corner
+// lists (doc/performance.md, "Measurements behind the code").
 bool is_polygon_soup_a_polygon_mesh(const std::vector<std::vector<std::size_t>>& polygons,
                                     std::size_t number_of_points);
 

@@ -329,7 +329,7 @@ TEST(FeatureMeasureEq7Eq8, MedianDeviationIsEq7ForEverySize)
     for(double d : sorted)
       expected += (d - median) * (d - median);
     expected /= double(n);
-    EXPECT_NEAR(fps::median_deviation(distances), expected, 1e-15) << n;
+    EXPECT_NEAR(fps::median_deviation(distances.data(), distances.size()), expected, 1e-15) << n;
     EXPECT_EQ(distances.size(), n);
   }
 }

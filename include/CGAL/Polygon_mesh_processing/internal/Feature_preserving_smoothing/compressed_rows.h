@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -32,6 +33,10 @@ class Compressed_rows
 {
 public:
   Compressed_rows() : offsets_(1, 0) {}
+  // the rows items[offsets[i] .. offsets[i + 1]); offsets starts at 0 and ends at items.size()
+  Compressed_rows(std::vector<std::size_t> offsets, std::vector<Index> items)
+    : offsets_(std::move(offsets)), items_(std::move(items))
+  {}
 
   // appends a row made of [first, last)
   template <typename Iterator>

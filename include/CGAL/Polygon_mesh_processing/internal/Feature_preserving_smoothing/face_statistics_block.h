@@ -41,8 +41,9 @@ namespace internal {
 namespace Feature_preserving_smoothing {
 
 // Faces per block: as many doubles as one SIMD register of the target holds. Without
-// AVX, one face at a time: blocks of two faces in SSE2 registers were measured 1.6 times
-// slower than face_statistics() (its selects cost three instructions each there).
+// AVX, one face at a time: blocks of two faces in SSE2 registers are slower than
+// face_statistics(), whose selects cost three instructions each there
+// (doc/performance.md, "Measurements behind the code").
 #if defined(__AVX512F__)
 constexpr std::size_t statistics_lanes = 8;
 #elif defined(__AVX__)
@@ -143,43 +144,57 @@ struct Lane_sums
   Block distance[width];        // eq. 8, +inf past the usable ones
 };
 
+// The faces of one block, lane by lane: their rows, their own normals and areas.
+struct Block_faces
+{
+  Index_span rows[statistics_lanes];
+  Block nx, ny, nz, area, row_sizes;
+  std::size_t longest = 0; // the longest row
+};
+
+inline Block_faces load_block(std::size_t first, const Compressed_rows& neighbors, const std::vector<Vec3>& normals,
+                              const std::vector<double>& areas)
+{
+  Block_faces b;
+  for(std::size_t l = 0; l < statistics_lanes; ++l)
+  {
+    b.rows[l] = neighbors.row(first + l);
+    b.longest = (std::max)(b.longest, b.rows[l].size());
+    b.row_sizes[l] = double(b.rows[l].size());
+    const Vec3& ni = normals[first + l];
+    b.nx[l] = ni.x, b.ny[l] = ni.y, b.nz[l] = ni.z;
+    b.area[l] = areas[first + l];
+  }
+  return b;
+}
+
+// Step 1, gather and sum: the walk over N(T) of every lane, neighbour k of all lanes at
+// once (a lane past the end of its row gathers its own face, unusable): the sums of
+// eqs. 2-3, the nearest normal of eq. 9 and the distances of eq. 8.
 template <std::size_t width>
-void block_statistics(std::size_t first, const Compressed_rows& neighbors, const std::vector<Vec3>& normals,
-                      const std::vector<double>& areas, Face_statistics* out)
+Lane_sums<width> walk_neighborhoods(std::size_t first, const Block_faces& b, const std::vector<Vec3>& normals,
+                                    const std::vector<double>& areas)
 {
   constexpr std::size_t L = statistics_lanes;
   const Block infinity = broadcast(std::numeric_limits<double>::infinity());
-  Index_span rows[L];
-  Index self[L];
-  Block nx, ny, nz, a, row_sizes;
-  std::size_t longest = 0;
-  for(std::size_t l = 0; l < L; ++l)
-  {
-    self[l] = Index(first + l);
-    rows[l] = neighbors.row(first + l);
-    longest = (std::max)(longest, rows[l].size());
-    row_sizes[l] = double(rows[l].size());
-    const Vec3& ni = normals[first + l];
-    nx[l] = ni.x, ny[l] = ni.y, nz[l] = ni.z;
-    a[l] = areas[first + l];
-  }
   Lane_sums<width> sums;
-  sums.sx = a * nx, sums.sy = a * ny, sums.sz = a * nz;
-  sums.total_area = a;
+  sums.sx = b.area * b.nx, sums.sy = b.area * b.ny, sums.sz = b.area * b.nz;
+  sums.total_area = b.area;
   sums.best = broadcast((std::numeric_limits<double>::max)());
   sums.nearest_slot = broadcast(-1.0);
   sums.count = Block{};
-  for(std::size_t k = 0; k < longest; ++k)
+  for(std::size_t k = 0; k < b.longest; ++k)
   {
     Lane_indices j;
     for(std::size_t l = 0; l < L; ++l)
-      j.face[l] = std::int32_t(k < rows[l].size() ? rows[l].begin()[k] : self[l]);
-    const Gathered_neighbor g = gather_neighbor(j, broadcast(double(k)) < row_sizes ? broadcast(1.0) : Block{}, normals, areas);
+      j.face[l] = std::int32_t(k < b.rows[l].size() ? b.rows[l].begin()[k] : Index(first + l));
+    const Block in_row = broadcast(double(k)) < b.row_sizes ? broadcast(1.0) : Block{};
+    const Gathered_neighbor g = gather_neighbor(j, in_row, normals, areas);
     sums.sx = g.usable ? sums.sx + g.area * g.x : sums.sx;
     sums.sy = g.usable ? sums.sy + g.area * g.y : sums.sy;
     sums.sz = g.usable ? sums.sz + g.area * g.z : sums.sz;
     sums.total_area = g.usable ? sums.total_area + g.area : sums.total_area;
-    const Block dx = nx - g.x, dy = ny - g.y, dz = nz - g.z;
+    const Block dx = b.nx - g.x, dy = b.ny - g.y, dz = b.nz - g.z;
     const Block d = dx * dx + dy * dy + dz * dz;
     const Block_mask closer = g.usable & (d < sums.best);
     sums.best = closer ? d : sums.best;
@@ -187,12 +202,19 @@ void block_statistics(std::size_t first, const Compressed_rows& neighbors, const
     sums.distance[k] = g.usable ? square_root(d) : infinity;
     sums.count = g.usable ? sums.count + 1.0 : sums.count;
   }
-  for(std::size_t k = longest; k < width; ++k)
+  for(std::size_t k = b.longest; k < width; ++k)
     sums.distance[k] = infinity;
-  sort_by_network<width>(sums.distance); // lane by lane
+  return sums;
+}
 
+// Step 2, the median: eq. 8's mean squared deviation of the distances from their lower
+// median (eq. 7), after sorting every lane's distances by the network.
+template <std::size_t width>
+Block median_deviations(Lane_sums<width>& sums, std::size_t longest)
+{
+  sort_by_network<width>(sums.distance); // lane by lane
   Block median;
-  for(std::size_t l = 0; l < L; ++l)
+  for(std::size_t l = 0; l < statistics_lanes; ++l)
   {
     const std::size_t count = std::size_t(sums.count[l]);
     median[l] = sums.distance[count == 0 ? 0 : (count - 1) / 2][l];
@@ -203,8 +225,15 @@ void block_statistics(std::size_t first, const Compressed_rows& neighbors, const
     const Block e = sums.distance[k] - median;
     deviation = broadcast(double(k)) < sums.count ? deviation + e * e : deviation;
   }
+  return deviation;
+}
 
-  for(std::size_t l = 0; l < L; ++l)
+// Step 3, the write-out: m(T), e(T) and s(T) of every lane, as face_statistics() gives them.
+template <std::size_t width>
+void write_statistics(std::size_t first, const Block_faces& b, const Lane_sums<width>& sums, Block deviation,
+                      const std::vector<Vec3>& normals, Face_statistics* out)
+{
+  for(std::size_t l = 0; l < statistics_lanes; ++l)
   {
     const Vec3& ni = normals[first + l];
     if(is_zero(ni))
@@ -215,9 +244,19 @@ void block_statistics(std::size_t first, const Compressed_rows& neighbors, const
     const Vec3 m = normalized_or_zero(Vec3{sums.sx[l], sums.sy[l], sums.sz[l]}, min_normal_length * sums.total_area[l]);
     out[l].mean = is_zero(m) ? ni : m;
     const double slot = sums.nearest_slot[l];
-    out[l].nearest = slot < 0 ? ni : normals[rows[l].begin()[std::size_t(slot)]];
+    out[l].nearest = slot < 0 ? ni : normals[b.rows[l].begin()[std::size_t(slot)]];
     out[l].measure = sums.count[l] == 0 ? 0.0 : deviation[l] / sums.count[l];
   }
+}
+
+template <std::size_t width>
+void block_statistics(std::size_t first, const Compressed_rows& neighbors, const std::vector<Vec3>& normals,
+                      const std::vector<double>& areas, Face_statistics* out)
+{
+  const Block_faces b = load_block(first, neighbors, normals, areas);
+  Lane_sums<width> sums = walk_neighborhoods<width>(first, b, normals, areas);
+  const Block deviation = median_deviations(sums, b.longest);
+  write_statistics(first, b, sums, deviation, normals, out);
 }
 
 #pragma GCC diagnostic pop

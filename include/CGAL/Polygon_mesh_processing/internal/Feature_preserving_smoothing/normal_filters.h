@@ -112,10 +112,6 @@ inline double median_deviation(double* distances, std::size_t n)
   return sum / double(n);
 }
 
-inline double median_deviation(std::vector<double>& distances)
-{
-  return median_deviation(distances.data(), distances.size());
-}
 
 // Room for the distances of a neighbourhood: on the stack up to the networks' size (the
 // usual case), in `overflow` beyond.

@@ -7,9 +7,9 @@
 // power of two cut down, at compile time, to the exchanges between positions below n:
 // padding the input with +inf would leave the others without effect (every exchange
 // puts its minimum at its lower position, so a +inf never moves below n). For 12 values
-// this leaves 42 of the 63 exchanges. Measured on 12 values: the whole network of 16
-// took 27 ns, against 168 ns for std::nth_element, which was once the largest cost of
-// an iteration. The same networks sort several faces' distances side by side, one
+// this leaves 42 of the 63 exchanges. It is several times faster than std::nth_element,
+// which was once the largest cost of an iteration (doc/performance.md, "Measurements
+// behind the code"). The same networks sort several faces' distances side by side, one
 // face per SIMD lane (face_statistics_block.h).
 
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_SORTING_NETWORK_H

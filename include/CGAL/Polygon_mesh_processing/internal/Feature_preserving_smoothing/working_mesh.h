@@ -35,18 +35,22 @@ struct Working_mesh
   double mean_edge_length = 0;               // over the distinct edges of the set
 };
 
-// Fills `vertex_faces` from `triangles` by a counting sort: faces around each vertex in
-// increasing order.
+// The faces around each vertex, in increasing order, by a counting sort of the corners
+// of `triangles` on their vertex: count, prefix sums, then place.
 inline Compressed_rows incident_faces(const std::vector<Triangle>& triangles, std::size_t number_of_vertices)
 {
-  std::vector<std::vector<Index>> rows(number_of_vertices);
+  std::vector<std::size_t> offsets(number_of_vertices + 1, 0);
+  for(const Triangle& t : triangles)
+    for(Index v : t)
+      ++offsets[v + 1];
+  for(std::size_t v = 0; v < number_of_vertices; ++v)
+    offsets[v + 1] += offsets[v];
+  std::vector<Index> items(offsets.back());
+  std::vector<std::size_t> next(offsets.begin(), offsets.end() - 1);
   for(std::size_t t = 0; t < triangles.size(); ++t)
     for(Index v : triangles[t])
-      rows[v].push_back(Index(t));
-  Compressed_rows result;
-  for(const auto& row : rows)
-    result.push_row(row.begin(), row.end());
-  return result;
+      items[next[v]++] = Index(t);
+  return Compressed_rows(std::move(offsets), std::move(items));
 }
 
 // The mean length of the distinct edges of the triangles `faces`: an edge
