@@ -55,7 +55,7 @@ if(NOT TARGET CLI11::CLI11)
   fps_require(FPS_CLI11_INCLUDE_DIR "CLI11 (CLI/CLI.hpp), the tool's command-line parser" libcli11-dev)
 endif()
 add_library(fpsmooth_tools STATIC src/mesh_io.cpp src/soup_check.cpp src/noise.cpp src/metrics.cpp src/demo_cube.cpp
-  src/feature_output.cpp)
+  src/feature_output.cpp src/smoothing_request.cpp)
 target_include_directories(fpsmooth_tools PUBLIC src)
 target_link_libraries(fpsmooth_tools PUBLIC FeaturePreservingSmoothing)
 foreach(support CGAL::TBB_support CGAL::Eigen3_support)

@@ -10,29 +10,23 @@
 #include "filter_names.h"
 #include "metrics.h"
 #include "noise.h"
+#include "smoothing_request.h"
 
-#include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/global_control.h>
-#endif
-
 #include <cmath>
 #include <cstdint>
 #include <map>
-#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace py = pybind11;
 namespace PMP = CGAL::Polygon_mesh_processing;
-namespace dp = PMP::denoising_parameters;
 using fpsmooth::Mesh;
 
 namespace {
@@ -142,15 +136,6 @@ std::vector<bool> mask_of(const py::array& a, std::size_t count, const char* nam
   return mask;
 }
 
-struct Smooth_arguments
-{
-  std::optional<unsigned int> iterations, normal_passes, vertex_steps;
-  std::optional<PMP::Normal_filter> filter;
-  std::optional<double> sigma, spatial_sigma, range_sigma, tangential, tolerance, displacement_bound, sharp_angle;
-  std::vector<bool> constrained, faces; // empty: none constrained, all faces
-  int threads = 1;
-};
-
 template <typename T>
 std::optional<T> checked_number(const std::optional<double>& value, const char* name, double lowest, double highest)
 {
@@ -163,41 +148,6 @@ std::optional<T> checked_number(const std::optional<double>& value, const char* 
   return T(*value);
 }
 
-template <typename ConcurrencyTag>
-void smooth_mesh(Mesh& mesh, const Smooth_arguments& a)
-{
-  auto constrained_vertices = mesh.add_property_map<Mesh::Vertex_index, bool>("v:fps_constrained", false).first;
-  auto constrained_edges = mesh.add_property_map<Mesh::Edge_index, bool>("e:fps_constrained", false).first;
-  for(std::size_t i = 0; i < a.constrained.size(); ++i)
-    constrained_vertices[Mesh::Vertex_index(Mesh::size_type(i))] = a.constrained[i];
-  if(a.sharp_angle)
-    PMP::detect_sharp_edges(mesh, *a.sharp_angle, constrained_edges);
-  const auto np = dp::number_of_iterations(a.iterations)
-                    .normal_filter(a.filter)
-                    .sigma(a.sigma)
-                    .normal_filter_iterations(a.normal_passes)
-                    .spatial_sigma(a.spatial_sigma)
-                    .range_sigma(a.range_sigma)
-                    .tangential_smoothing(a.tangential)
-                    .vertex_update_iterations(a.vertex_steps)
-                    .convergence_tolerance(a.tolerance)
-                    .displacement_bound(a.displacement_bound)
-                    .vertex_is_constrained_map(constrained_vertices)
-                    .edge_is_constrained_map(constrained_edges);
-  if(a.faces.empty())
-    PMP::feature_preserving_smoothing<ConcurrencyTag>(mesh, np);
-  else
-  {
-    std::vector<Mesh::Face_index> range;
-    for(std::size_t j = 0; j < a.faces.size(); ++j)
-      if(a.faces[j])
-        range.push_back(Mesh::Face_index(Mesh::size_type(j)));
-    PMP::feature_preserving_smoothing<ConcurrencyTag>(range, mesh, np);
-  }
-  mesh.remove_property_map(constrained_vertices);
-  mesh.remove_property_map(constrained_edges);
-}
-
 py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional<double> iterations,
                            std::optional<std::string> filter, std::optional<double> sigma,
                            std::optional<double> normal_passes, std::optional<double> tangential,
@@ -207,7 +157,7 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
                            std::optional<double> range_sigma, std::optional<double> displacement_bound)
 {
   Mesh mesh = checked_mesh(v, f);
-  Smooth_arguments a;
+  fpsmooth::Smoothing_request a;
   a.iterations = checked_number<unsigned int>(iterations, "iterations", 1, 1e6);
   if(iterations && *iterations != std::floor(*iterations))
     throw py::value_error("iterations must be a whole number");
@@ -230,24 +180,15 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
     a.filter = named->second;
   }
   if(constrained)
-    a.constrained = mask_of(*constrained, mesh.number_of_vertices(), "constrained", false);
+    a.constrained_vertices = mask_of(*constrained, mesh.number_of_vertices(), "constrained", false);
   if(faces)
     a.faces = mask_of(*faces, mesh.number_of_faces(), "faces", true);
   if(threads < 0)
     throw py::value_error("threads must be 0 (all cores) or positive");
+  a.threads = threads;
   {
     py::gil_scoped_release release;
-    if(threads == 1)
-      smooth_mesh<CGAL::Sequential_tag>(mesh, a);
-    else
-    {
-#ifdef CGAL_LINKED_WITH_TBB
-      std::unique_ptr<tbb::global_control> limit;
-      if(threads > 1)
-        limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
-#endif
-      smooth_mesh<CGAL::Parallel_if_available_tag>(mesh, a);
-    }
+    fpsmooth::smooth(mesh, a);
   }
   return positions_of(mesh);
 }

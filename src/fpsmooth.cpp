@@ -9,15 +9,11 @@
 #include "mesh_io.h"
 #include "metrics.h"
 #include "noise.h"
+#include "smoothing_request.h"
 
-#include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
 
 #include <CLI/CLI.hpp>
-
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/global_control.h>
-#endif
 
 #include <chrono>
 #include <cmath>
@@ -40,26 +36,16 @@
 
 namespace fs = std::filesystem;
 namespace PMP = CGAL::Polygon_mesh_processing;
-namespace dp = PMP::denoising_parameters;
 using namespace fpsmooth;
 
 namespace {
 
+// The smooth command's options: the library call, and what the tool does around it.
 struct Smooth_options
 {
-  PMP::Normal_filter filter = PMP::Normal_filter::FEATURE_WEIGHTED;
+  Smoothing_request request;
   unsigned int iterations = 30;
-  std::optional<double> sigma;
-  unsigned int vertex_steps = 1;
-  std::optional<unsigned int> normal_passes;
-  double tangential = 0;
-  std::optional<double> spatial_sigma;
-  std::optional<double> range_sigma;
-  std::optional<double> displacement_bound; // infinity: unbounded, as in the paper
-  double tolerance = 0;
-  std::optional<double> sharp_angle;
   std::string feature_out; // where to write s of the result as face colours, if anywhere
-  int threads = 0;
   bool quiet = false;
 };
 
@@ -77,43 +63,12 @@ std::function<bool(double)> progress_printer(unsigned int iterations, bool quiet
   };
 }
 
-// The options the user left out reach the library as empty optionals, so that the
-// library chooses them (a value is never a stand-in for "automatic").
-template <typename ConcurrencyTag, typename NamedParameters>
-PMP::Feature_preserving_smoothing_result smooth_with(Mesh& mesh, const Smooth_options& o, const NamedParameters& np)
-{
-  return PMP::feature_preserving_smoothing<ConcurrencyTag>(
-    mesh, np.sigma(o.sigma).spatial_sigma(o.spatial_sigma).range_sigma(o.range_sigma)
-            .displacement_bound(o.displacement_bound));
-}
-
 PMP::Feature_preserving_smoothing_result smooth_mesh(Mesh& mesh, const Smooth_options& o)
 {
-  auto constrained = mesh.add_property_map<Mesh::Edge_index, bool>("e:fpsmooth_constrained", false).first;
-  if(o.sharp_angle)
-    PMP::detect_sharp_edges(mesh, *o.sharp_angle, constrained);
-  const auto np = dp::normal_filter(o.filter)
-                    .number_of_iterations(o.iterations)
-                    .vertex_update_iterations(o.vertex_steps)
-                    .tangential_smoothing(o.tangential)
-                    .normal_filter_iterations(o.normal_passes)
-                    .convergence_tolerance(o.tolerance)
-                    .edge_is_constrained_map(constrained)
-                    .callback(progress_printer(o.iterations, o.quiet));
-  PMP::Feature_preserving_smoothing_result result;
-  if(o.threads == 1)
-    result = smooth_with<CGAL::Sequential_tag>(mesh, o, np);
-  else
-  {
-#ifdef CGAL_LINKED_WITH_TBB
-    std::unique_ptr<tbb::global_control> limit;
-    if(o.threads > 1)
-      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, o.threads);
-#endif
-    result = smooth_with<CGAL::Parallel_if_available_tag>(mesh, o, np);
-  }
-  mesh.remove_property_map(constrained);
-  return result;
+  Smoothing_request request = o.request;
+  request.iterations = o.iterations;
+  request.callback = progress_printer(o.iterations, o.quiet);
+  return smooth(mesh, request);
 }
 
 // Reading options that tell the user, on stderr, what had to be repaired in `path`.
@@ -153,9 +108,10 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
   if(!o.quiet)
   {
     std::cerr << "smoothed " << mesh.num_faces() << " faces in " << result.iterations << " iterations";
-    if(o.filter == PMP::Normal_filter::FEATURE_WEIGHTED)
+    const auto filter = o.request.filter.value_or(PMP::Normal_filter::FEATURE_WEIGHTED);
+    if(filter == PMP::Normal_filter::FEATURE_WEIGHTED)
       std::cerr << ", sigma " << std::setprecision(17) << result.sigma;
-    if(o.filter == PMP::Normal_filter::BILATERAL)
+    if(filter == PMP::Normal_filter::BILATERAL)
       std::cerr << ", spatial sigma " << std::setprecision(17) << result.spatial_sigma << ", range sigma "
                 << result.range_sigma;
     if(std::isfinite(result.displacement_bound))
@@ -236,7 +192,7 @@ int run_demo(const std::string& dir)
   {
     Mesh mesh = noisy;
     Smooth_options o;
-    o.filter = fpsmooth::filter_names().at(name);
+    o.request.filter = fpsmooth::filter_names().at(name);
     o.quiet = true;
     const auto start = std::chrono::steady_clock::now();
     smooth_mesh(mesh, o);
@@ -295,50 +251,54 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
   };
   auto a = std::make_shared<Arguments>();
   Smooth_options& so = a->options;
+  Smoothing_request& sr = so.request;
+  sr.threads = 0;
   smooth->add_option("IN", a->in, "input mesh (.off, .obj, .ply, .stl)")->required();
   smooth->add_option("OUT", a->out, "output mesh; its extension sets the format")->required();
   smooth->add_option("--filter", a->filter, "normal filter")->check(CLI::IsMember(fpsmooth::filter_names()))
     ->capture_default_str();
   smooth->add_option("--iterations", so.iterations, "normal-filter passes")->check(CLI::Range(1u, 1000000u))
     ->capture_default_str();
-  smooth->add_option("--sigma", so.sigma, "sigma of the feature weight (default: automatic)")
+  smooth->add_option("--sigma", sr.sigma, "sigma of the feature weight (default: automatic)")
     ->check(finite_number(0, std::numeric_limits<double>::max(), true));
-  smooth->add_option("--vertex-steps", so.vertex_steps, "vertex-update steps per normal pass")
-    ->check(CLI::Range(1u, 1000u))->capture_default_str();
-  smooth->add_option("--normal-passes", so.normal_passes,
+  smooth->add_option("--vertex-steps", sr.vertex_steps, "vertex-update steps per normal pass (default: 1)")
+    ->check(CLI::Range(1u, 1000u));
+  smooth->add_option("--normal-passes", sr.normal_passes,
                      "normal-filter passes before each vertex update (default: 2 for feature, 1 for the others)")
     ->check(CLI::Range(1u, 1000u));
-  smooth->add_option("--tangential", so.tangential,
-                     "tangential smoothing after each vertex update (0: off; 0.02 helps noise in random directions)")
-    ->check(finite_number(0, 1))->capture_default_str();
-  smooth->add_option("--spatial-sigma", so.spatial_sigma,
+  smooth->add_option("--tangential", sr.tangential,
+                     "tangential smoothing after each vertex update (default 0: off; 0.02 helps noise in random "
+                     "directions)")
+    ->check(finite_number(0, 1));
+  smooth->add_option("--spatial-sigma", sr.spatial_sigma,
                      "sigma of the bilateral filter's centroid-distance weight (default: automatic)")
     ->check(finite_number(0, std::numeric_limits<double>::max(), true));
-  smooth->add_option("--range-sigma", so.range_sigma,
+  smooth->add_option("--range-sigma", sr.range_sigma,
                      "sigma of the bilateral filter's normal-difference weight (default: automatic)")
     ->check(finite_number(0, std::numeric_limits<double>::max(), true));
-  auto* bound = smooth->add_option("--displacement-bound", so.displacement_bound,
+  auto* bound = smooth->add_option("--displacement-bound", sr.displacement_bound,
                                    "no vertex moves farther than this from its input position (default: 4 x the "
                                    "noise level estimated from the input; a clean mesh stays as it is)")
                   ->check(finite_number(0));
   smooth->add_flag("--unbounded", a->unbounded, "let vertices move freely, as in the paper (no displacement bound)")
     ->excludes(bound);
-  smooth->add_option("--tolerance", so.tolerance, "stop when no vertex moves more than this many mean edge lengths")
-    ->check(finite_number(0))->capture_default_str();
-  smooth->add_option("--sharp-angle", so.sharp_angle, "keep edges sharper than this dihedral angle (degrees) as constraints")
+  smooth->add_option("--tolerance", sr.tolerance,
+                     "stop when no vertex moves more than this many mean edge lengths (default 0: run every iteration)")
+    ->check(finite_number(0));
+  smooth->add_option("--sharp-angle", sr.sharp_angle, "keep edges sharper than this dihedral angle (degrees) as constraints")
     ->check(finite_number(0, 180));
   smooth->add_option("--feature-out", so.feature_out,
                      "also write the result with its feature measure s per face: .ply (face colours and "
                      "'quality') or .vtk (cell data)");
-  smooth->add_option("--threads", so.threads, "worker threads (0: all cores, 1: sequential)")
+  smooth->add_option("--threads", sr.threads, "worker threads (0: all cores, 1: sequential)")
     ->check(CLI::Range(0, 1024))->capture_default_str();
   smooth->add_flag("--in-place", a->in_place, "allow OUT to be IN");
   smooth->add_flag("--triangulate", a->triangulate, "split polygons into triangles instead of refusing them");
   smooth->add_flag("--quiet", so.quiet, "no progress or summary on stderr");
   smooth->callback([a, &command] {
-    a->options.filter = fpsmooth::filter_names().at(a->filter);
+    a->options.request.filter = fpsmooth::filter_names().at(a->filter);
     if(a->unbounded)
-      a->options.displacement_bound = std::numeric_limits<double>::infinity();
+      a->options.request.displacement_bound = std::numeric_limits<double>::infinity();
     command = [a] { return run_smooth(a->in, a->out, a->in_place, a->triangulate, a->options); };
   });
   return smooth;

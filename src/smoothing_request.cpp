@@ -1,0 +1,73 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#include "smoothing_request.h"
+
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
+#include <memory>
+
+namespace fpsmooth {
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+namespace {
+
+template <typename ConcurrencyTag, typename NamedParameters>
+PMP::Feature_preserving_smoothing_result smooth_faces(Mesh& mesh, const std::vector<bool>& chosen,
+                                                      const NamedParameters& np)
+{
+  if(chosen.empty())
+    return PMP::feature_preserving_smoothing<ConcurrencyTag>(mesh, np);
+  std::vector<Mesh::Face_index> faces;
+  for(std::size_t j = 0; j < chosen.size(); ++j)
+    if(chosen[j])
+      faces.push_back(Mesh::Face_index(Mesh::size_type(j)));
+  return PMP::feature_preserving_smoothing<ConcurrencyTag>(faces, mesh, np);
+}
+
+} // namespace
+
+PMP::Feature_preserving_smoothing_result smooth(Mesh& mesh, const Smoothing_request& r)
+{
+  auto constrained_vertices = mesh.add_property_map<Mesh::Vertex_index, bool>("v:fpsmooth_constrained", false).first;
+  auto constrained_edges = mesh.add_property_map<Mesh::Edge_index, bool>("e:fpsmooth_constrained", false).first;
+  for(std::size_t i = 0; i < r.constrained_vertices.size(); ++i)
+    constrained_vertices[Mesh::Vertex_index(Mesh::size_type(i))] = r.constrained_vertices[i];
+  if(r.sharp_angle)
+    PMP::detect_sharp_edges(mesh, *r.sharp_angle, constrained_edges);
+  const auto np = PMP::denoising_parameters::number_of_iterations(r.iterations)
+                    .normal_filter(r.filter)
+                    .sigma(r.sigma)
+                    .normal_filter_iterations(r.normal_passes)
+                    .spatial_sigma(r.spatial_sigma)
+                    .range_sigma(r.range_sigma)
+                    .tangential_smoothing(r.tangential)
+                    .vertex_update_iterations(r.vertex_steps)
+                    .convergence_tolerance(r.tolerance)
+                    .displacement_bound(r.displacement_bound)
+                    .vertex_is_constrained_map(constrained_vertices)
+                    .edge_is_constrained_map(constrained_edges)
+                    .callback(r.callback);
+  PMP::Feature_preserving_smoothing_result result;
+  if(r.threads == 1)
+    result = smooth_faces<CGAL::Sequential_tag>(mesh, r.faces, np);
+  else
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    std::unique_ptr<tbb::global_control> limit;
+    if(r.threads > 1)
+      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, r.threads);
+#endif
+    result = smooth_faces<CGAL::Parallel_if_available_tag>(mesh, r.faces, np);
+  }
+  mesh.remove_property_map(constrained_vertices);
+  mesh.remove_property_map(constrained_edges);
+  return result;
+}
+
+} // namespace fpsmooth

@@ -1,0 +1,38 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// One call of PMP::feature_preserving_smoothing() from plain values, shared by the tool
+// and the Python module, so that both give the library's result for the same request.
+#ifndef FPSMOOTH_SMOOTHING_REQUEST_H
+#define FPSMOOTH_SMOOTHING_REQUEST_H
+
+#include "mesh_types.h"
+
+#include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
+
+#include <functional>
+#include <optional>
+#include <vector>
+
+namespace fpsmooth {
+
+// What a caller asks of the library; every value left empty is the library's to choose
+// (it reaches the library as an empty optional, never as a stand-in value).
+struct Smoothing_request
+{
+  std::optional<unsigned int> iterations, normal_passes, vertex_steps;
+  std::optional<CGAL::Polygon_mesh_processing::Normal_filter> filter;
+  std::optional<double> sigma, spatial_sigma, range_sigma, tangential, tolerance, displacement_bound;
+  std::optional<double> sharp_angle;      // the edges detect_sharp_edges() finds at this angle are constrained
+  std::vector<bool> constrained_vertices; // by vertex index; empty: none
+  std::vector<bool> faces;                // the faces to smooth, by face index; empty: all of them
+  int threads = 1;                        // 1: sequential, 0: all cores, k: at most k threads
+  std::function<bool(double)> callback;   // told the fraction done after each iteration
+};
+
+// Smooths `mesh` as `request` says.
+CGAL::Polygon_mesh_processing::Feature_preserving_smoothing_result smooth(Mesh& mesh, const Smoothing_request& request);
+
+} // namespace fpsmooth
+
+#endif
