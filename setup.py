@@ -58,4 +58,6 @@ setup(
     install_requires=["numpy"],
     python_requires=">=3.9",
     zip_safe=False,
+    # setuptools' own staging stays out of the CMake build folders
+    options={"build": {"build_base": os.path.join("build", "python-setuptools")}},
 )
