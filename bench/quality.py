@@ -138,7 +138,7 @@ def run(cmd):
 
 def measure(tools, reference, result):
     c = json.loads(run([tools.fpsmooth, "compare", reference, result, "--json"]).stdout)
-    return {"angle": c["mean_normal_angle_degrees"], "ev": c["ev_per_mean_edge"],
+    return {"angle": c["mean_normal_angle_degrees"], "flipped": c["faces_flipped"], "ev": c["ev_per_mean_edge"],
             "hausdorff": c["hausdorff_per_diagonal"], "volume": c["volume_change"]}
 
 

@@ -234,6 +234,7 @@ py::dict compare(const py::array& v_reference, const py::array& v, const py::arr
   py::dict d;
   d["mean_normal_angle_degrees"] = c.mean_normal_angle_degrees;
   d["faces_compared"] = c.faces_compared;
+  d["faces_flipped"] = c.faces_flipped;
   d["ev"] = c.ev;
   d["ev_per_mean_edge"] = c.ev_per_edge;
   d["ev_per_diagonal"] = c.ev_per_diagonal;

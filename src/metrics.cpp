@@ -56,10 +56,14 @@ std::optional<Vector> unit_face_normal(const Mesh& mesh, Mesh::Face_index f)
   return n / l;
 }
 
-double mean_normal_angle(const Mesh& reference, const Mesh& result, std::size_t& compared)
+// The mean angle between matching face normals, in degrees; `compared` receives the
+// number of faces where both normals exist, `flipped` those more than 90 degrees apart
+// (folded over).
+double mean_normal_angle(const Mesh& reference, const Mesh& result, std::size_t& compared, std::size_t& flipped)
 {
   double sum = 0;
   compared = 0;
+  flipped = 0;
   auto fr = result.faces().begin();
   for(auto f : reference.faces())
   {
@@ -70,6 +74,7 @@ double mean_normal_angle(const Mesh& reference, const Mesh& result, std::size_t&
     const double c = std::max(-1.0, std::min(1.0, (*n0) * (*n1)));
     sum += std::acos(c) * 180.0 / CGAL_PI;
     ++compared;
+    flipped += c < 0 ? 1 : 0;
   }
   return compared == 0 ? 0.0 : sum / double(compared);
 }
@@ -152,7 +157,7 @@ Comparison compare_meshes(const Mesh& reference, const Mesh& result)
     throw std::invalid_argument("the meshes have " + std::to_string(reference.num_faces()) + " and " +
                                 std::to_string(result.num_faces()) + " faces: faces are matched by index");
   Comparison c;
-  c.mean_normal_angle_degrees = mean_normal_angle(reference, result, c.faces_compared);
+  c.mean_normal_angle_degrees = mean_normal_angle(reference, result, c.faces_compared, c.faces_flipped);
 
   Tree reference_tree(faces(reference).first, faces(reference).second, reference);
   Tree result_tree(faces(result).first, faces(result).second, result);
@@ -181,7 +186,8 @@ std::string to_json(const Comparison& c)
 {
   std::ostringstream os;
   os << "{\"mean_normal_angle_degrees\": " << number(c.mean_normal_angle_degrees)
-     << ", \"faces_compared\": " << c.faces_compared << ", \"ev\": " << number(c.ev)
+     << ", \"faces_compared\": " << c.faces_compared << ", \"faces_flipped\": " << c.faces_flipped
+     << ", \"ev\": " << number(c.ev)
      << ", \"ev_per_mean_edge\": " << number(c.ev_per_edge)
      << ", \"ev_per_diagonal\": " << number(c.ev_per_diagonal)
      << ", \"hausdorff_per_diagonal\": " << number(c.hausdorff_per_diagonal)
@@ -194,6 +200,7 @@ std::string to_text(const Comparison& c)
   std::ostringstream os;
   os << "mean face-normal angle error (degrees): " << number(c.mean_normal_angle_degrees) << " over "
      << c.faces_compared << " faces\n"
+     << "faces folded over (more than 90 degrees off): " << c.faces_flipped << "\n"
      << "Ev / mean edge length:                 " << number(c.ev_per_edge) << "\n"
      << "Ev / bounding-box diagonal:            " << number(c.ev_per_diagonal) << "\n"
      << "Hausdorff / bounding-box diagonal:     " << number(c.hausdorff_per_diagonal) << "\n"

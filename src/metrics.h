@@ -19,6 +19,7 @@ struct Comparison
 {
   double mean_normal_angle_degrees = 0; // mean over faces of the angle between face normals ("MSAE")
   std::size_t faces_compared = 0;       // faces where both normals exist
+  std::size_t faces_flipped = 0;        // of those, faces whose normals are more than 90 degrees apart
   double ev = 0;                        // Sun et al. 2007: area-weighted RMS vertex-to-reference distance
   double ev_per_edge = 0;               // ev / mean edge length of the reference
   double ev_per_diagonal = 0;           // ev / bounding-box diagonal of the reference

@@ -71,3 +71,15 @@ TEST(CompareMetrics, DifferentFaceCountsAreRefused)
                std::invalid_argument);
 }
 
+
+TEST(CompareMetrics, FoldedOverFacesAreCounted)
+{
+  const Mesh square = square_with_raised_corner(0.0);
+  Mesh folded = square;
+  // vertex 3 (0, 1, 0) through the edge (0, 1): face (0, 1, 3) turns over, face (1, 2, 3) does not
+  folded.point(Mesh::Vertex_index(3)) = test_meshes::Point(0, -1, 0);
+  EXPECT_EQ(fpsmooth::compare_meshes(square, square).faces_flipped, 0u);
+  const auto c = fpsmooth::compare_meshes(square, folded);
+  EXPECT_EQ(c.faces_flipped, 1u);
+  EXPECT_NEAR(c.mean_normal_angle_degrees, 90.0, 1e-9); // 180 and 0 degrees
+}

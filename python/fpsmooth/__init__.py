@@ -81,6 +81,6 @@ def add_noise(V, F, level, seed=1, direction="normal"):
 def compare(V_ref, V, F):
     """The tool's error metrics of positions ``V`` against ``V_ref`` (same faces ``F``),
     as ``fpsmooth compare --json`` prints them: ``mean_normal_angle_degrees``,
-    ``faces_compared``, ``ev``, ``ev_per_mean_edge``, ``ev_per_diagonal``,
+    ``faces_compared``, ``faces_flipped`` (faces more than 90 degrees off), ``ev``, ``ev_per_mean_edge``, ``ev_per_diagonal``,
     ``hausdorff_per_diagonal`` and ``volume_change`` (None unless the mesh is closed)."""
     return _compare(V_ref, V, F)
