@@ -119,6 +119,19 @@ def test_compare_matches_the_tool(noisy_fandisk):
         assert got[key] == pytest.approx(value, rel=1e-5, abs=1e-12), key
 
 
+def test_feature_measure_matches_the_tool(noisy_fandisk):
+    folder, noisy, v, f = noisy_fandisk
+    # the tool writes s of its result as VTK cell data, at full precision
+    out, vtk = folder / "measured.off", folder / "s.vtk"
+    tool("smooth", noisy, out, "--quiet", "--threads", 1, "--iterations", 2, "--feature-out", vtk)
+    words = open(vtk).read().split("LOOKUP_TABLE default")[1].split()
+    expected = np.array(words, dtype=float)
+    got = fpsmooth.feature_measure(read_off(out)[0], f)
+    assert got.shape == expected.shape
+    assert np.abs(got - expected).max() <= 1e-12 * max(1.0, np.abs(expected).max())
+    assert expected.max() > 0
+
+
 def test_feature_measure_is_zero_on_flat_faces_and_large_at_an_edge():
     v, f = grid(6)
     v[:, 2] = np.where(v[:, 0] > 0.5, v[:, 0] - 0.5, 0.0)  # a crease along x = 0.5
