@@ -223,27 +223,6 @@ double estimate_noise_level(const std::vector<Triangle>& triangles, const std::v
   return (std::min)(face_term, vertex_term);
 }
 
-// Moves every position farther than `bound` from its anchor (its input position) back
-// onto the sphere of radius `bound` around it. Returns the largest distance from
-// `previous` (the positions before the last update) to a position; `move` is scratch.
-template <typename ConcurrencyTag>
-double clamp_displacements(const std::vector<Vec3>& anchors, double bound, const std::vector<Vec3>& previous,
-                           std::vector<Vec3>& positions, std::vector<double>& move)
-{
-  move.resize(positions.size());
-  parallel_for<ConcurrencyTag>(positions.size(), [&](std::size_t first, std::size_t last) {
-    for(std::size_t v = first; v < last; ++v)
-    {
-      const Vec3 d = positions[v] - anchors[v];
-      const double squared = squared_length(d);
-      if(squared > bound * bound)
-        positions[v] = anchors[v] + (bound / std::sqrt(squared)) * d;
-      move[v] = squared_length(positions[v] - previous[v]);
-    }
-  });
-  return move.empty() ? 0.0 : std::sqrt(*std::max_element(move.begin(), move.end()));
-}
-
 } // namespace Feature_preserving_smoothing
 } // namespace internal
 } // namespace Polygon_mesh_processing

@@ -123,6 +123,7 @@ Feature_preserving_smoothing_result run_smoothing(Working_mesh<TriangleMesh>& wm
   const double move_tolerance = settings.tolerance * wm.mean_edge_length;
 
   Iteration_buffers buffers;
+  Displacement_limit limit; // none until the bound is known
   Face_geometry& geometry = buffers.geometry;
   for(unsigned int it = 0; it < settings.iterations; ++it)
   {
@@ -137,7 +138,10 @@ Feature_preserving_smoothing_result run_smoothing(Working_mesh<TriangleMesh>& wm
         break;
       }
       if(std::isfinite(outcome.displacement_bound))
+      {
         buffers.input_positions = wm.positions;
+        limit = Displacement_limit{&buffers.input_positions, outcome.displacement_bound};
+      }
     }
     // the feature-weighted pass computes the measures itself; they are needed before it
     // only to choose sigma, once, and for other filters only when the caller wants them
@@ -156,12 +160,8 @@ Feature_preserving_smoothing_result run_smoothing(Working_mesh<TriangleMesh>& wm
         compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry);
       largest_move = fit_vertices_to_targets<ConcurrencyTag>(wm.positions, wm.is_fixed, wm.vertex_faces, geometry,
                                                              buffers.targets, buffers.new_positions,
-                                                             buffers.squared_moves, settings.tangential);
+                                                             buffers.squared_moves, settings.tangential, limit);
       wm.positions.swap(buffers.new_positions);
-      if(!buffers.input_positions.empty())
-        largest_move = clamp_displacements<ConcurrencyTag>(buffers.input_positions, outcome.displacement_bound,
-                                                           buffers.new_positions, wm.positions,
-                                                           buffers.squared_moves);
     }
     outcome.iterations = it + 1;
     if(largest_move <= move_tolerance && settings.tolerance > 0)

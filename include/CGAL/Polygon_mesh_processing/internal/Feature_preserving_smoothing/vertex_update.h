@@ -67,15 +67,34 @@ inline Vec3 fitted_position(const Vec3& p, Index_span incident_faces, const Face
   return tangential > 0.0 ? fitted + tangential_relaxation(p, incident_faces, geometry, targets, tangential) : fitted;
 }
 
+// How far vertices may end from where they started (the displacement bound): no
+// vertex farther than `bound` from its anchor, its input position. No anchors: no limit.
+struct Displacement_limit
+{
+  const std::vector<Vec3>* anchors = nullptr;
+  double bound = 0;
+};
+
+// `p`, or the point of the sphere of radius `bound` around `anchor` on the way to it
+// when `p` is farther.
+inline Vec3 within_bound(const Vec3& p, const Vec3& anchor, double bound)
+{
+  const Vec3 d = p - anchor;
+  const double squared = squared_length(d);
+  return squared > bound * bound ? anchor + (bound / std::sqrt(squared)) * d : p;
+}
+
 // One Jacobi step of the vertex update: every new position from the old ones, with the
-// tangential relaxation when `tangential` > 0. Fixed vertices keep their position.
-// Returns the largest distance a vertex moved; `move` is scratch for the squared moves.
+// tangential relaxation when `tangential` > 0, held within `limit`. Fixed vertices keep
+// their position. Returns the largest distance a vertex moved; `move` is scratch for
+// the squared moves.
 template <typename ConcurrencyTag>
 double fit_vertices_to_targets(const std::vector<Vec3>& positions,
                                const std::vector<unsigned char>& is_fixed,
                                const Compressed_rows& vertex_faces, const Face_geometry& geometry,
                                const std::vector<Vec3>& targets, std::vector<Vec3>& new_positions,
-                               std::vector<double>& move, double tangential = 0.0)
+                               std::vector<double>& move, double tangential = 0.0,
+                               const Displacement_limit& limit = {})
 {
   new_positions.resize(positions.size());
   move.resize(positions.size());
@@ -85,6 +104,8 @@ double fit_vertices_to_targets(const std::vector<Vec3>& positions,
       new_positions[v] = is_fixed[v] ? positions[v]
                                      : fitted_position(positions[v], vertex_faces.row(v), geometry, targets,
                                                        tangential);
+      if(limit.anchors)
+        new_positions[v] = within_bound(new_positions[v], (*limit.anchors)[v], limit.bound);
       move[v] = squared_length(new_positions[v] - positions[v]);
     }
   });
