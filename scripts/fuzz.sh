@@ -22,6 +22,8 @@ cmake --build "$build" -j"$jobs" --target fuzz_read_smooth
 mkdir -p "$build/corpus" "$build/artifacts"
 # FUZZ_SEED makes a run repeatable (CI uses a fixed one, so that its minute is the same
 # minute every time and a new find is made here, not at random in CI)
+# a sanitizer finding prints its stack, so that a CI log names the code at fault
+export UBSAN_OPTIONS=print_stacktrace=1
 "$build/fuzz_read_smooth" -max_total_time="$seconds" -seed="${FUZZ_SEED:-0}" -timeout=10 -rss_limit_mb=2560 -max_len=65536 \
   -artifact_prefix="$build/artifacts/" -print_final_stats=1 "$build/corpus" "$root/fuzz/corpus"
 echo "== fuzzing for ${seconds} s found nothing"

@@ -75,7 +75,10 @@ std::string token_count(double count)
 // dereferences a failed cast), an element count that is not a plain number or belongs to
 // an element without properties (it reads "-5" as 2^64 - 5 and loops over items that
 // consume no input, and properties of unknown types, which it drops silently), and lists
-// with 32-bit counts (it allocates what each count claims).
+// with 32-bit counts (it allocates what each count claims). Like CGAL, the first line is
+// the signature and the second the format, whatever words they hold: "element ascii 1"
+// on the second line is a format to CGAL, so a property after it has no element
+// (fuzz/corpus/ply_element_on_format_line).
 void check_ply_header(const std::string& path)
 {
   const auto file_size = std::uintmax_t(fs::file_size(path));
@@ -89,6 +92,8 @@ void check_ply_header(const std::string& path)
   };
   for(std::size_t number = 0; std::getline(in, line) && number < 10000; ++number)
   {
+    if(number < 2)
+      continue; // the signature and format lines, which CGAL checks
     std::istringstream words(line);
     std::string keyword, type, name, count;
     words >> keyword;

@@ -226,6 +226,14 @@ TEST_F(Reading, PlyListsWith32BitCountsAreRefused)
                     "0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n");
   expect_refused("uint.ply", "with a count of type 'uint'");
 }
+TEST_F(Reading, PlyElementOnTheFormatLineIsNoElement)
+{
+  // CGAL reads the second line as the format ("element" "ascii" "1"), so the property
+  // after it belongs to no element
+  write("format.ply", "ply\nelement ascii 1\nproperty float x\nproperty float y\nproperty float z\n"
+                      "element face 0\nproperty list uchar int vertex_indices\nend_header\n1 2 3\n");
+  expect_refused("format.ply", "has a property before any element");
+}
 TEST_F(Reading, PlyPropertiesOfUnknownTypeAreRefused)
 {
   // CGAL drops such a property silently; an element left without properties then loops
