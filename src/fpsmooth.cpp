@@ -71,13 +71,40 @@ PMP::Feature_preserving_smoothing_result smooth_mesh(Mesh& mesh, const Smooth_op
   return smooth(mesh, request);
 }
 
-// Reading options that tell the user, on stderr, what had to be repaired in `path`.
-Read_options reading(const std::string& path, bool triangulate)
+// A reporter that tells the user, on stderr, something about `path`.
+std::function<void(const std::string&)> reporter(const std::string& path)
+{
+  return [path](const std::string& what) { std::cerr << "fpsmooth: " << path << ": " << what << "\n"; };
+}
+
+// Reading options that tell the user what had to be repaired in `path`.
+Read_options reading(const std::string& path)
 {
   Read_options options;
-  options.triangulate = triangulate;
-  options.report_repair = [path](const std::string& what) { std::cerr << "fpsmooth: " << path << ": " << what << "\n"; };
+  options.report_repair = reporter(path);
   return options;
+}
+
+// The file `in` and the working copy the smoother changes.
+struct Opened_mesh
+{
+  Mesh_file file;
+  Working_copy copy;
+};
+
+Opened_mesh open_mesh(const std::string& in)
+{
+  Opened_mesh opened{read_mesh_file(in), {}};
+  opened.copy = make_working_copy(in, opened.file.points, opened.file.polygons, reporter(in));
+  return opened;
+}
+
+void write_result(const Opened_mesh& opened, const std::string& out, bool triangulate)
+{
+  Write_options options;
+  options.triangles = triangulate;
+  options.report_loss = reporter(out);
+  write_mesh_file_atomically(opened.file, opened.copy, out, options);
 }
 
 bool same_file(const std::string& a, const std::string& b)
@@ -100,9 +127,10 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
       throw Usage_error(o.feature_out + ": --feature-out must be a file of its own");
     check_face_values_path(o.feature_out);
   }
-  Mesh mesh = read_triangle_mesh(in, reading(in, triangulate));
+  Opened_mesh opened = open_mesh(in);
+  Mesh& mesh = opened.copy.mesh;
   const auto result = smooth_mesh(mesh, o);
-  write_mesh_atomically(mesh, out);
+  write_result(opened, out, triangulate);
   if(!o.feature_out.empty())
     write_face_values(mesh, measure_features(mesh).values, o.feature_out);
   if(!o.quiet)
@@ -129,19 +157,20 @@ int run_noise(const std::string& in, const std::string& out, double level, std::
   if(same_file(in, out))
     throw Usage_error(out + ": is the input file; write the noisy mesh elsewhere");
   check_output_path(out);
-  Mesh mesh = read_triangle_mesh(in, reading(in, triangulate));
+  Opened_mesh opened = open_mesh(in);
+  Mesh& mesh = opened.copy.mesh;
   add_gaussian_noise(mesh, level, mean_edge_length(mesh), seed,
                      direction == "random" ? Noise_direction::RANDOM : Noise_direction::NORMAL);
-  write_mesh_atomically(mesh, out);
+  write_result(opened, out, triangulate);
   return 0;
 }
 
-int run_histogram(const std::string& in, const std::string& out, bool triangulate)
+int run_histogram(const std::string& in, const std::string& out)
 {
   if(same_file(in, out))
     throw Usage_error(out + ": is the input file");
   check_output_folder(out);
-  const Mesh mesh = read_triangle_mesh(in, reading(in, triangulate));
+  const Mesh mesh = read_triangle_mesh(in, reading(in));
   const Face_feature_measures measures = measure_features(mesh);
   write_histogram_svg(measures.values, measures.automatic_sigma, out);
   return 0;
@@ -149,8 +178,8 @@ int run_histogram(const std::string& in, const std::string& out, bool triangulat
 
 int run_compare(const std::string& reference, const std::string& result, bool json)
 {
-  const Mesh a = read_triangle_mesh(reference, reading(reference, false));
-  const Mesh b = read_triangle_mesh(result, reading(result, false));
+  const Mesh a = read_triangle_mesh(reference, reading(reference));
+  const Mesh b = read_triangle_mesh(result, reading(result));
   Comparison c;
   try
   {
@@ -293,7 +322,9 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
   smooth->add_option("--threads", sr.threads, "worker threads (0: all cores, 1: sequential)")
     ->check(CLI::Range(0, 1024))->capture_default_str();
   smooth->add_flag("--in-place", a->in_place, "allow OUT to be IN");
-  smooth->add_flag("--triangulate", a->triangulate, "split polygons into triangles instead of refusing them");
+  smooth->add_flag("--triangulate", a->triangulate,
+                   "write triangles: polygons come out as the triangles they were smoothed as (default: the "
+                   "input's polygons, with their new positions)");
   smooth->add_flag("--quiet", so.quiet, "no progress or summary on stderr");
   smooth->callback([a, &command] {
     a->options.request.filter = fpsmooth::filter_names().at(a->filter);
@@ -322,7 +353,7 @@ CLI::App* add_noise_command(CLI::App& app, std::function<int()>& command)
   noise->add_option("--seed", a->seed, "random seed")->capture_default_str();
   noise->add_option("--direction", a->direction, "along the vertex normal or in a random direction")
     ->check(CLI::IsMember({"normal", "random"}))->capture_default_str();
-  noise->add_flag("--triangulate", a->triangulate, "split polygons into triangles instead of refusing them");
+  noise->add_flag("--triangulate", a->triangulate, "write triangles instead of the input's polygons");
   noise->callback([a, &command] {
     command = [a] { return run_noise(a->in, a->out, a->level, a->seed, a->direction, a->triangulate); };
   });
@@ -352,13 +383,11 @@ CLI::App* add_histogram_command(CLI::App& app, std::function<int()>& command)
   struct Arguments
   {
     std::string in, out;
-    bool triangulate = false;
   };
   auto a = std::make_shared<Arguments>();
   histogram->add_option("IN", a->in, "mesh")->required();
   histogram->add_option("OUT", a->out, "histogram image (.svg)")->required();
-  histogram->add_flag("--triangulate", a->triangulate, "split polygons into triangles instead of refusing them");
-  histogram->callback([a, &command] { command = [a] { return run_histogram(a->in, a->out, a->triangulate); }; });
+  histogram->callback([a, &command] { command = [a] { return run_histogram(a->in, a->out); }; });
   return histogram;
 }
 

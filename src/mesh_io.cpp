@@ -8,13 +8,6 @@
 #include <CGAL/IO/PLY.h>
 #include <CGAL/IO/STL.h>
 #include <CGAL/IO/polygon_soup_io.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <CGAL/Polygon_mesh_processing/repair_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/compute_normal.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
-#include <CGAL/Projection_traits_3.h>
-#include <CGAL/boost/graph/helpers.h>
 
 #include <algorithm>
 #include <csignal>
@@ -31,7 +24,6 @@
 #include <unistd.h>
 
 namespace fs = std::filesystem;
-namespace PMP = CGAL::Polygon_mesh_processing;
 
 namespace fpsmooth {
 
@@ -59,95 +51,12 @@ void check_readable_file(const std::string& path)
     throw File_error(path, "is empty");
 }
 
-using Polygons = std::vector<std::vector<std::size_t>>;
-
 // A count read as a double from a header, printed as an integer when it is one.
 std::string token_count(double count)
 {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.15g", count);
   return buffer;
-}
-
-// Headers CGAL 5.5's PLY reader does not survive are refused before CGAL sees them
-// (fuzz/corpus/ply_*): a "property" before any "element" (it indexes the last element of an
-// empty list), vertex coordinates x, y, z of a type other than float or double (it
-// dereferences a failed cast), an element count that is not a plain number or belongs to
-// an element without properties (it reads "-5" as 2^64 - 5 and loops over items that
-// consume no input, and properties of unknown types, which it drops silently), and lists
-// with 32-bit counts (it allocates what each count claims). Like CGAL, the first line is
-// the signature and the second the format, whatever words they hold: "element ascii 1"
-// on the second line is a format to CGAL, so a property after it has no element
-// (fuzz/corpus/ply_element_on_format_line).
-void check_ply_header(const std::string& path)
-{
-  const auto file_size = std::uintmax_t(fs::file_size(path));
-  std::ifstream in(path, std::ios::binary);
-  std::string line, element;
-  bool has_element = false;
-  std::size_t element_properties = 0, element_count = 0;
-  auto check_element_end = [&] {
-    if(has_element && element_properties == 0 && element_count > 0)
-      throw File_error(path, "is malformed: its PLY element '" + element + "' has items but no properties");
-  };
-  for(std::size_t number = 0; std::getline(in, line) && number < 10000; ++number)
-  {
-    if(number < 2)
-      continue; // the signature and format lines, which CGAL checks
-    std::istringstream words(line);
-    std::string keyword, type, name, count;
-    words >> keyword;
-    if(keyword == "end_header")
-    {
-      check_element_end();
-      return;
-    }
-    if(keyword == "element")
-    {
-      check_element_end();
-      words >> element >> count;
-      if(count.empty() || count.size() > 19 || count.find_first_not_of("0123456789") != std::string::npos)
-        throw File_error(path, "is malformed: its PLY element '" + element + "' has the count '" + count + "'");
-      has_element = true;
-      element_properties = 0;
-      element_count = std::stoull(count);
-      if(element_count > file_size) // every item takes at least a byte
-        throw File_error(path, "is malformed: its PLY header promises " + count + " " + element +
-                                 " items, more than a file of " + std::to_string(file_size) + " bytes can hold");
-    }
-    else if(keyword == "property")
-    {
-      if(!has_element)
-        throw File_error(path, "is malformed: its PLY header has a property before any element");
-      ++element_properties;
-      words >> type >> name;
-      static const char* const types[] = {"char",  "uchar",  "short", "ushort", "int",   "uint",
-                                          "float", "double", "int8",  "uint8",  "int16", "uint16",
-                                          "int32", "uint32", "float32", "float64"};
-      const auto known = [](const std::string& t) { return std::find(std::begin(types), std::end(types), t) != std::end(types); };
-      if(type == "list") // property list <count type> <item type> <name>
-      {
-        const std::string count_type = name;
-        std::string item_type;
-        words >> item_type >> name;
-        if(!known(item_type))
-          throw File_error(path, "is malformed: its PLY list property '" + name + "' has the unknown type '" + item_type + "'");
-        // CGAL sizes each list from its count before reading it: a 32-bit count lets one
-        // item claim 2^32 entries (16 GB); 8- and 16-bit counts keep a list under 256 KB
-        static const char* const small_counts[] = {"char", "uchar", "int8", "uint8", "short", "ushort", "int16", "uint16"};
-        if(std::find(std::begin(small_counts), std::end(small_counts), count_type) == std::end(small_counts))
-          throw File_error(path, "has a PLY list property '" + name + "' with a count of type '" + count_type +
-                                   "'; only 8- and 16-bit list counts are read");
-      }
-      else if(!known(type))
-        throw File_error(path, "is malformed: its PLY property '" + name + "' has the unknown type '" + type + "'");
-      const bool coordinate = (element == "vertex" || element == "vertices") && (name == "x" || name == "y" || name == "z");
-      const bool real = type == "float" || type == "float32" || type == "double" || type == "float64";
-      if(coordinate && !real)
-        throw File_error(path, "has vertex coordinates of type '" + type + "'; only float and double are read");
-    }
-  }
-  throw File_error(path, "is malformed or truncated: its PLY header does not end");
 }
 
 // Skips blank lines and '#' comment lines, then reads the next line without its comment:
@@ -382,8 +291,8 @@ void check_off_counts(const std::string& path)
                              " bytes can hold");
   check_off_records(path, in, header, std::size_t(counts[0]), std::size_t(counts[1]));
 }
-void check_soup(const std::string& path, const std::vector<Point>& points, const Polygons& polygons,
-                bool triangulate)
+// What the smoother needs of every file: faces, finite points, indices in range.
+void check_soup(const std::string& path, const std::vector<Point>& points, const Polygons& polygons)
 {
   if(polygons.empty())
     throw File_error(path, "contains no faces");
@@ -392,44 +301,11 @@ void check_soup(const std::string& path, const std::vector<Point>& points, const
       throw File_error(path, "has a vertex with a NaN or infinite coordinate");
   for(std::size_t f = 0; f < polygons.size(); ++f)
   {
-    if(polygons[f].size() > 3 && !triangulate)
-      throw File_error(path, "face " + std::to_string(f) + " has " + std::to_string(polygons[f].size()) +
-                               " vertices; only triangle meshes are supported (--triangulate splits polygons)");
     for(std::size_t v : polygons[f])
       if(v >= points.size())
         throw File_error(path, "face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
                                  " but there are only " + std::to_string(points.size()));
   }
-}
-
-// "3 points removed, ": `n` with the singular or plural noun, or nothing when n = 0.
-std::string count_of(std::size_t n, const std::string& one, const std::string& many, const std::string& verb)
-{
-  return n == 0 ? std::string() : std::to_string(n) + " " + (n == 1 ? one : many) + " " + verb + ", ";
-}
-
-// CGAL's soup repair (merges duplicate points, drops degenerate and duplicate faces and
-// unreferenced points) and orientation (flips faces, splits non-manifold vertices).
-void repair_soup(const std::string& path, std::vector<Point>& points, Polygons& polygons,
-                 const Read_options& options)
-{
-  const std::size_t points_before = points.size(), polygons_before = polygons.size();
-  PMP::repair_polygon_soup(points, polygons);
-  const std::size_t points_repaired = points.size(), polygons_repaired = polygons.size();
-  const bool oriented = PMP::orient_polygon_soup(points, polygons);
-  if(polygons.empty() || !PMP::is_polygon_soup_a_polygon_mesh(polygons))
-    throw File_error(path, "is not a manifold surface and could not be repaired into one");
-  if(!options.report_repair)
-    return;
-  std::string what = "not a clean oriented manifold mesh, repaired with CGAL's polygon-soup repair: ";
-  what += count_of(points_before - points_repaired, "duplicate or unreferenced point", "duplicate or unreferenced points",
-                   "removed");
-  what += count_of(polygons_before - polygons_repaired, "degenerate or duplicate face", "degenerate or duplicate faces",
-                   "removed");
-  if(!oriented)
-    what += count_of(points.size() - points_repaired, "point", "points", "added to split non-manifold vertices");
-  what += "faces oriented consistently";
-  options.report_repair(what);
 }
 
 // The temporary output being written, for the signal handler to remove: a fixed buffer
@@ -472,7 +348,8 @@ std::string temporary_sibling(const std::string& path)
   return (target.parent_path() / name).string();
 }
 
-bool write_mesh_stream(const Mesh& mesh, const std::string& path, const std::string& ext)
+bool write_soup_stream(const std::vector<Point>& points, const Polygons& faces, const std::string& path,
+                       const std::string& ext)
 {
   std::ofstream os(path, std::ios::binary | std::ios::trunc);
   if(!os)
@@ -480,84 +357,17 @@ bool write_mesh_stream(const Mesh& mesh, const std::string& path, const std::str
   const auto np = CGAL::parameters::stream_precision(17);
   bool ok = false;
   if(ext == ".off")
-    ok = CGAL::IO::write_OFF(os, mesh, np);
+    ok = CGAL::IO::write_OFF(os, points, faces, np);
   else if(ext == ".obj")
-    ok = CGAL::IO::write_OBJ(os, mesh, np);
-  else if(ext == ".ply")
-    ok = CGAL::IO::write_PLY(os, mesh, np.use_binary_mode(true));
+    ok = CGAL::IO::write_OBJ(os, points, faces, np);
   else if(ext == ".stl")
-    ok = CGAL::IO::write_STL(os, mesh, np.use_binary_mode(false));
+    ok = CGAL::IO::write_STL(os, points, faces, np.use_binary_mode(false));
   os.flush();
   ok = ok && os.good();
   os.close();
   return ok && !os.fail();
 }
 
-// Whether face `f` is a simple polygon as CGAL's triangulate_faces sees it: projected
-// along its compute_face_normal(), with the orientation predicate of
-// Projection_traits_3 that the constrained triangulation uses (a non-planar pentagon
-// simple when seen along a coordinate axis crosses itself along its normal, and the
-// triangulation dereferences a null face: fuzz/corpus/obj_triangulate_skew_pentagon). Edges that touch, overlap or
-// cross, and corners that fold back, make it not simple; so does a null normal.
-bool is_simple_polygon(const Mesh& mesh, Mesh::Face_index f)
-{
-  const Vector normal = PMP::compute_face_normal(f, mesh);
-  if(normal == CGAL::NULL_VECTOR)
-    return false;
-  const auto orientation = CGAL::Projection_traits_3<Kernel>(normal).orientation_2_object();
-  const auto in_plane = [&](const Vector& w) { return w - ((w * normal) / (normal * normal)) * normal; };
-  // p, collinear with the segment ab in the projection, lies on it
-  const auto on_segment = [&](const Point& a, const Point& b, const Point& p) {
-    const double t = in_plane(p - a) * in_plane(b - a);
-    return t >= 0 && t <= in_plane(b - a).squared_length();
-  };
-  const auto segments_meet = [&](const Point& a, const Point& b, const Point& d, const Point& e) {
-    const CGAL::Orientation o[4] = {orientation(a, b, d), orientation(a, b, e), orientation(d, e, a),
-                                    orientation(d, e, b)};
-    if(o[0] != o[1] && o[2] != o[3] && std::find(std::begin(o), std::end(o), CGAL::COLLINEAR) == std::end(o))
-      return true;
-    return (o[0] == CGAL::COLLINEAR && on_segment(a, b, d)) || (o[1] == CGAL::COLLINEAR && on_segment(a, b, e)) ||
-           (o[2] == CGAL::COLLINEAR && on_segment(d, e, a)) || (o[3] == CGAL::COLLINEAR && on_segment(d, e, b));
-  };
-  std::vector<Point> q;
-  for(auto h : halfedges_around_face(mesh.halfedge(f), mesh))
-    q.push_back(mesh.point(mesh.target(h)));
-  const std::size_t k = q.size();
-  for(std::size_t i = 0; i < k; ++i)
-  {
-    const Point &a = q[i], &b = q[(i + 1) % k], &c = q[(i + 2) % k];
-    if(orientation(a, b, c) == CGAL::COLLINEAR && !(in_plane(b - a) * in_plane(c - b) > 0))
-      return false; // folds back, or repeats a point
-    for(std::size_t j = i + 2; j < k; ++j)
-      if((j + 1) % k != i && segments_meet(a, b, q[j], q[(j + 1) % k]))
-        return false; // the edge before a, which shares a, is skipped
-  }
-  return true;
-}
-
-// Splits the polygons of `mesh` into triangles with CGAL's triangulate_faces, after
-// refusing what it does not survive: a polygon that is not simple in its own plane (no
-// area, or edges crossing) breaks or throws in its projected triangulation
-// (fuzz/corpus/obj_triangulate_crossing_polygon); two polygons sharing two edges can both
-// get the same diagonal, which leaves an invalid halfedge structure
-// (obj_triangulate_duplicate_diagonal).
-void triangulate_polygons(const std::string& path, Mesh& mesh)
-{
-  for(auto f : mesh.faces())
-    if(mesh.degree(f) > 3 && !is_simple_polygon(mesh, f))
-      throw File_error(path, "face " + std::to_string(std::size_t(f)) +
-                               " is not a simple polygon (no area, or crossing edges) and cannot be triangulated");
-  bool triangulated = false;
-  try
-  {
-    triangulated = PMP::triangulate_faces(mesh);
-  }
-  catch(const std::exception&)
-  {
-  }
-  if(!triangulated || !CGAL::is_valid_polygon_mesh(mesh))
-    throw File_error(path, "has polygons that could not be triangulated into a valid mesh");
-}
 
 // Reads the file as a polygon soup with CGAL's reader for its extension, after the
 // checks that keep CGAL's readers from misbehaving on hostile input.
@@ -565,8 +375,6 @@ void read_soup(const std::string& path, std::vector<Point>& points, Polygons& po
 {
   check_readable_file(path);
   const std::string extension = lower_extension(path);
-  if(extension == ".ply")
-    check_ply_header(path);
   if(extension == ".off")
     check_off_counts(path);
   const std::string malformed = "is malformed or truncated: the " + extension.substr(1) + " reader";
@@ -594,28 +402,30 @@ bool has_mesh_extension(const std::string& path)
   return ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl";
 }
 
-Mesh read_triangle_mesh(const std::string& path, const Read_options& options)
+Mesh_file read_mesh_file(const std::string& path)
 {
   if(!has_mesh_extension(path))
     throw File_error(path, "unknown extension '" + fs::path(path).extension().string() +
                              "' (expected .off, .obj, .ply or .stl)");
-  std::vector<Point> points;
-  Polygons polygons;
-  read_soup(path, points, polygons);
-  check_soup(path, points, polygons, options.triangulate);
-  if(!is_polygon_soup_a_polygon_mesh(polygons, points.size()))
-    repair_soup(path, points, polygons, options);
-  Mesh mesh;
-  PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
-  if(!CGAL::is_triangle_mesh(mesh))
+  Mesh_file file;
+  if(lower_extension(path) == ".ply")
   {
-    const std::size_t faces_before = mesh.num_faces();
-    triangulate_polygons(path, mesh);
-    if(options.report_repair)
-      options.report_repair("triangulated its polygons: " + std::to_string(faces_before) + " faces became " +
-                            std::to_string(mesh.num_faces()) + " triangles");
+    check_readable_file(path);
+    file.ply = read_ply_file(path);
+    for(const auto& p : ply_positions(*file.ply))
+      file.points.emplace_back(p[0], p[1], p[2]);
+    file.polygons = ply_faces(*file.ply);
   }
-  return mesh;
+  else
+    read_soup(path, file.points, file.polygons);
+  check_soup(path, file.points, file.polygons);
+  return file;
+}
+
+Mesh read_triangle_mesh(const std::string& path, const Read_options& options)
+{
+  const Mesh_file file = read_mesh_file(path);
+  return make_working_copy(path, file.points, file.polygons, options.report_repair).mesh;
 }
 
 void check_output_folder(const std::string& path)
@@ -666,11 +476,56 @@ void write_file_atomically(const std::string& path, const std::function<bool(con
   }
 }
 
+void write_mesh_file_atomically(const Mesh_file& file, const Working_copy& copy, const std::string& path,
+                                const Write_options& options)
+{
+  check_output_path(path);
+  const std::string ext = lower_extension(path);
+  const std::vector<std::array<double, 3>> positions = file_positions(copy, file.points);
+  const bool triangles = (options.triangles && copy.triangulated) ||
+                         (ext == ".stl" && copy.triangulated); // STL holds triangles only
+  if(ext == ".ply")
+  {
+    Ply_file out = file.ply ? *file.ply : make_ply_file(positions, file.polygons);
+    set_ply_vertices(out, positions, file_vertex_normals(copy, file.points.size()));
+    if(triangles)
+      set_ply_faces(out, file_triangles(copy), copy.file_face);
+    write_file_atomically(path, [&](const std::string& temporary) { return write_ply_file(out, out.encoding, temporary); });
+    return;
+  }
+  if(file.ply && has_ply_attributes(*file.ply) && options.report_loss)
+    options.report_loss("a " + ext.substr(1) + " file cannot hold the PLY input's other elements and properties: " +
+                        "only positions and faces are written");
+  std::vector<Point> points;
+  points.reserve(positions.size());
+  for(const auto& p : positions)
+    points.emplace_back(p[0], p[1], p[2]);
+  const Polygons faces = triangles ? file_triangles(copy) : file.polygons;
+  write_file_atomically(path, [&](const std::string& temporary) { return write_soup_stream(points, faces, temporary, ext); });
+}
+
 void write_mesh_atomically(const Mesh& mesh, const std::string& path)
 {
   check_output_path(path);
   const std::string ext = lower_extension(path);
-  write_file_atomically(path, [&](const std::string& temporary) { return write_mesh_stream(mesh, temporary, ext); });
+  std::vector<Point> points(mesh.points().begin(), mesh.points().end());
+  Polygons faces;
+  for(auto f : mesh.faces())
+  {
+    faces.emplace_back();
+    for(auto v : vertices_around_face(mesh.halfedge(f), mesh))
+      faces.back().push_back(std::size_t(v));
+  }
+  if(ext == ".ply")
+  {
+    std::vector<std::array<double, 3>> positions;
+    for(const Point& p : points)
+      positions.push_back({{p.x(), p.y(), p.z()}});
+    const Ply_file file = make_ply_file(positions, faces);
+    write_file_atomically(path, [&](const std::string& temporary) { return write_ply_file(file, file.encoding, temporary); });
+  }
+  else
+    write_file_atomically(path, [&](const std::string& temporary) { return write_soup_stream(points, faces, temporary, ext); });
 }
 
 } // namespace fpsmooth

@@ -4,18 +4,29 @@
 #define FPSMOOTH_MESH_IO_H
 
 #include "mesh_types.h"
+#include "ply_file.h"
+#include "working_copy.h"
 
 #include <functional>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace fpsmooth {
 
 struct Read_options
 {
-  // polygons with more than three sides are split into triangles instead of refused
-  bool triangulate = false;
-  // told, one sentence each, what had to be repaired to make the file a mesh
+  // told, one sentence each, what had to be repaired or triangulated on the working copy
   std::function<void(const std::string&)> report_repair;
+};
+
+// A mesh file as read: its vertices and faces as written and, for a PLY file, everything
+// else it holds (every element and property, its comments and its encoding).
+struct Mesh_file
+{
+  std::vector<Point> points;
+  Polygons polygons;
+  std::optional<Ply_file> ply;
 };
 
 // The extension of `path`, dot included, in lower case ("" if none).
@@ -24,15 +35,30 @@ std::string lower_extension(const std::string& path);
 // Whether `path` ends in an extension the tool reads and writes (off, obj, ply, stl).
 bool has_mesh_extension(const std::string& path);
 
-// Reads a triangle mesh from an OFF, OBJ, PLY or STL file with CGAL's readers. A file
-// that is a clean oriented manifold mesh is taken as it is, with all its vertices
-// (coincident and unreferenced ones included). Only when it is not (non-manifold edges or
-// vertices, inconsistent orientation, duplicate or degenerate faces) is it repaired with
-// CGAL's polygon-soup repair and orientation, and `report_repair` told what changed.
-// Throws `File_error` naming the reason when the file is missing, unreadable, empty,
-// malformed, has non-finite coordinates or out-of-range indices, has polygons (unless
-// `triangulate`), or cannot be repaired into a mesh.
+// Reads an OFF, OBJ, PLY or STL file: PLY with our own reader (everything kept), the
+// others with CGAL's. Throws `File_error` naming the reason when the file is missing,
+// unreadable, empty, malformed, has non-finite coordinates, out-of-range indices or no
+// faces.
+Mesh_file read_mesh_file(const std::string& path);
+
+// Reads a file and makes its working copy (make_working_copy()): the triangle mesh the
+// smoother works on.
 Mesh read_triangle_mesh(const std::string& path, const Read_options& options = {});
+
+struct Write_options
+{
+  // write the working copy's triangles instead of the file's faces
+  bool triangles = false;
+  // told what the output's format cannot hold of the input
+  std::function<void(const std::string&)> report_loss;
+};
+
+// Writes `file` with the positions (and, where the file has them, vertex normals) of the
+// smoothed working copy `copy`, to `path` atomically (write_file_atomically()). A PLY
+// input written as PLY keeps every element, property, comment and its encoding; any
+// other output keeps the file's vertices in order and its faces as written.
+void write_mesh_file_atomically(const Mesh_file& file, const Working_copy& copy, const std::string& path,
+                                const Write_options& options = {});
 
 // Makes SIGINT, SIGTERM and SIGHUP remove the temporary output being written before the
 // process dies, and turns "file too large" into a write error instead of a kill.

@@ -7,6 +7,7 @@ add_executable(fpsmooth_tests
   test_smoothing.cpp
   test_tool.cpp
   test_reading.cpp
+  test_file_attributes.cpp
   test_metrics.cpp
   test_robustness.cpp
   test_do_no_harm.cpp

@@ -40,10 +40,9 @@ class Reading : public Temporary_folder_test
 {
 protected:
   // reads `name` from the test folder; `repairs` receives what was repaired, one line each
-  Mesh read(const std::string& name, bool triangulate = false, std::string* repairs = nullptr) const
+  Mesh read(const std::string& name, std::string* repairs = nullptr) const
   {
     fpsmooth::Read_options options;
-    options.triangulate = triangulate;
     options.report_repair = [repairs](const std::string& what) {
       if(repairs)
         *repairs += what + "\n";
@@ -52,11 +51,11 @@ protected:
   }
 
   // reading `name` must throw a File_error naming the file and `reason`, in one line
-  void expect_refused(const std::string& name, const std::string& reason, bool triangulate = false) const
+  void expect_refused(const std::string& name, const std::string& reason) const
   {
     try
     {
-      read(name, triangulate);
+      read(name);
       ADD_FAILURE() << name << " was read";
     }
     catch(const fpsmooth::File_error& e)
@@ -125,48 +124,48 @@ TEST_F(Reading, IndexOutOfRange)
   write("index.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n");
   expect_refused("index.off", "index.off: ");
 }
-TEST_F(Reading, QuadFace)
+TEST_F(Reading, QuadFaceIsSmoothedOnItsTriangulation)
 {
   write("quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n");
-  expect_refused("quad.off", "only triangle meshes");
+  EXPECT_EQ(read("quad.off").num_faces(), 2u);
 }
 TEST_F(Reading, NonManifoldEdgeIsRepairedAndSaidSo)
 {
   write("fin.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
   std::string repairs;
-  EXPECT_EQ(read("fin.off", false, &repairs).num_faces(), 3u);
+  EXPECT_EQ(read("fin.off", &repairs).num_faces(), 3u);
   EXPECT_NE(repairs.find("not a clean oriented manifold mesh, repaired"), std::string::npos) << repairs;
-  EXPECT_NE(repairs.find("points added to split non-manifold vertices"), std::string::npos) << repairs;
+  EXPECT_NE(repairs.find("non-manifold vertex copies made (they move together)"), std::string::npos) << repairs;
 }
 TEST_F(Reading, NonManifoldVertexIsSplit)
 {
   // a bow tie: two triangles sharing vertex 0 only
   write("bowtie.off", "OFF\n5 2 0\n0 0 0\n1 0 0\n1 1 0\n-1 0 0\n-1 -1 0\n3 0 1 2\n3 0 3 4\n");
   std::string repairs;
-  EXPECT_EQ(read("bowtie.off", false, &repairs).num_vertices(), 6u);
-  EXPECT_NE(repairs.find("1 point added to split non-manifold vertices"), std::string::npos) << repairs;
+  EXPECT_EQ(read("bowtie.off", &repairs).num_vertices(), 6u);
+  EXPECT_NE(repairs.find("1 non-manifold vertex copy made"), std::string::npos) << repairs;
 }
 TEST_F(Reading, InconsistentOrientationIsRepaired)
 {
   write("flip.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n3 0 1 2\n3 1 2 3\n");
   std::string repairs;
-  read("flip.off", false, &repairs);
+  read("flip.off", &repairs);
   EXPECT_NE(repairs.find("faces oriented consistently"), std::string::npos) << repairs;
 }
 TEST_F(Reading, UnrepairableInputIsRefused)
 {
   write("degenerate.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 0 1\n3 2 2 2\n");
-  expect_refused("degenerate.off", "could not be repaired");
+  expect_refused("degenerate.off", "contains no face with three distinct vertices");
 }
-TEST_F(Reading, PolygonsAreTriangulatedOnRequest)
+TEST_F(Reading, PolygonsAreTriangulated)
 {
   write("quads.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0.2\nf 1 2 3 4\nf 2 5 6 3\n");
   std::string repairs;
-  EXPECT_EQ(read("quads.obj", true, &repairs).num_faces(), 4u);
-  EXPECT_NE(repairs.find("triangulated its polygons: 2 faces became 4 triangles"), std::string::npos) << repairs;
+  EXPECT_EQ(read("quads.obj", &repairs).num_faces(), 4u);
+  EXPECT_NE(repairs.find("smoothed on a triangulation of its polygons: 2 faces became 4 triangles"), std::string::npos) << repairs;
   // a corner on a straight side (collinear with its neighbours) is still a simple polygon
   write("side.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 2 1 0\nv 0 1 0\nf 1 2 3 4 5\n");
-  EXPECT_EQ(read("side.obj", true).num_faces(), 3u);
+  EXPECT_EQ(read("side.obj").num_faces(), 3u);
 }
 TEST_F(Reading, PolygonsThatCannotBeTriangulatedAreRefused)
 {
@@ -174,20 +173,20 @@ TEST_F(Reading, PolygonsThatCannotBeTriangulatedAreRefused)
   // whose projection crosses itself, and a polygon with collinear corners (no area)
   write("crossing.obj", "v 1 1 1\nv 1 -1 -24\nv -1 1 1\nv -1 -1 1\nv 1 -1 -2\nv 1 -1 -24\n"
                         "f 1 2 3 4\nf 1 4 3 5 6\n");
-  expect_refused("crossing.obj", "is not a simple polygon", true);
+  expect_refused("crossing.obj", "is not a simple polygon");
   write("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nv 0 1 0\nf 1 2 3 4\nf 1 4 5\n");
-  expect_refused("flat.obj", "is not a simple polygon (no area", true);
+  expect_refused("flat.obj", "is not a simple polygon (no area");
   // simple when seen along the y axis, crossing itself along its normal, as
   // triangulate_faces projects it (a campaign find: a null face in the triangulation)
   write("skew.obj", "v 1 1 1\nv -1 -1 1\nv 0 1 0\nv -3 3 -1\nv 1 -1 -1\nf 1 2 3 4 5\n");
-  expect_refused("skew.obj", "face 0 is not a simple polygon", true);
+  expect_refused("skew.obj", "face 0 is not a simple polygon");
 }
 TEST_F(Reading, ValidMeshKeepsCoincidentAndUnreferencedVertices)
 {
   // vertex 4 sits on vertex 0 (a seam), vertex 5 is referenced by no face
   write("seam.off", "OFF\n6 2 0\n0 0 0\n1 0 0\n0 1 0\n1 1 0\n0 0 0\n9 9 9\n3 0 1 2\n3 2 1 4\n");
   std::string repairs;
-  const Mesh mesh = read("seam.off", false, &repairs);
+  const Mesh mesh = read("seam.off", &repairs);
   EXPECT_EQ(repairs, "");
   EXPECT_EQ(mesh.num_vertices(), 6u);
   EXPECT_EQ(mesh.point(Mesh::Vertex_index(5)), Point(9, 9, 9));
@@ -218,21 +217,26 @@ TEST_F(Reading, AbsurdCountsAreRefusedWithoutAllocating)
   expect_refused("huge.stl", "huge.stl: ");
 }
 
-TEST_F(Reading, PlyListsWith32BitCountsAreRefused)
+TEST_F(Reading, PlyListCountsPastTheEndAreRefusedWithoutAllocating)
 {
-  // one list claiming 4 x 10^9 entries made CGAL's reader fill 16 GB (a fuzzer find)
+  // one list claiming 4 x 10^9 entries made CGAL's reader fill 16 GB (a fuzzer find);
+  // ours reads 32-bit counts and refuses one larger than what is left of the file
   write("uint.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
                     "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n"
                     "0 0 0\n1 0 0\n0 1 0\n4000000000 0 1 2\n");
-  expect_refused("uint.ply", "with a count of type 'uint'");
+  expect_refused("uint.ply", "face item 0 has a list of 4000000000 entries");
+  write("uint_ok.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                       "property float z\nelement face 1\nproperty list uint int vertex_indices\nend_header\n"
+                       "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(read("uint_ok.ply").num_faces(), 1u);
 }
 TEST_F(Reading, PlyElementOnTheFormatLineIsNoElement)
 {
-  // CGAL reads the second line as the format ("element" "ascii" "1"), so the property
-  // after it belongs to no element
+  // CGAL read the second line as the format ("element" "ascii" "1"), and the property
+  // after it belonged to no element (CI's fuzz minute); the second line must be a format
   write("format.ply", "ply\nelement ascii 1\nproperty float x\nproperty float y\nproperty float z\n"
                       "element face 0\nproperty list uchar int vertex_indices\nend_header\n1 2 3\n");
-  expect_refused("format.ply", "has a property before any element");
+  expect_refused("format.ply", "its PLY format line is 'element ascii 1'");
 }
 TEST_F(Reading, PlyPropertiesOfUnknownTypeAreRefused)
 {
@@ -356,7 +360,7 @@ TEST(SoupCheck, AgreesWithCgalOnRandomAndStructuredSoups)
 
 // Every input the fuzzer kept (fuzz/corpus/: its seeds and a file for each cause it
 // found, named after it) goes through what fuzz/fuzz_read_smooth.cpp does with it: the
-// first byte picks the format and --triangulate, the rest is the file; what is read is
+// first byte picks the format, the rest is the file; what is read is
 // smoothed. Each must be read into finite positions or refused with a File_error naming
 // the file, never crash or throw anything else (the sanitizers run the same in CI).
 class Fuzz_corpus : public ::testing::TestWithParam<std::string>
@@ -382,11 +386,9 @@ TEST_P(Fuzz_corpus, IsReadOrRefusedCleanly)
   const fs::path file = fs::temp_directory_path() / ("fpsmooth_corpus_" + std::to_string(::getpid()) + "_" +
                                                      GetParam() + extensions[selector % 4]);
   std::ofstream(file, std::ios::binary) << data.substr(1);
-  fpsmooth::Read_options options;
-  options.triangulate = (selector & 4) != 0;
   try
   {
-    Mesh mesh = fpsmooth::read_triangle_mesh(file.string(), options);
+    Mesh mesh = fpsmooth::read_triangle_mesh(file.string());
     EXPECT_TRUE(mesh.is_valid(false));
     CGAL::Polygon_mesh_processing::feature_preserving_smoothing(mesh, CGAL::parameters::number_of_iterations(3));
     for(auto v : mesh.vertices())

@@ -1,0 +1,55 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The triangle mesh the smoother works on, made from a file's vertices and faces, and the
+// way back: whatever repair or triangulation the computation needs happens on this copy,
+// and the file keeps exactly its vertices, in order, and its faces as they were written.
+#ifndef FPSMOOTH_WORKING_COPY_H
+#define FPSMOOTH_WORKING_COPY_H
+
+#include "mesh_types.h"
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace fpsmooth {
+
+using Polygons = std::vector<std::vector<std::size_t>>;
+
+struct Working_copy
+{
+  Mesh mesh;                              // a valid triangle mesh
+  std::vector<std::size_t> file_vertex;   // working vertex -> the file vertex it stands for
+  std::vector<std::size_t> representative;// file vertex -> the file vertex its copies stand for
+  std::vector<std::size_t> file_face;     // working face -> the file face it is (part of)
+  bool repaired = false, triangulated = false;
+};
+
+// Makes the working copy of a file's `points` and `polygons` (indices in range, points
+// finite). A clean oriented manifold mesh is taken as it is, vertex for vertex. Otherwise
+// coincident points are welded, faces with repeated vertices and duplicate faces are
+// left out, faces are oriented consistently and non-manifold vertices split (CGAL's
+// orient_polygon_soup), all on the copy; `report_repair` is told what changed. Polygons
+// are split into triangles (CGAL's triangulate_face). Throws `File_error` (naming `path`)
+// when no face is left, the soup cannot be made a manifold mesh, or a polygon is not
+// simple enough to triangulate.
+Working_copy make_working_copy(const std::string& path, const std::vector<Point>& points, const Polygons& polygons,
+                               const std::function<void(const std::string&)>& report_repair = {});
+
+// The position of every file vertex after smoothing the copy: the mean of the working
+// vertices that stand for it (the split copies of a vertex move together); a vertex no
+// face uses keeps its position `original`.
+std::vector<std::array<double, 3>> file_positions(const Working_copy& copy, const std::vector<Point>& original);
+
+// The unit normal of every file vertex on the working mesh (the area-weighted mean of
+// the normals of its faces, over all its copies); zero where it has none.
+std::vector<std::array<double, 3>> file_vertex_normals(const Working_copy& copy, std::size_t number_of_file_vertices);
+
+// The working mesh's triangles as corners of file vertices, in working-face order.
+Polygons file_triangles(const Working_copy& copy);
+
+} // namespace fpsmooth
+
+#endif

@@ -1,0 +1,239 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// What a file carries besides positions comes back through the fpsmooth binary as it was:
+// every PLY element and property in each encoding, the vertices and faces of a
+// non-manifold input, the polygons of a polygon mesh. Each file is written, smoothed by
+// the real binary, read back and compared value by value.
+
+#include "mesh_io.h"
+#include "ply_file.h"
+#include "temporary_folder.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <random>
+#include <sstream>
+#include <string>
+
+namespace {
+
+class File_attributes : public Temporary_folder_test
+{
+protected:
+  int smooth(const std::string& in, const std::string& out, const std::string& options = "") const
+  {
+    const std::string command = std::string(FPSMOOTH_BINARY) + " smooth " + path(in) + " " + path(out) + " --quiet " +
+                                options + " 2>" + path("stderr.txt");
+    return std::system(command.c_str());
+  }
+
+  // A grid cube of `n` x `n` squares per side, each split in two, with noise: its points
+  // and its triangles.
+  void noisy_cube(int n, std::vector<std::array<double, 3>>& points, fpsmooth::Polygons& triangles) const
+  {
+    std::mt19937 random(7);
+    std::normal_distribution<double> noise(0.0, 0.01);
+    const fpsmooth::Mesh cube = fpsmooth::make_grid_cube(n);
+    for(auto v : cube.vertices())
+    {
+      const auto& p = cube.point(v);
+      points.push_back({{p.x() + noise(random), p.y() + noise(random), p.z() + noise(random)}});
+    }
+    for(auto f : cube.faces())
+    {
+      std::vector<std::size_t> t;
+      for(auto v : vertices_around_face(cube.halfedge(f), cube))
+        t.push_back(std::size_t(v));
+      triangles.push_back(t);
+    }
+  }
+
+  // An ASCII PLY of the noisy cube with colours, normals, quality, a custom double, face
+  // colours and labels, an extra element with a list, comments and obj_info.
+  std::string attributed_ply() const
+  {
+    std::vector<std::array<double, 3>> points;
+    fpsmooth::Polygons faces;
+    noisy_cube(6, points, faces);
+    std::ostringstream s;
+    s.precision(9);
+    s << "ply\nformat ascii 1.0\ncomment written by a scanner\nobj_info calibration 7\n";
+    s << "element vertex " << points.size() << "\nproperty float x\nproperty float y\nproperty float z\n"
+      << "property float nx\nproperty float ny\nproperty float nz\nproperty uchar red\nproperty uchar green\n"
+      << "property uchar blue\nproperty uchar alpha\nproperty float quality\nproperty double u\n";
+    s << "element face " << faces.size() << "\nproperty list uchar int vertex_indices\nproperty uchar red\n"
+      << "property int label\n";
+    s << "element material 2\nproperty short id\nproperty list uchar float weights\ncomment after the elements\n"
+      << "end_header\n";
+    for(std::size_t v = 0; v < points.size(); ++v)
+      s << float(points[v][0]) << " " << float(points[v][1]) << " " << float(points[v][2]) << " 0 0 1 " << v % 256
+        << " " << (7 * v) % 256 << " 200 255 " << 0.5 * double(v) << " " << 1.0 / double(v + 3) << "\n";
+    for(std::size_t f = 0; f < faces.size(); ++f)
+      s << "3 " << faces[f][0] << " " << faces[f][1] << " " << faces[f][2] << " " << f % 256 << " " << -int(f)
+        << "\n";
+    s << "-3 2 0.25 0.75\n12 0\n";
+    return s.str();
+  }
+};
+
+// Every property of every item of `a` and `b` equal, except the vertex positions and
+// normals.
+void expect_same_except_vertices(const fpsmooth::Ply_file& a, const fpsmooth::Ply_file& b)
+{
+  ASSERT_EQ(a.elements.size(), b.elements.size());
+  EXPECT_EQ(a.header_lines, b.header_lines);
+  for(std::size_t e = 0; e < a.elements.size(); ++e)
+  {
+    const fpsmooth::Ply_element &x = a.elements[e], &y = b.elements[e];
+    ASSERT_EQ(x.count, y.count);
+    for(std::size_t p = 0; p < x.properties.size(); ++p)
+    {
+      const std::string& name = x.properties[p].name;
+      const bool moved = e == a.vertex_element && (name == "x" || name == "y" || name == "z" || name == "nx" ||
+                                                   name == "ny" || name == "nz");
+      if(moved)
+        continue;
+      for(std::size_t i = 0; i < x.count; ++i)
+        if(x.properties[p].is_list)
+          EXPECT_EQ(std::vector<unsigned char>(x.data.begin() + std::ptrdiff_t(x.offset(i, p)),
+                                               x.data.begin() + std::ptrdiff_t(x.item_offsets[i + 1])),
+                    std::vector<unsigned char>(y.data.begin() + std::ptrdiff_t(y.offset(i, p)),
+                                               y.data.begin() + std::ptrdiff_t(y.item_offsets[i + 1])))
+            << x.name << " " << i << " " << name;
+        else
+          EXPECT_EQ(x.value(i, p), y.value(i, p)) << x.name << " " << i << " " << name;
+    }
+  }
+}
+
+TEST_F(File_attributes, PlyKeepsEveryElementAndPropertyInEachEncoding)
+{
+  write("in_ascii.ply", attributed_ply());
+  const fpsmooth::Ply_file ascii = fpsmooth::read_ply_file(path("in_ascii.ply"));
+  ASSERT_TRUE(fpsmooth::write_ply_file(ascii, fpsmooth::Ply_encoding::binary_little_endian, path("in_le.ply")));
+  ASSERT_TRUE(fpsmooth::write_ply_file(ascii, fpsmooth::Ply_encoding::binary_big_endian, path("in_be.ply")));
+  std::vector<std::vector<std::array<double, 3>>> results;
+  for(const std::string name : {"ascii", "le", "be"})
+  {
+    ASSERT_EQ(smooth("in_" + name + ".ply", "out_" + name + ".ply"), 0) << slurp(path("stderr.txt"));
+    const fpsmooth::Ply_file in = fpsmooth::read_ply_file(path("in_" + name + ".ply"));
+    const fpsmooth::Ply_file out = fpsmooth::read_ply_file(path("out_" + name + ".ply"));
+    EXPECT_EQ(out.encoding, in.encoding) << name;
+    expect_same_except_vertices(in, out);
+    const auto before = fpsmooth::ply_positions(in), after = fpsmooth::ply_positions(out);
+    std::size_t moved = 0;
+    for(std::size_t v = 0; v < before.size(); ++v)
+      moved += before[v] != after[v];
+    EXPECT_GT(moved, before.size() / 2) << name;
+    // the normals are those of the smoothed surface: unit, and no longer all (0, 0, 1)
+    const auto& vertices = out.elements[out.vertex_element];
+    std::size_t turned = 0;
+    for(std::size_t v = 0; v < vertices.count; ++v)
+    {
+      const double n[3] = {vertices.value(v, 3), vertices.value(v, 4), vertices.value(v, 5)};
+      EXPECT_NEAR(std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]), 1.0, 1e-6);
+      turned += n[2] < 0.9;
+    }
+    EXPECT_GT(turned, vertices.count / 2) << name;
+    results.push_back(after);
+    if(name != "ascii") // the same layout: the same size
+    {
+      EXPECT_EQ(slurp(path("in_" + name + ".ply")).size(), slurp(path("out_" + name + ".ply")).size());
+    }
+  }
+  EXPECT_EQ(results[0], results[1]);
+  EXPECT_EQ(results[1], results[2]);
+}
+
+TEST_F(File_attributes, NonManifoldInputKeepsItsVerticesAndFaces)
+{
+  // the noisy cube with a fin on an edge (a non-manifold edge), a triangle touching one
+  // corner only (a non-manifold vertex), a duplicate point and an unused one
+  std::vector<std::array<double, 3>> points;
+  fpsmooth::Polygons faces;
+  noisy_cube(5, points, faces);
+  const std::size_t n = points.size();
+  points.push_back({{3, 3, 3}});
+  points.push_back({{4, 3, 3}});
+  points.push_back({{0.3, 0.4, 5}});
+  points.push_back(points[0]);
+  points.push_back({{9, 9, 9}});
+  faces.push_back({0, n, n + 1});                      // touches vertex 0 only
+  faces.push_back({faces[0][0], faces[0][1], n + 2});  // a third face on the first edge
+  faces.push_back({n + 3, faces[5][1], faces[5][2]});  // through the copy of vertex 0
+  std::ostringstream off;
+  off.precision(17);
+  off << "OFF\n" << points.size() << " " << faces.size() << " 0\n";
+  for(const auto& p : points)
+    off << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for(const auto& f : faces)
+    off << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+  write("in.off", off.str());
+  ASSERT_EQ(smooth("in.off", "out.off"), 0) << slurp(path("stderr.txt"));
+  const fpsmooth::Mesh_file in = fpsmooth::read_mesh_file(path("in.off"));
+  const fpsmooth::Mesh_file out = fpsmooth::read_mesh_file(path("out.off"));
+  ASSERT_EQ(out.points.size(), in.points.size());
+  EXPECT_EQ(out.polygons, in.polygons);
+  EXPECT_EQ(out.points.back(), in.points.back()); // the unused point stays where it was
+  EXPECT_EQ(out.points[0], out.points[n + 3]);    // the coincident points move together
+  EXPECT_NE(out.points[0], in.points[0]);
+  EXPECT_NE(slurp(path("stderr.txt")).find("the output keeps the file's vertices and faces"), std::string::npos);
+}
+
+TEST_F(File_attributes, PolygonsComeBackAsPolygons)
+{
+  // a noisy plane of quads, slightly bent
+  std::mt19937 random(3);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  const int n = 12;
+  std::ostringstream obj;
+  obj.precision(17);
+  for(int i = 0; i <= n; ++i)
+    for(int j = 0; j <= n; ++j)
+      obj << "v " << i << " " << j << " " << 0.01 * i * i + noise(random) << "\n";
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < n; ++j)
+    {
+      const int a = i * (n + 1) + j + 1;
+      obj << "f " << a << " " << a + n + 1 << " " << a + n + 2 << " " << a + 1 << "\n";
+    }
+  write("quads.obj", obj.str());
+  ASSERT_EQ(smooth("quads.obj", "out.obj"), 0) << slurp(path("stderr.txt"));
+  const fpsmooth::Mesh_file in = fpsmooth::read_mesh_file(path("quads.obj"));
+  const fpsmooth::Mesh_file out = fpsmooth::read_mesh_file(path("out.obj"));
+  EXPECT_EQ(out.polygons, in.polygons);
+  EXPECT_NE(out.points, in.points);
+  ASSERT_EQ(smooth("quads.obj", "triangles.obj", "--triangulate"), 0);
+  const fpsmooth::Mesh_file triangles = fpsmooth::read_mesh_file(path("triangles.obj"));
+  EXPECT_EQ(triangles.polygons.size(), 2 * in.polygons.size());
+  for(const auto& t : triangles.polygons)
+    EXPECT_EQ(t.size(), 3u);
+  EXPECT_EQ(triangles.points, out.points);
+}
+
+TEST_F(File_attributes, TriangulatedPlyFacesKeepTheirPolygonsProperties)
+{
+  write("quads.ply", "ply\nformat ascii 1.0\nelement vertex 6\nproperty double x\nproperty double y\n"
+                     "property double z\nelement face 2\nproperty uchar red\nproperty list uchar int vertex_indices\n"
+                     "property float weight\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n2 1 0.1\n"
+                     "10 4 0 1 2 3 0.5\n20 4 1 4 5 2 0.25\n");
+  ASSERT_EQ(smooth("quads.ply", "triangles.ply", "--triangulate"), 0) << slurp(path("stderr.txt"));
+  const fpsmooth::Ply_file out = fpsmooth::read_ply_file(path("triangles.ply"));
+  const auto& faces = out.elements[out.face_element];
+  ASSERT_EQ(faces.count, 4u);
+  const auto triangles = fpsmooth::ply_faces(out);
+  for(std::size_t f = 0; f < 4; ++f)
+  {
+    EXPECT_EQ(triangles[f].size(), 3u);
+    const bool first = faces.value(f, 0) == 10;
+    EXPECT_EQ(faces.value(f, 2), first ? 0.5 : 0.25);
+    for(std::size_t v : triangles[f]) // each triangle lies in the quad whose colour it has
+      EXPECT_TRUE(first ? (v <= 3) : (v == 1 || v == 2 || v == 4 || v == 5)) << f << " " << v;
+  }
+  EXPECT_NE(slurp(path("triangles.ply")).find("element face 4\n"), std::string::npos);
+}
+
+} // namespace
