@@ -17,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <sstream>
 #include <vector>
@@ -408,13 +409,27 @@ Mesh_file read_mesh_file(const std::string& path)
     throw File_error(path, "unknown extension '" + fs::path(path).extension().string() +
                              "' (expected .off, .obj, .ply or .stl)");
   Mesh_file file;
-  if(lower_extension(path) == ".ply")
+  const std::string extension = lower_extension(path);
+  if(extension == ".ply")
   {
     check_readable_file(path);
     file.ply = read_ply_file(path);
     for(const auto& p : ply_positions(*file.ply))
       file.points.emplace_back(p[0], p[1], p[2]);
     file.polygons = ply_faces(*file.ply);
+  }
+  else if(extension == ".obj")
+  {
+    check_readable_file(path);
+    file.obj = read_obj_file(path);
+    for(const auto& p : file.obj->positions)
+      file.points.emplace_back(p[0], p[1], p[2]);
+    for(const auto& face : file.obj->faces)
+    {
+      file.polygons.emplace_back();
+      for(const Obj_corner& corner : face)
+        file.polygons.back().push_back(corner.vertex);
+    }
   }
   else
     read_soup(path, file.points, file.polygons);
@@ -476,31 +491,117 @@ void write_file_atomically(const std::string& path, const std::function<bool(con
   }
 }
 
+namespace {
+
+// A face of a triangulated output: a face of the file, or a triangle of one of its
+// polygons, as positions of corners in the file face `source`.
+struct Output_face
+{
+  std::size_t source;
+  std::vector<std::size_t> corners;
+};
+
+// The faces written with --triangulate: each polygon the working copy split comes out as
+// its triangles, every other face as it was written.
+std::vector<Output_face> triangulated_output(const Polygons& polygons, const Working_copy& copy)
+{
+  const auto corners = triangle_corners(copy, polygons);
+  std::vector<std::vector<std::size_t>> triangles_of(polygons.size());
+  for(std::size_t t = 0; t < corners.size(); ++t)
+    triangles_of[copy.file_face[t]].push_back(t);
+  std::vector<Output_face> faces;
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+  {
+    if(polygons[f].size() <= 3 || triangles_of[f].empty())
+    {
+      Output_face face{f, std::vector<std::size_t>(polygons[f].size())};
+      std::iota(face.corners.begin(), face.corners.end(), std::size_t(0));
+      faces.push_back(std::move(face));
+      continue;
+    }
+    for(std::size_t t : triangles_of[f])
+      faces.push_back({f, {corners[t][0], corners[t][1], corners[t][2]}});
+  }
+  return faces;
+}
+
+Polygons vertices_of(const std::vector<Output_face>& faces, const Polygons& polygons)
+{
+  Polygons result;
+  result.reserve(faces.size());
+  for(const Output_face& face : faces)
+  {
+    result.emplace_back();
+    for(std::size_t k : face.corners)
+      result.back().push_back(polygons[face.source][k]);
+  }
+  return result;
+}
+
+void write_ply(const Mesh_file& file, const Working_copy& copy, const std::vector<std::array<double, 3>>& positions,
+               const std::vector<Output_face>* triangulated, const std::string& path)
+{
+  Ply_file out = file.ply ? *file.ply : make_ply_file(positions, file.polygons);
+  set_ply_vertices(out, positions, file_vertex_normals(copy, file.points.size()));
+  if(triangulated)
+  {
+    std::vector<std::size_t> sources;
+    for(const Output_face& face : *triangulated)
+      sources.push_back(face.source);
+    set_ply_faces(out, vertices_of(*triangulated, file.polygons), sources);
+  }
+  write_file_atomically(path, [&](const std::string& temporary) { return write_ply_file(out, out.encoding, temporary); });
+}
+
+void write_obj(const Obj_file& file, const std::vector<std::array<double, 3>>& positions,
+               const std::vector<Output_face>* triangulated, const std::string& path)
+{
+  std::vector<Obj_face_replacement> replacements;
+  if(triangulated)
+    for(std::size_t k = 0; k < triangulated->size(); ++k)
+    {
+      const Output_face& face = (*triangulated)[k];
+      if(file.faces[face.source].size() == face.corners.size())
+        continue;
+      if(replacements.empty() || replacements.back().face != face.source)
+        replacements.push_back({face.source, {}});
+      const std::vector<std::string> tokens = obj_corner_tokens(file, face.source);
+      std::string line = "f";
+      for(std::size_t c : face.corners)
+        line += " " + tokens[c];
+      replacements.back().lines.push_back(line);
+    }
+  const auto normals = obj_corner_normals(file, positions);
+  write_file_atomically(path, [&](const std::string& temporary) {
+    return write_obj_file(file, positions, normals, replacements, temporary);
+  });
+}
+
+} // namespace
+
 void write_mesh_file_atomically(const Mesh_file& file, const Working_copy& copy, const std::string& path,
                                 const Write_options& options)
 {
   check_output_path(path);
   const std::string ext = lower_extension(path);
   const std::vector<std::array<double, 3>> positions = file_positions(copy, file.points);
-  const bool triangles = (options.triangles && copy.triangulated) ||
-                         (ext == ".stl" && copy.triangulated); // STL holds triangles only
+  std::vector<Output_face> triangulated;
+  const bool triangles = copy.triangulated && (options.triangles || ext == ".stl"); // STL holds triangles only
+  if(triangles)
+    triangulated = triangulated_output(file.polygons, copy);
   if(ext == ".ply")
-  {
-    Ply_file out = file.ply ? *file.ply : make_ply_file(positions, file.polygons);
-    set_ply_vertices(out, positions, file_vertex_normals(copy, file.points.size()));
-    if(triangles)
-      set_ply_faces(out, file_triangles(copy), copy.file_face);
-    write_file_atomically(path, [&](const std::string& temporary) { return write_ply_file(out, out.encoding, temporary); });
-    return;
-  }
-  if(file.ply && has_ply_attributes(*file.ply) && options.report_loss)
-    options.report_loss("a " + ext.substr(1) + " file cannot hold the PLY input's other elements and properties: " +
+    return write_ply(file, copy, positions, triangles ? &triangulated : nullptr, path);
+  if(ext == ".obj" && file.obj)
+    return write_obj(*file.obj, positions, triangles ? &triangulated : nullptr, path);
+  const bool has_attributes = (file.ply && has_ply_attributes(*file.ply)) || file.obj;
+  if(has_attributes && options.report_loss)
+    options.report_loss("a " + ext.substr(1) + " file cannot hold the input's other attributes: " +
                         "only positions and faces are written");
   std::vector<Point> points;
   points.reserve(positions.size());
   for(const auto& p : positions)
     points.emplace_back(p[0], p[1], p[2]);
-  const Polygons faces = triangles ? file_triangles(copy) : file.polygons;
+  const Polygons faces = triangles ? vertices_of(triangulated, file.polygons) : file.polygons;
   write_file_atomically(path, [&](const std::string& temporary) { return write_soup_stream(points, faces, temporary, ext); });
 }
 

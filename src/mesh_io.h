@@ -4,6 +4,7 @@
 #define FPSMOOTH_MESH_IO_H
 
 #include "mesh_types.h"
+#include "obj_file.h"
 #include "ply_file.h"
 #include "working_copy.h"
 
@@ -20,13 +21,15 @@ struct Read_options
   std::function<void(const std::string&)> report_repair;
 };
 
-// A mesh file as read: its vertices and faces as written and, for a PLY file, everything
-// else it holds (every element and property, its comments and its encoding).
+// A mesh file as read: its vertices and faces as written and, for a PLY or OBJ file,
+// everything else it holds (every element and property, its comments and its encoding;
+// every line of an OBJ).
 struct Mesh_file
 {
   std::vector<Point> points;
   Polygons polygons;
   std::optional<Ply_file> ply;
+  std::optional<Obj_file> obj;
 };
 
 // The extension of `path`, dot included, in lower case ("" if none).
@@ -35,8 +38,8 @@ std::string lower_extension(const std::string& path);
 // Whether `path` ends in an extension the tool reads and writes (off, obj, ply, stl).
 bool has_mesh_extension(const std::string& path);
 
-// Reads an OFF, OBJ, PLY or STL file: PLY with our own reader (everything kept), the
-// others with CGAL's. Throws `File_error` naming the reason when the file is missing,
+// Reads an OFF, OBJ, PLY or STL file: PLY and OBJ with our own readers (everything
+// kept), the others with CGAL's. Throws `File_error` naming the reason when the file is missing,
 // unreadable, empty, malformed, has non-finite coordinates, out-of-range indices or no
 // faces.
 Mesh_file read_mesh_file(const std::string& path);
@@ -55,8 +58,9 @@ struct Write_options
 
 // Writes `file` with the positions (and, where the file has them, vertex normals) of the
 // smoothed working copy `copy`, to `path` atomically (write_file_atomically()). A PLY
-// input written as PLY keeps every element, property, comment and its encoding; any
-// other output keeps the file's vertices in order and its faces as written.
+// input written as PLY keeps every element, property, comment and its encoding, an OBJ
+// written as OBJ every line but the numbers of its `v` and `vn` lines; any other output
+// keeps the file's vertices in order and its faces as written.
 void write_mesh_file_atomically(const Mesh_file& file, const Working_copy& copy, const std::string& path,
                                 const Write_options& options = {});
 

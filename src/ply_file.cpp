@@ -2,9 +2,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ply_file.h"
 #include "file_error.h"
+#include "number_text.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -369,29 +369,20 @@ private:
 // Parses one ASCII value as `type`; false if the token is not a number of that type.
 bool parse_value(std::pair<const char*, const char*> token, Ply_type type, double& value)
 {
-  const char* first = token.first;
-  if(first != token.second && *first == '+')
-    ++first;
-  if(first == token.second)
-    return false;
+  const std::string_view text(token.first, std::size_t(token.second - token.first));
   if(is_real(type))
   {
-    const auto [end, error] = std::from_chars(first, token.second, value);
-    if(end != token.second)
-      return false;
-    if(error == std::errc::result_out_of_range) // from_chars leaves value unset
-      value = (*first == '-' ? -1 : 1) * std::numeric_limits<double>::infinity();
-    else if(error != std::errc())
-      return false;
     const double top = double((std::numeric_limits<float>::max)());
-    return type == Ply_type::float64 || !std::isfinite(value) || std::abs(value) <= top;
+    return parse_real(text, value) &&
+           (type == Ply_type::float64 || !std::isfinite(value) || std::abs(value) <= top);
   }
   long long integer = 0;
-  const auto [end, error] = std::from_chars(first, token.second, integer);
+  if(!parse_integer(text, integer))
+    return false;
   double low, high;
   integer_range(type, low, high);
   value = double(integer);
-  return error == std::errc() && end == token.second && value >= low && value <= high;
+  return value >= low && value <= high;
 }
 
 void read_ascii_element(const std::string& path, Token_reader& tokens, Ply_element& e)
@@ -511,27 +502,24 @@ std::string read_whole_file(const std::string& path)
 void append_ascii_item(const Ply_element& e, std::size_t i, std::string& out)
 {
   const unsigned char* p = e.data.data() + e.offset(i, 0);
-  char buffer[64];
   const auto put = [&](Ply_type type) {
-    std::to_chars_result r;
+    if(!out.empty() && out.back() != '\n')
+      out += ' ';
     if(type == Ply_type::float32)
     {
       float v;
       std::memcpy(&v, p, 4);
-      r = std::to_chars(buffer, buffer + sizeof buffer, v);
+      append_shortest(out, v);
     }
     else if(type == Ply_type::float64)
     {
       double v;
       std::memcpy(&v, p, 8);
-      r = std::to_chars(buffer, buffer + sizeof buffer, v);
+      append_shortest(out, v);
     }
     else
-      r = std::to_chars(buffer, buffer + sizeof buffer, static_cast<long long>(load(p, type)));
+      append_shortest(out, static_cast<long long>(load(p, type)));
     p += size_of(type);
-    if(!out.empty() && out.back() != '\n')
-      out += ' ';
-    out.append(buffer, r.ptr);
   };
   for(const Ply_property& property : e.properties)
   {

@@ -287,17 +287,35 @@ std::vector<std::array<double, 3>> file_vertex_normals(const Working_copy& copy,
   return normals;
 }
 
-Polygons file_triangles(const Working_copy& copy)
+std::vector<std::array<std::size_t, 3>> triangle_corners(const Working_copy& copy, const Polygons& polygons)
 {
-  Polygons triangles;
-  triangles.reserve(copy.mesh.num_faces());
+  std::vector<std::array<std::size_t, 3>> corners;
+  corners.reserve(copy.mesh.num_faces());
   for(auto f : copy.mesh.faces())
   {
-    std::vector<std::size_t> triangle;
+    const std::vector<std::size_t>& polygon = polygons[copy.file_face[std::size_t(f)]];
+    std::array<std::size_t, 3> triangle{{0, 0, 0}};
+    int k = 0;
     for(auto v : vertices_around_face(copy.mesh.halfedge(f), copy.mesh))
-      triangle.push_back(copy.file_vertex[std::size_t(v)]);
-    triangles.push_back(std::move(triangle));
+    {
+      const std::size_t stands_for = copy.file_vertex[std::size_t(v)];
+      std::size_t corner = 0;
+      while(corner + 1 < polygon.size() && copy.representative[polygon[corner]] != stands_for)
+        ++corner;
+      triangle[k++] = corner;
+    }
+    corners.push_back(triangle);
   }
+  return corners;
+}
+
+Polygons file_triangles(const Working_copy& copy, const Polygons& polygons)
+{
+  const auto corners = triangle_corners(copy, polygons);
+  Polygons triangles(corners.size());
+  for(std::size_t t = 0; t < corners.size(); ++t)
+    for(std::size_t k : corners[t])
+      triangles[t].push_back(polygons[copy.file_face[t]][k]);
   return triangles;
 }
 

@@ -47,8 +47,12 @@ std::vector<std::array<double, 3>> file_positions(const Working_copy& copy, cons
 // the normals of its faces, over all its copies); zero where it has none.
 std::vector<std::array<double, 3>> file_vertex_normals(const Working_copy& copy, std::size_t number_of_file_vertices);
 
-// The working mesh's triangles as corners of file vertices, in working-face order.
-Polygons file_triangles(const Working_copy& copy);
+// For each working triangle, in working-face order, the positions in its file face
+// (`polygons[copy.file_face[t]]`) of its three corners.
+std::vector<std::array<std::size_t, 3>> triangle_corners(const Working_copy& copy, const Polygons& polygons);
+
+// The working mesh's triangles as the file vertices of their corners, in working-face order.
+Polygons file_triangles(const Working_copy& copy, const Polygons& polygons);
 
 } // namespace fpsmooth
 

@@ -236,4 +236,96 @@ TEST_F(File_attributes, TriangulatedPlyFacesKeepTheirPolygonsProperties)
   EXPECT_NE(slurp(path("triangles.ply")).find("element face 4\n"), std::string::npos);
 }
 
+// The lines of `text`.
+std::vector<std::string> lines_of(const std::string& text)
+{
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for(std::string line; std::getline(in, line);)
+    lines.push_back(line);
+  return lines;
+}
+
+TEST_F(File_attributes, ObjKeepsEveryLineButTheNumbersOfItsVertices)
+{
+  // a noisy bent plane of quads with texture coordinates, a normal per vertex, vertex
+  // colours, materials, objects, groups, smoothing groups and comments
+  std::mt19937 random(5);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  const int n = 10;
+  std::ostringstream obj;
+  obj.precision(17);
+  obj << "# scanned\r\nmtllib scan.mtl\no scan\n";
+  for(int i = 0; i <= n; ++i)
+    for(int j = 0; j <= n; ++j)
+      obj << "v " << i << " " << j << " " << 0.02 * i * i + noise(random) << " 0.5 0.25 " << (i + j) / 20.0 << "\n";
+  for(int i = 0; i <= n; ++i)
+    for(int j = 0; j <= n; ++j)
+      obj << "vt " << i / double(n) << " " << j / double(n) << "\nvn 0 0 1\n";
+  obj << "g left\nusemtl skin\ns 1\n";
+  for(int i = 0; i < n; ++i)
+  {
+    if(i == n / 2)
+      obj << "g right\nusemtl cloth\ns off\n";
+    for(int j = 0; j < n; ++j)
+    {
+      const int a = i * (n + 1) + j + 1, b = a + n + 1, c = a + n + 2, d = a + 1;
+      obj << "f " << a << "/" << a << "/" << a << " " << b << "/" << b << "/" << b << " " << c << "/" << c << "/" << c
+          << " " << d << "/" << d << "/" << d << "\n";
+    }
+  }
+  obj << "# end\n";
+  write("in.obj", obj.str());
+  ASSERT_EQ(smooth("in.obj", "out.obj"), 0) << slurp(path("stderr.txt"));
+  const auto in = lines_of(slurp(path("in.obj"))), out = lines_of(slurp(path("out.obj")));
+  ASSERT_EQ(in.size(), out.size());
+  std::size_t moved = 0, normals = 0;
+  for(std::size_t l = 0; l < in.size(); ++l)
+  {
+    std::istringstream a(in[l]), b(out[l]);
+    std::string keyword;
+    a >> keyword;
+    if(keyword != "v" && keyword != "vn")
+    {
+      EXPECT_EQ(out[l], in[l]) << l;
+      continue;
+    }
+    std::vector<double> x, y;
+    b >> keyword;
+    for(double value; a >> value;)
+      x.push_back(value);
+    for(double value; b >> value;)
+      y.push_back(value);
+    ASSERT_EQ(x.size(), y.size()) << l;
+    if(keyword == "v")
+    {
+      EXPECT_EQ(std::vector<double>(x.begin() + 3, x.end()), std::vector<double>(y.begin() + 3, y.end())) << l;
+      moved += x[2] != y[2];
+      continue;
+    }
+    EXPECT_NEAR(y[0] * y[0] + y[1] * y[1] + y[2] * y[2], 1.0, 1e-9) << l;
+    normals += y[2] < 1 - 1e-6; // no longer (0, 0, 1): the plane is bent
+  }
+  EXPECT_GT(moved, std::size_t(n * n / 2));
+  EXPECT_GT(normals, std::size_t(n * n / 2));
+  // as triangles: each quad's line becomes two, made of its own v/vt/vn triples
+  ASSERT_EQ(smooth("in.obj", "triangles.obj", "--triangulate"), 0) << slurp(path("stderr.txt"));
+  const auto triangles = lines_of(slurp(path("triangles.obj")));
+  EXPECT_EQ(triangles.size(), in.size() + std::size_t(n * n));
+  std::size_t faces = 0;
+  for(const std::string& line : triangles)
+    if(line.rfind("f ", 0) == 0)
+    {
+      ++faces;
+      std::istringstream words(line.substr(2));
+      std::vector<std::string> corners;
+      for(std::string c; words >> c;)
+        corners.push_back(c);
+      ASSERT_EQ(corners.size(), 3u) << line;
+      for(const std::string& c : corners) // v, vt and vn are the same index here
+        EXPECT_EQ(c, c.substr(0, c.find('/')) + "/" + c.substr(0, c.find('/')) + "/" + c.substr(0, c.find('/')));
+    }
+  EXPECT_EQ(faces, std::size_t(2 * n * n));
+}
+
 } // namespace
