@@ -79,6 +79,30 @@ protected:
   }
 };
 
+// A noisy plane of `n` x `n` quads, bent along x: its points and its quads (corners
+// numbered from 1, as OBJ numbers them).
+struct Quad_plane
+{
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::array<int, 4>> quads;
+};
+Quad_plane bent_quad_plane(int n, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  Quad_plane plane;
+  for(int i = 0; i <= n; ++i)
+    for(int j = 0; j <= n; ++j)
+      plane.points.push_back({{double(i), double(j), 0.015 * i * i + noise(random)}});
+  for(int i = 0; i < n; ++i)
+    for(int j = 0; j < n; ++j)
+    {
+      const int a = i * (n + 1) + j + 1;
+      plane.quads.push_back({{a, a + n + 1, a + n + 2, a + 1}});
+    }
+  return plane;
+}
+
 // Every property of every item of `a` and `b` equal, except the vertex positions and
 // normals.
 void expect_same_except_vertices(const fpsmooth::Ply_file& a, const fpsmooth::Ply_file& b)
@@ -185,21 +209,13 @@ TEST_F(File_attributes, NonManifoldInputKeepsItsVerticesAndFaces)
 
 TEST_F(File_attributes, PolygonsComeBackAsPolygons)
 {
-  // a noisy plane of quads, slightly bent
-  std::mt19937 random(3);
-  std::normal_distribution<double> noise(0.0, 0.02);
-  const int n = 12;
+  const Quad_plane plane = bent_quad_plane(12, 3);
   std::ostringstream obj;
   obj.precision(17);
-  for(int i = 0; i <= n; ++i)
-    for(int j = 0; j <= n; ++j)
-      obj << "v " << i << " " << j << " " << 0.01 * i * i + noise(random) << "\n";
-  for(int i = 0; i < n; ++i)
-    for(int j = 0; j < n; ++j)
-    {
-      const int a = i * (n + 1) + j + 1;
-      obj << "f " << a << " " << a + n + 1 << " " << a + n + 2 << " " << a + 1 << "\n";
-    }
+  for(const auto& p : plane.points)
+    obj << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
+  for(const auto& q : plane.quads)
+    obj << "f " << q[0] << " " << q[1] << " " << q[2] << " " << q[3] << "\n";
   write("quads.obj", obj.str());
   ASSERT_EQ(smooth("quads.obj", "out.obj"), 0) << slurp(path("stderr.txt"));
   const fpsmooth::Mesh_file in = fpsmooth::read_mesh_file(path("quads.obj"));
@@ -250,29 +266,25 @@ TEST_F(File_attributes, ObjKeepsEveryLineButTheNumbersOfItsVertices)
 {
   // a noisy bent plane of quads with texture coordinates, a normal per vertex, vertex
   // colours, materials, objects, groups, smoothing groups and comments
-  std::mt19937 random(5);
-  std::normal_distribution<double> noise(0.0, 0.02);
   const int n = 10;
+  const Quad_plane plane = bent_quad_plane(n, 5);
   std::ostringstream obj;
   obj.precision(17);
   obj << "# scanned\r\nmtllib scan.mtl\no scan\n";
-  for(int i = 0; i <= n; ++i)
-    for(int j = 0; j <= n; ++j)
-      obj << "v " << i << " " << j << " " << 0.02 * i * i + noise(random) << " 0.5 0.25 " << (i + j) / 20.0 << "\n";
-  for(int i = 0; i <= n; ++i)
-    for(int j = 0; j <= n; ++j)
-      obj << "vt " << i / double(n) << " " << j / double(n) << "\nvn 0 0 1\n";
+  for(std::size_t v = 0; v < plane.points.size(); ++v)
+    obj << "v " << plane.points[v][0] << " " << plane.points[v][1] << " " << plane.points[v][2] << " 0.5 0.25 "
+        << double(v) / 128.0 << "\n";
+  for(std::size_t v = 0; v < plane.points.size(); ++v)
+    obj << "vt " << plane.points[v][0] / n << " " << plane.points[v][1] / n << "\nvn 0 0 1\n";
   obj << "g left\nusemtl skin\ns 1\n";
-  for(int i = 0; i < n; ++i)
+  for(std::size_t q = 0; q < plane.quads.size(); ++q)
   {
-    if(i == n / 2)
+    if(q == plane.quads.size() / 2)
       obj << "g right\nusemtl cloth\ns off\n";
-    for(int j = 0; j < n; ++j)
-    {
-      const int a = i * (n + 1) + j + 1, b = a + n + 1, c = a + n + 2, d = a + 1;
-      obj << "f " << a << "/" << a << "/" << a << " " << b << "/" << b << "/" << b << " " << c << "/" << c << "/" << c
-          << " " << d << "/" << d << "/" << d << "\n";
-    }
+    obj << "f";
+    for(int c : plane.quads[q])
+      obj << " " << c << "/" << c << "/" << c;
+    obj << "\n";
   }
   obj << "# end\n";
   write("in.obj", obj.str());
