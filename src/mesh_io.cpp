@@ -5,9 +5,6 @@
 
 #include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/OFF.h>
-#include <CGAL/IO/PLY.h>
-#include <CGAL/IO/STL.h>
-#include <CGAL/IO/polygon_soup_io.h>
 
 #include <algorithm>
 #include <csignal>
@@ -361,27 +358,22 @@ bool write_soup_stream(const std::vector<Point>& points, const Polygons& faces, 
     ok = CGAL::IO::write_OFF(os, points, faces, np);
   else if(ext == ".obj")
     ok = CGAL::IO::write_OBJ(os, points, faces, np);
-  else if(ext == ".stl")
-    ok = CGAL::IO::write_STL(os, points, faces, np.use_binary_mode(false));
   os.flush();
   ok = ok && os.good();
   os.close();
   return ok && !os.fail();
 }
 
-
-// Reads the file as a polygon soup with CGAL's reader for its extension, after the
-// checks that keep CGAL's readers from misbehaving on hostile input.
-void read_soup(const std::string& path, std::vector<Point>& points, Polygons& polygons)
+// Reads an OFF file as a polygon soup with CGAL's reader, after the checks that keep it
+// from misbehaving on hostile input.
+void read_off_soup(const std::string& path, std::vector<Point>& points, Polygons& polygons)
 {
   check_readable_file(path);
-  const std::string extension = lower_extension(path);
-  if(extension == ".off")
-    check_off_counts(path);
-  const std::string malformed = "is malformed or truncated: the " + extension.substr(1) + " reader";
+  check_off_counts(path);
+  const std::string malformed = "is malformed or truncated: the off reader";
   try
   {
-    if(!CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false)))
+    if(!CGAL::IO::read_OFF(path, points, polygons, CGAL::parameters::verbose(false)))
       throw File_error(path, malformed + " could not parse it");
   }
   catch(const std::bad_alloc&)
@@ -431,8 +423,17 @@ Mesh_file read_mesh_file(const std::string& path)
         file.polygons.back().push_back(corner.vertex);
     }
   }
+  else if(extension == ".stl")
+  {
+    check_readable_file(path);
+    file.stl = read_stl_file(path);
+    for(const auto& p : file.stl->points)
+      file.points.emplace_back(p[0], p[1], p[2]);
+    for(const auto& facet : file.stl->facets)
+      file.polygons.push_back({facet[0], facet[1], facet[2]});
+  }
   else
-    read_soup(path, file.points, file.polygons);
+    read_off_soup(path, file.points, file.polygons);
   check_soup(path, file.points, file.polygons);
   return file;
 }
@@ -593,7 +594,14 @@ void write_mesh_file_atomically(const Mesh_file& file, const Working_copy& copy,
     return write_ply(file, copy, positions, triangles ? &triangulated : nullptr, path);
   if(ext == ".obj" && file.obj)
     return write_obj(*file.obj, positions, triangles ? &triangulated : nullptr, path);
-  const bool has_attributes = (file.ply && has_ply_attributes(*file.ply)) || file.obj;
+  const Polygons faces = triangles ? vertices_of(triangulated, file.polygons) : file.polygons;
+  if(ext == ".stl")
+  {
+    const Stl_file out = file.stl ? *file.stl : make_stl_file(positions, faces);
+    write_file_atomically(path, [&](const std::string& temporary) { return write_stl_file(out, positions, temporary); });
+    return;
+  }
+  const bool has_attributes = (file.ply && has_ply_attributes(*file.ply)) || file.obj || file.stl;
   if(has_attributes && options.report_loss)
     options.report_loss("a " + ext.substr(1) + " file cannot hold the input's other attributes: " +
                         "only positions and faces are written");
@@ -601,7 +609,6 @@ void write_mesh_file_atomically(const Mesh_file& file, const Working_copy& copy,
   points.reserve(positions.size());
   for(const auto& p : positions)
     points.emplace_back(p[0], p[1], p[2]);
-  const Polygons faces = triangles ? vertices_of(triangulated, file.polygons) : file.polygons;
   write_file_atomically(path, [&](const std::string& temporary) { return write_soup_stream(points, faces, temporary, ext); });
 }
 
@@ -610,6 +617,9 @@ void write_mesh_atomically(const Mesh& mesh, const std::string& path)
   check_output_path(path);
   const std::string ext = lower_extension(path);
   std::vector<Point> points(mesh.points().begin(), mesh.points().end());
+  std::vector<std::array<double, 3>> positions;
+  for(const Point& p : points)
+    positions.push_back({{p.x(), p.y(), p.z()}});
   Polygons faces;
   for(auto f : mesh.faces())
   {
@@ -617,16 +627,16 @@ void write_mesh_atomically(const Mesh& mesh, const std::string& path)
     for(auto v : vertices_around_face(mesh.halfedge(f), mesh))
       faces.back().push_back(std::size_t(v));
   }
-  if(ext == ".ply")
-  {
-    std::vector<std::array<double, 3>> positions;
-    for(const Point& p : points)
-      positions.push_back({{p.x(), p.y(), p.z()}});
-    const Ply_file file = make_ply_file(positions, faces);
-    write_file_atomically(path, [&](const std::string& temporary) { return write_ply_file(file, file.encoding, temporary); });
-  }
-  else
-    write_file_atomically(path, [&](const std::string& temporary) { return write_soup_stream(points, faces, temporary, ext); });
+  write_file_atomically(path, [&](const std::string& temporary) {
+    if(ext == ".ply")
+    {
+      const Ply_file file = make_ply_file(positions, faces);
+      return write_ply_file(file, file.encoding, temporary);
+    }
+    if(ext == ".stl")
+      return write_stl_file(make_stl_file(positions, faces), positions, temporary);
+    return write_soup_stream(points, faces, temporary, ext);
+  });
 }
 
 } // namespace fpsmooth

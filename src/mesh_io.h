@@ -6,6 +6,7 @@
 #include "mesh_types.h"
 #include "obj_file.h"
 #include "ply_file.h"
+#include "stl_file.h"
 #include "working_copy.h"
 
 #include <functional>
@@ -30,6 +31,7 @@ struct Mesh_file
   Polygons polygons;
   std::optional<Ply_file> ply;
   std::optional<Obj_file> obj;
+  std::optional<Stl_file> stl;
 };
 
 // The extension of `path`, dot included, in lower case ("" if none).

@@ -8,6 +8,7 @@
 
 #include "mesh_io.h"
 #include "ply_file.h"
+#include "stl_file.h"
 #include "temporary_folder.h"
 
 #include <gtest/gtest.h>
@@ -338,6 +339,42 @@ TEST_F(File_attributes, ObjKeepsEveryLineButTheNumbersOfItsVertices)
         EXPECT_EQ(c, c.substr(0, c.find('/')) + "/" + c.substr(0, c.find('/')) + "/" + c.substr(0, c.find('/')));
     }
   EXPECT_EQ(faces, std::size_t(2 * n * n));
+}
+
+TEST_F(File_attributes, StlKeepsItsEncodingHeaderAttributesAndSolidName)
+{
+  std::vector<std::array<double, 3>> points;
+  fpsmooth::Polygons triangles;
+  noisy_cube(6, points, triangles);
+  fpsmooth::Stl_file ascii = fpsmooth::make_stl_file(points, triangles);
+  ascii.solid_lines = {"solid scanned part 7"};
+  ASSERT_TRUE(fpsmooth::write_stl_file(ascii, points, path("ascii.stl")));
+  fpsmooth::Stl_file binary = ascii;
+  binary.binary = true;
+  binary.header = std::string("made by a scanner, serial 12345") + std::string(49, ' ');
+  for(std::size_t f = 0; f < triangles.size(); ++f)
+    binary.attributes.push_back(std::uint16_t(f * 37 % 65536));
+  ASSERT_TRUE(fpsmooth::write_stl_file(binary, points, path("binary.stl")));
+  for(const std::string name : {"ascii", "binary"})
+  {
+    ASSERT_EQ(smooth(name + ".stl", "out_" + name + ".stl"), 0) << slurp(path("stderr.txt"));
+    const fpsmooth::Stl_file in = fpsmooth::read_stl_file(path(name + ".stl"));
+    const fpsmooth::Stl_file out = fpsmooth::read_stl_file(path("out_" + name + ".stl"));
+    EXPECT_EQ(out.binary, in.binary);
+    EXPECT_EQ(out.header, in.header);
+    EXPECT_EQ(out.attributes, in.attributes);
+    EXPECT_EQ(out.solid_lines, in.solid_lines);
+    // the corners that were one point are one point still: the same welding, facet for facet
+    EXPECT_EQ(out.facets, in.facets);
+    ASSERT_EQ(out.points.size(), in.points.size());
+    std::size_t moved = 0;
+    for(std::size_t v = 0; v < in.points.size(); ++v)
+      moved += in.points[v] != out.points[v];
+    EXPECT_GT(moved, in.points.size() / 2) << name;
+  }
+  EXPECT_EQ(slurp(path("binary.stl")).size(), slurp(path("out_binary.stl")).size());
+  EXPECT_EQ(slurp(path("out_ascii.stl")).rfind("solid scanned part 7\n", 0), 0u);
+  EXPECT_NE(slurp(path("out_ascii.stl")).find("endsolid scanned part 7\n"), std::string::npos);
 }
 
 } // namespace
