@@ -368,7 +368,6 @@ bool write_soup_stream(const std::vector<Point>& points, const Polygons& faces, 
 // from misbehaving on hostile input.
 void read_off_soup(const std::string& path, std::vector<Point>& points, Polygons& polygons)
 {
-  check_readable_file(path);
   check_off_counts(path);
   const std::string malformed = "is malformed or truncated: the off reader";
   try
@@ -402,20 +401,21 @@ Mesh_file read_mesh_file(const std::string& path)
                              "' (expected .off, .obj, .ply or .stl)");
   Mesh_file file;
   const std::string extension = lower_extension(path);
+  check_readable_file(path);
+  const auto take_points = [&](const std::vector<std::array<double, 3>>& positions) {
+    for(const auto& p : positions)
+      file.points.emplace_back(p[0], p[1], p[2]);
+  };
   if(extension == ".ply")
   {
-    check_readable_file(path);
     file.ply = read_ply_file(path);
-    for(const auto& p : ply_positions(*file.ply))
-      file.points.emplace_back(p[0], p[1], p[2]);
+    take_points(ply_positions(*file.ply));
     file.polygons = ply_faces(*file.ply);
   }
   else if(extension == ".obj")
   {
-    check_readable_file(path);
     file.obj = read_obj_file(path);
-    for(const auto& p : file.obj->positions)
-      file.points.emplace_back(p[0], p[1], p[2]);
+    take_points(file.obj->positions);
     for(const auto& face : file.obj->faces)
     {
       file.polygons.emplace_back();
@@ -425,10 +425,8 @@ Mesh_file read_mesh_file(const std::string& path)
   }
   else if(extension == ".stl")
   {
-    check_readable_file(path);
     file.stl = read_stl_file(path);
-    for(const auto& p : file.stl->points)
-      file.points.emplace_back(p[0], p[1], p[2]);
+    take_points(file.stl->points);
     for(const auto& facet : file.stl->facets)
       file.polygons.push_back({facet[0], facet[1], facet[2]});
   }
