@@ -67,7 +67,7 @@ function(fps_tool_library name)
   # our own code builds without warnings
   target_compile_options(${name} PRIVATE -Wall -Wextra)
 endfunction()
-fps_tool_library(fpsmooth_io src/mesh_io.cpp src/ply_file.cpp src/obj_file.cpp src/stl_file.cpp src/working_copy.cpp src/soup_check.cpp)
+fps_tool_library(fpsmooth_io src/mesh_io.cpp src/ply_file.cpp src/obj_file.cpp src/off_file.cpp src/stl_file.cpp src/working_copy.cpp src/soup_check.cpp)
 fps_tool_library(fpsmooth_tools src/noise.cpp src/metrics.cpp src/demo_cube.cpp src/feature_output.cpp
                  src/smoothing_request.cpp)
 target_link_libraries(fpsmooth_tools PUBLIC fpsmooth_io)

@@ -49,27 +49,6 @@ void check_readable_file(const std::string& path)
     throw File_error(path, "is empty");
 }
 
-// A count read as a double from a header, printed as an integer when it is one.
-std::string token_count(double count)
-{
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.15g", count);
-  return buffer;
-}
-
-// Skips blank lines and '#' comment lines, then reads the next line without its comment:
-// how CGAL's OFF scanner reads each vertex and face record.
-bool next_off_record(std::istream& in, std::string& record)
-{
-  while(std::getline(in, record))
-  {
-    record = record.substr(0, record.find('#'));
-    if(record.find_first_not_of(" \t\r") != std::string::npos)
-      return true;
-  }
-  return false;
-}
-
 std::int64_t read_big_endian_int32(std::istream& in)
 {
   unsigned char b[4] = {0, 0, 0, 0};
@@ -181,114 +160,19 @@ void check_binary_off_counts(const std::string& path, std::istream& in, const Of
   }
 }
 
-// The numbers of an OFF record, read as CGAL reads them: up to the first word that is not one.
-std::vector<double> off_record_numbers(const std::string& record)
-{
-  std::istringstream words(record);
-  std::vector<double> numbers;
-  for(double value; words >> value;)
-    numbers.push_back(value);
-  return numbers;
-}
-
-// CGAL 5.5 reads the colour of a COFF record from the numbers left after the coordinates
-// (or the indices) without checking how many there are, and once one record has a colour
-// it reads one from every later record (fuzz/corpus/off_coff_truncated_records): the colour must be 3 or 4
-// components, or one index into its 149-entry colour map, on every record after the first
-// coloured one.
-void check_off_color(const std::string& path, const std::string& what, const std::vector<double>& numbers,
-                     std::size_t first, bool& colored)
-{
-  const std::size_t components = numbers.size() - first;
-  const bool index = components == 1 && numbers[first] >= 0 && numbers[first] < 149;
-  if(components == 0 && !colored)
-    return;
-  if(components != 3 && components != 4 && !index)
-    throw File_error(path, "is malformed: " + what + " has " + std::to_string(components) +
-                             " colour components (a COFF colour is 3 or 4 numbers, or one colour-map index 0 to 148)");
-  colored = true;
-}
-
-// CGAL 5.5 reads a missing COFF record as one with a huge number of colour entries and
-// reads them past the end (fuzz/corpus/off_coff_truncated_records): a file that ends
-// before its records do is refused here, whatever its header.
-[[noreturn]] void throw_truncated(const std::string& path, const std::string& what, std::size_t promised,
-                                  std::size_t found)
-{
-  throw File_error(path, "is malformed or truncated: its OFF header promises " + std::to_string(promised) + " " +
-                           what + " and the file ends after " + std::to_string(found));
-}
-
-// Walks the vertex and face records of an ASCII OFF file: each face's size must fit in the
-// indices its line holds, and a COFF record must hold its coordinates, normal and colour.
-void check_off_records(const std::string& path, std::istream& in, const Off_header& header, std::size_t vertices,
-                       std::size_t faces)
-{
-  const std::size_t coordinates = (header.homogeneous ? 4 : 3) * (header.normals ? 2 : 1);
-  bool vertex_colored = false, face_colored = false;
-  std::string record;
-  for(std::size_t v = 0; v < vertices; ++v)
-  {
-    if(!next_off_record(in, record))
-      throw_truncated(path, "vertices", vertices, v);
-    const std::vector<double> numbers = off_record_numbers(record);
-    if(header.colors && numbers.size() < coordinates)
-      throw File_error(path, "is malformed: OFF vertex " + std::to_string(v) + " has " +
-                               std::to_string(numbers.size()) + " numbers, fewer than its header promises");
-    if(header.colors)
-      check_off_color(path, "OFF vertex " + std::to_string(v), numbers, coordinates, vertex_colored);
-  }
-  for(std::size_t f = 0; f < faces; ++f)
-  {
-    if(!next_off_record(in, record))
-      throw_truncated(path, "faces", faces, f);
-    const std::vector<double> numbers = off_record_numbers(record);
-    const double size = numbers.empty() ? 0 : numbers[0];
-    const std::size_t listed = numbers.empty() ? 0 : numbers.size() - 1;
-    if(!(size >= 0 && size <= double(listed)))
-      throw File_error(path, "is malformed: OFF face " + std::to_string(f) + " promises " + token_count(size) +
-                               " vertices and lists " + std::to_string(listed));
-    if(header.colors)
-      check_off_color(path, "OFF face " + std::to_string(f), numbers, std::size_t(size) + 1, face_colored);
-  }
-}
-
-// CGAL 5.5's OFF reader allocates what the file's counts promise before reading it: one
-// face list per announced face, one index per announced face size (doc/robustness.md:
-// gigabytes for a header of a few bytes). Every count must fit in the file: the
-// vertex and face counts, and each face's size in the indices its line actually holds.
-void check_off_counts(const std::string& path)
+// Whether the OFF file is binary as CGAL 5.5 reads its header; a binary file's counts
+// must fit in the file (CGAL's reader allocates what they promise before reading:
+// gigabytes for a header of a few bytes, doc/robustness.md).
+bool is_checked_binary_off(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
-  const auto file_size = std::uintmax_t(fs::file_size(path));
   const Off_header header = scan_off_header(in);
-  if(!header.recognised)
-    return; // not an OFF header: CGAL's reader refuses it
-  if(header.binary)
-    return check_binary_off_counts(path, in, header, file_size);
-  if(header.textures) // before the counts: a truncated header must not skip this (off_texture_short_record)
-    throw File_error(path, "has texture coordinates (an ST header), which CGAL 5.5's OFF reader reads from "
-                           "uninitialised indices; remove the ST prefix and the texture columns");
-  // the counts as CGAL reads them, one integer at a time ("5 0+1" is 5, 0 and +1, not two
-  // counts: fuzz/corpus/off_stoff_counts_run_together); wider than CGAL's int, so that a
-  // count past its range gets the message below
-  long long counts[3] = {0, 0, 0};
-  for(int k = header.dimensional ? -1 : 0; k < (header.edges ? 3 : 2); ++k)
-  {
-    long long n = 0;
-    if(!(in >> n))
-      return; // CGAL's header reader fails here too
-    if(k >= 0)
-      counts[k] = n;
-  }
-  const auto bound = static_cast<long long>(file_size);
-  if(!(counts[0] >= 0 && counts[0] <= bound && counts[1] >= 0 && counts[1] <= bound && counts[2] >= 0 &&
-       counts[2] <= bound)) // CGAL doubles the edge count in an int
-    throw File_error(path, "is malformed: its OFF header promises " + std::to_string(counts[0]) + " vertices and " +
-                             std::to_string(counts[1]) + " faces, more than a file of " + std::to_string(file_size) +
-                             " bytes can hold");
-  check_off_records(path, in, header, std::size_t(counts[0]), std::size_t(counts[1]));
+  if(!header.recognised || !header.binary)
+    return false;
+  check_binary_off_counts(path, in, header, std::uintmax_t(fs::file_size(path)));
+  return true;
 }
+
 // What the smoother needs of every file: faces, finite points, indices in range.
 void check_soup(const std::string& path, const std::vector<Point>& points, const Polygons& polygons)
 {
@@ -364,11 +248,10 @@ bool write_soup_stream(const std::vector<Point>& points, const Polygons& faces, 
   return ok && !os.fail();
 }
 
-// Reads an OFF file as a polygon soup with CGAL's reader, after the checks that keep it
-// from misbehaving on hostile input.
-void read_off_soup(const std::string& path, std::vector<Point>& points, Polygons& polygons)
+// Reads a binary OFF file as a polygon soup with CGAL's reader, after the checks that keep
+// it from misbehaving on hostile input.
+void read_binary_off_soup(const std::string& path, std::vector<Point>& points, Polygons& polygons)
 {
-  check_off_counts(path);
   const std::string malformed = "is malformed or truncated: the off reader";
   try
   {
@@ -430,8 +313,14 @@ Mesh_file read_mesh_file(const std::string& path)
     for(const auto& facet : file.stl->facets)
       file.polygons.push_back({facet[0], facet[1], facet[2]});
   }
+  else if(is_checked_binary_off(path))
+    read_binary_off_soup(path, file.points, file.polygons);
   else
-    read_off_soup(path, file.points, file.polygons);
+  {
+    file.off = read_off_file(path);
+    take_points(file.off->positions);
+    file.polygons = file.off->faces;
+  }
   check_soup(path, file.points, file.polygons);
   return file;
 }
@@ -552,27 +441,51 @@ void write_ply(const Mesh_file& file, const Working_copy& copy, const std::vecto
   write_file_atomically(path, [&](const std::string& temporary) { return write_ply_file(out, out.encoding, temporary); });
 }
 
-void write_obj(const Obj_file& file, const std::vector<std::array<double, 3>>& positions,
-               const std::vector<Output_face>* triangulated, const std::string& path)
+// The lines that replace each polygon of a triangulated output, `line` making the line
+// of one triangle from its polygon and its corners' positions in it.
+std::vector<Face_lines> triangle_lines(const std::vector<Output_face>& triangulated, const Polygons& polygons,
+                                       const std::function<std::string(const Output_face&)>& line)
 {
-  std::vector<Obj_face_replacement> replacements;
-  if(triangulated)
-    for(std::size_t k = 0; k < triangulated->size(); ++k)
-    {
-      const Output_face& face = (*triangulated)[k];
-      if(file.faces[face.source].size() == face.corners.size())
-        continue;
-      if(replacements.empty() || replacements.back().face != face.source)
-        replacements.push_back({face.source, {}});
-      const std::vector<std::string> tokens = obj_corner_tokens(file, face.source);
-      std::string line = "f";
-      for(std::size_t c : face.corners)
-        line += " " + tokens[c];
-      replacements.back().lines.push_back(line);
-    }
+  std::vector<Face_lines> replacements;
+  for(const Output_face& face : triangulated)
+  {
+    if(polygons[face.source].size() == face.corners.size())
+      continue;
+    if(replacements.empty() || replacements.back().face != face.source)
+      replacements.push_back({face.source, {}});
+    replacements.back().lines.push_back(line(face));
+  }
+  return replacements;
+}
+
+void write_obj(const Obj_file& file, const Polygons& polygons, const std::vector<std::array<double, 3>>& positions,
+               const std::vector<Output_face>& triangulated, const std::string& path)
+{
+  const auto replacements = triangle_lines(triangulated, polygons, [&](const Output_face& face) {
+    const std::vector<std::string> tokens = obj_corner_tokens(file, face.source);
+    std::string line = "f";
+    for(std::size_t c : face.corners)
+      line += " " + tokens[c];
+    return line;
+  });
   const auto normals = obj_corner_normals(file, positions);
   write_file_atomically(path, [&](const std::string& temporary) {
     return write_obj_file(file, positions, normals, replacements, temporary);
+  });
+}
+
+void write_off(const Off_file& file, const Polygons& polygons, const std::vector<std::array<double, 3>>& positions,
+               const std::vector<std::array<double, 3>>& normals, const std::vector<Output_face>& triangulated,
+               const std::string& path)
+{
+  const auto replacements = triangle_lines(triangulated, polygons, [&](const Output_face& face) {
+    std::string line = std::to_string(face.corners.size());
+    for(std::size_t c : face.corners)
+      line += " " + std::to_string(polygons[face.source][c]);
+    return line + off_face_attributes(file, face.source);
+  });
+  write_file_atomically(path, [&](const std::string& temporary) {
+    return write_off_file(file, positions, normals, replacements, temporary);
   });
 }
 
@@ -591,15 +504,18 @@ void write_mesh_file_atomically(const Mesh_file& file, const Working_copy& copy,
   if(ext == ".ply")
     return write_ply(file, copy, positions, triangles ? &triangulated : nullptr, path);
   if(ext == ".obj" && file.obj)
-    return write_obj(*file.obj, positions, triangles ? &triangulated : nullptr, path);
+    return write_obj(*file.obj, file.polygons, positions, triangulated, path);
   const Polygons faces = triangles ? vertices_of(triangulated, file.polygons) : file.polygons;
+  if(ext == ".off" && file.off)
+    return write_off(*file.off, file.polygons, positions, file_vertex_normals(copy, file.points.size()), triangulated,
+                     path);
   if(ext == ".stl")
   {
     const Stl_file out = file.stl ? *file.stl : make_stl_file(positions, faces);
     write_file_atomically(path, [&](const std::string& temporary) { return write_stl_file(out, positions, temporary); });
     return;
   }
-  const bool has_attributes = (file.ply && has_ply_attributes(*file.ply)) || file.obj || file.stl;
+  const bool has_attributes = (file.ply && has_ply_attributes(*file.ply)) || file.obj || file.stl || file.off;
   if(has_attributes && options.report_loss)
     options.report_loss("a " + ext.substr(1) + " file cannot hold the input's other attributes: " +
                         "only positions and faces are written");

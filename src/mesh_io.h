@@ -5,6 +5,7 @@
 
 #include "mesh_types.h"
 #include "obj_file.h"
+#include "off_file.h"
 #include "ply_file.h"
 #include "stl_file.h"
 #include "working_copy.h"
@@ -32,6 +33,7 @@ struct Mesh_file
   std::optional<Ply_file> ply;
   std::optional<Obj_file> obj;
   std::optional<Stl_file> stl;
+  std::optional<Off_file> off;
 };
 
 // The extension of `path`, dot included, in lower case ("" if none).

@@ -3,6 +3,8 @@
 #include "obj_file.h"
 #include "file_error.h"
 #include "number_text.h"
+#include "buffered_output.h"
+#include "text_lines.h"
 
 #include <cmath>
 #include <fstream>
@@ -11,41 +13,6 @@
 namespace fpsmooth {
 
 namespace {
-
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
-
-// The whitespace-separated words of `line`, up to a '#' comment.
-std::vector<std::string> words_of(const std::string& line)
-{
-  std::vector<std::string> words;
-  std::size_t i = 0;
-  while(i < line.size())
-  {
-    while(i < line.size() && is_space(line[i]))
-      ++i;
-    if(i >= line.size() || line[i] == '#')
-      break;
-    const std::size_t start = i;
-    while(i < line.size() && !is_space(line[i]))
-      ++i;
-    words.push_back(line.substr(start, i - start));
-  }
-  return words;
-}
-
-// Where the text after the first `n` words of `line` starts.
-std::size_t after_words(const std::string& line, std::size_t n)
-{
-  std::size_t i = 0;
-  for(std::size_t k = 0; k < n; ++k)
-  {
-    while(i < line.size() && is_space(line[i]))
-      ++i;
-    while(i < line.size() && !is_space(line[i]))
-      ++i;
-  }
-  return i;
-}
 
 [[noreturn]] void throw_at(const std::string& path, std::size_t line, const std::string& what)
 {
@@ -87,15 +54,12 @@ Obj_corner read_corner(const std::string& path, std::size_t line, const std::str
 
 Obj_file read_obj_file(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
-  if(!in)
-    throw File_error(path, "cannot be opened for reading");
   Obj_file file;
+  file.lines = read_text_lines(path);
   std::size_t textures = 0;
-  for(std::string line; std::getline(in, line);)
+  for(std::size_t number = 0; number < file.lines.size(); ++number)
   {
-    const std::size_t number = file.lines.size();
-    const std::vector<std::string> words = words_of(line);
+    const std::vector<std::string> words = words_of(file.lines[number]);
     const std::string keyword = words.empty() ? "" : words[0];
     if(keyword == "v")
     {
@@ -119,10 +83,7 @@ Obj_file read_obj_file(const std::string& path)
       file.face_line.push_back(number);
       file.faces.push_back(std::move(corners));
     }
-    file.lines.push_back(std::move(line));
   }
-  if(in.bad())
-    throw File_error(path, "could not be read");
   return file;
 }
 
@@ -164,11 +125,10 @@ std::vector<std::array<double, 3>> obj_corner_normals(const Obj_file& file,
 }
 
 bool write_obj_file(const Obj_file& file, const std::vector<std::array<double, 3>>& positions,
-                    const std::vector<std::array<double, 3>>& normals,
-                    const std::vector<Obj_face_replacement>& face_replacements, const std::string& path)
+                    const std::vector<std::array<double, 3>>& normals, const std::vector<Face_lines>& face_replacements, const std::string& path)
 {
-  std::ofstream os(path, std::ios::binary | std::ios::trunc);
-  if(!os)
+  Buffered_output output(path);
+  if(!output.is_open())
     return false;
   // what each line becomes: 0 as written, 1 a vertex, 2 a normal, 3 replaced
   std::vector<unsigned char> kind(file.lines.size(), 0);
@@ -180,7 +140,7 @@ bool write_obj_file(const Obj_file& file, const std::vector<std::array<double, 3
       kind[file.normal_line[n]] = 2, item[file.normal_line[n]] = n;
   for(std::size_t r = 0; r < face_replacements.size(); ++r)
     kind[file.face_line[face_replacements[r].face]] = 3, item[file.face_line[face_replacements[r].face]] = r;
-  std::string out;
+  std::string& out = output.buffer();
   const auto put_triple = [&](const char* keyword, const std::array<double, 3>& x) {
     out += keyword;
     for(double c : x)
@@ -212,17 +172,9 @@ bool write_obj_file(const Obj_file& file, const std::vector<std::array<double, 3
     else
       out += line;
     out += '\n';
-    if(out.size() > (1 << 20))
-    {
-      os.write(out.data(), std::streamsize(out.size()));
-      out.clear();
-    }
+    output.flush_when_full();
   }
-  os.write(out.data(), std::streamsize(out.size()));
-  os.flush();
-  const bool ok = os.good();
-  os.close();
-  return ok && !os.fail();
+  return output.close();
 }
 
 } // namespace fpsmooth

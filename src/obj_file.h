@@ -7,6 +7,8 @@
 #ifndef FPSMOOTH_OBJ_FILE_H
 #define FPSMOOTH_OBJ_FILE_H
 
+#include "text_lines.h"
+
 #include <array>
 #include <cstddef>
 #include <string>
@@ -40,15 +42,10 @@ Obj_file read_obj_file(const std::string& path);
 
 // Writes `file` to `path` with the vertex positions `positions` and, for every normal
 // some face corner uses, the unit normal `normals` gives it (others stay as written); a
-// face line listed in `face_replacements` is replaced by its lines. False on a write error.
-struct Obj_face_replacement
-{
-  std::size_t face;                // a face of the file
-  std::vector<std::string> lines;  // what is written instead of its line
-};
+// face listed in `face_replacements` gets its lines instead of its own. False on a write error.
 bool write_obj_file(const Obj_file& file, const std::vector<std::array<double, 3>>& positions,
-                    const std::vector<std::array<double, 3>>& normals,
-                    const std::vector<Obj_face_replacement>& face_replacements, const std::string& path);
+                    const std::vector<std::array<double, 3>>& normals, const std::vector<Face_lines>& face_replacements,
+                    const std::string& path);
 
 // The unit normal of every normal of `file` that face corners use: the area-weighted mean
 // of the normals of the faces whose corners use it, at `positions`; others zero.

@@ -3,6 +3,7 @@
 #include "ply_file.h"
 #include "file_error.h"
 #include "number_text.h"
+#include "buffered_output.h"
 
 #include <algorithm>
 #include <cmath>
@@ -595,47 +596,34 @@ Ply_file read_ply_file(const std::string& path)
 
 bool write_ply_file(const Ply_file& file, Ply_encoding encoding, const std::string& path)
 {
-  std::ofstream os(path, std::ios::binary | std::ios::trunc);
-  if(!os)
+  Buffered_output out(path);
+  if(!out.is_open())
     return false;
-  std::string out = "ply\nformat " + std::string(encoding_name(encoding)) + " 1.0\n";
+  std::string& text = out.buffer();
+  text = "ply\nformat " + std::string(encoding_name(encoding)) + " 1.0\n";
   for(const std::string& line : file.header_lines)
-    out += line + "\n";
-  out += "end_header\n";
+    text += line + "\n";
+  text += "end_header\n";
   const bool swapped = is_swapped(encoding);
   for(const Ply_element& e : file.elements)
   {
     if(encoding == Ply_encoding::ascii)
       for(std::size_t i = 0; i < e.count; ++i)
       {
-        append_ascii_item(e, i, out);
-        if(out.size() > (1 << 20))
-        {
-          os.write(out.data(), std::streamsize(out.size()));
-          out.clear();
-        }
+        append_ascii_item(e, i, text);
+        out.flush_when_full();
       }
     else if(!swapped)
-    {
-      os.write(out.data(), std::streamsize(out.size()));
-      out.clear();
-      os.write(reinterpret_cast<const char*>(e.data.data()), std::streamsize(e.data.size()));
-    }
+      out.write(e.data.data(), e.data.size());
     else
     {
       Ply_element copy = e;
       for(std::size_t i = 0; i < copy.count; ++i)
         swap_item(copy, i, false);
-      os.write(out.data(), std::streamsize(out.size()));
-      out.clear();
-      os.write(reinterpret_cast<const char*>(copy.data.data()), std::streamsize(copy.data.size()));
+      out.write(copy.data.data(), copy.data.size());
     }
   }
-  os.write(out.data(), std::streamsize(out.size()));
-  os.flush();
-  const bool ok = os.good();
-  os.close();
-  return ok && !os.fail();
+  return out.close();
 }
 
 std::vector<std::array<double, 3>> ply_positions(const Ply_file& file)

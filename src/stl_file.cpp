@@ -3,6 +3,7 @@
 #include "stl_file.h"
 #include "file_error.h"
 #include "number_text.h"
+#include "buffered_output.h"
 
 #include <cmath>
 #include <cstring>
@@ -225,14 +226,10 @@ Stl_file read_stl_file(const std::string& path)
 
 bool write_stl_file(const Stl_file& file, const std::vector<std::array<double, 3>>& positions, const std::string& path)
 {
-  std::ofstream os(path, std::ios::binary | std::ios::trunc);
-  if(!os)
+  Buffered_output output(path);
+  if(!output.is_open())
     return false;
-  std::string out;
-  const auto flush = [&] {
-    os.write(out.data(), std::streamsize(out.size()));
-    out.clear();
-  };
+  std::string& out = output.buffer();
   if(file.binary)
   {
     out = file.header;
@@ -261,8 +258,7 @@ bool write_stl_file(const Stl_file& file, const std::vector<std::array<double, 3
         append_triple(out, "vertex", positions[v]);
       out += "endloop\nendfacet\n";
     }
-    if(out.size() > (1 << 20))
-      flush();
+    output.flush_when_full();
   }
   if(!file.binary)
   {
@@ -270,11 +266,7 @@ bool write_stl_file(const Stl_file& file, const std::vector<std::array<double, 3
       open_solid(out, file, solid);
     out += "end" + file.solid_lines.back() + "\n";
   }
-  flush();
-  os.flush();
-  const bool ok = os.good();
-  os.close();
-  return ok && !os.fail();
+  return output.close();
 }
 
 Stl_file make_stl_file(const std::vector<std::array<double, 3>>& positions,

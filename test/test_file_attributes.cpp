@@ -377,4 +377,64 @@ TEST_F(File_attributes, StlKeepsItsEncodingHeaderAttributesAndSolidName)
   EXPECT_NE(slurp(path("out_ascii.stl")).find("endsolid scanned part 7\n"), std::string::npos);
 }
 
+TEST_F(File_attributes, OffKeepsColoursNormalsTexturesAndComments)
+{
+  // an STCNOFF (texture coordinates, colour and normal per vertex) bent plane of quads with
+  // face colours
+  const int n = 10;
+  const Quad_plane plane = bent_quad_plane(n, 11);
+  std::ostringstream off;
+  off.precision(17);
+  off << "# a scan\nSTCNOFF\n" << plane.points.size() << " " << plane.quads.size() << " 0\n";
+  for(std::size_t v = 0; v < plane.points.size(); ++v)
+    off << plane.points[v][0] << " " << plane.points[v][1] << " " << plane.points[v][2] << " 0 0 1 " << v % 256
+        << " 128 64 255 " << double(v) / 64 << " 0.5\n";
+  for(std::size_t q = 0; q < plane.quads.size(); ++q)
+  {
+    off << "4";
+    for(int c : plane.quads[q])
+      off << " " << c - 1;
+    off << " " << q % 256 << " 0 0 # quad " << q << "\n";
+  }
+  write("in.off", off.str());
+  ASSERT_EQ(smooth("in.off", "out.off"), 0) << slurp(path("stderr.txt"));
+  const auto in = lines_of(slurp(path("in.off"))), out = lines_of(slurp(path("out.off")));
+  ASSERT_EQ(in.size(), out.size());
+  const std::size_t first_vertex = 3, first_face = first_vertex + plane.points.size();
+  std::size_t moved = 0, turned = 0;
+  for(std::size_t l = 0; l < in.size(); ++l)
+  {
+    if(l < first_vertex || l >= first_face)
+    {
+      EXPECT_EQ(out[l], in[l]) << l;
+      continue;
+    }
+    std::istringstream a(in[l]), b(out[l]);
+    std::vector<double> x, y;
+    for(double value; a >> value;)
+      x.push_back(value);
+    for(double value; b >> value;)
+      y.push_back(value);
+    ASSERT_EQ(y.size(), 12u) << out[l];
+    EXPECT_EQ(std::vector<double>(x.begin() + 6, x.end()), std::vector<double>(y.begin() + 6, y.end())) << l;
+    EXPECT_NEAR(y[3] * y[3] + y[4] * y[4] + y[5] * y[5], 1.0, 1e-9) << l;
+    moved += x[2] != y[2];
+    turned += y[5] < 1 - 1e-6;
+  }
+  EXPECT_GT(moved, plane.points.size() / 2);
+  EXPECT_GT(turned, plane.points.size() / 2);
+  // as triangles: each quad's line becomes two with the quad's colour, and the face count follows
+  ASSERT_EQ(smooth("in.off", "triangles.off", "--triangulate"), 0) << slurp(path("stderr.txt"));
+  const auto triangles = lines_of(slurp(path("triangles.off")));
+  ASSERT_EQ(triangles.size(), in.size() + plane.quads.size());
+  EXPECT_EQ(triangles[2], std::to_string(plane.points.size()) + " " + std::to_string(2 * plane.quads.size()) + " 0");
+  for(std::size_t t = 0; t < 2 * plane.quads.size(); ++t)
+  {
+    const std::string& line = triangles[first_face + t];
+    EXPECT_EQ(line.rfind("3 ", 0), 0u) << line;
+    EXPECT_NE(line.find(" " + std::to_string((t / 2) % 256) + " 0 0 # quad " + std::to_string(t / 2)),
+              std::string::npos) << line;
+  }
+}
+
 } // namespace

@@ -98,13 +98,15 @@ TEST_F(Reading, BinaryGarbage)
 {
   write("garbage.off", std::string("\x01\x02\xff\xfe garbage \x00\x7f", 16));
   expect_refused("garbage.off", "malformed");
+  write("garbage.stl", std::string("\x01\x02\xff\xfe garbage \x00\x7f", 16));
+  expect_refused("garbage.stl", "is not an STL file");
 }
 TEST_F(Reading, TruncatedFile)
 {
   write("truncated.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n");
   expect_refused("truncated.off", "malformed or truncated");
   // a COFF file that ends early made CGAL read colours past the end (a fuzzer find)
-  write("colors.off", "COFF!2 2 0\n");
+  write("colors.off", "COFF\n2 2 0\n");
   expect_refused("colors.off", "promises 2 vertices and the file ends after 0");
   write("faces.off", "COFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   expect_refused("faces.off", "promises 2 faces and the file ends after 1");
@@ -262,33 +264,36 @@ TEST_F(Reading, BinaryOffCountsAreChecked)
   expect_refused("nul.off", "promises 117901063 vertices and 1 faces");
   write("nul_ok.off", std::string("OFF\0BINARY\0junk\n", 16) + binary_off_triangle(3, 1, 3).substr(11));
   EXPECT_NO_THROW(read("nul_ok.off"));
-  // the dimension of an nOFF header comes before the counts
-  write("dimension.off", "nOFF\n3\n3 1000000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  // the dimension of a binary nOFF header comes before the counts
+  write("dimension.off", std::string("nOFF BINARY\n") + big_endian(3) + big_endian(3) + big_endian(1000000000) +
+                           big_endian(0));
   expect_refused("dimension.off", "promises 3 vertices and 1000000000 faces");
 }
-TEST_F(Reading, OffColoursAndTexturesAreChecked)
+TEST_F(Reading, OffRecordsAreChecked)
 {
-  // CGAL 5.5 reads COFF colours and STOFF textures past the end of a short record (fuzzer finds)
+  // CGAL 5.5 read COFF colours and STOFF textures past the end of a short record
+  // (fuzzer finds); our reader keeps what follows the coordinates as text, and checks
+  // the numbers it reads
   const std::string faces = "3 0 1 2\n";
   write("colors.off", "COFF\n3 1 0\n0 0 0 255 0 0\n1 0 0 0 255 0 255\n0 1 0 7\n" + faces);
-  EXPECT_NO_THROW(read("colors.off"));
+  EXPECT_EQ(read("colors.off").num_faces(), 1u);
   write("two.off", "COFF\n3 1 0\n0 0 0 255 0\n1 0 0\n0 1 0\n" + faces);
-  expect_refused("two.off", "OFF vertex 0 has 2 colour components");
+  EXPECT_EQ(read("two.off").num_faces(), 1u);
   write("short.off", "COFF\n3 1 0\n0 0\n1 0 0\n0 1 0\n" + faces);
-  expect_refused("short.off", "OFF vertex 0 has 2 numbers, fewer than its header promises");
-  write("later.off", "COFF\n3 1 0\n0 0 0 1 1 1\n1 0 0\n0 1 0\n" + faces);
-  expect_refused("later.off", "OFF vertex 1 has 0 colour components");
-  write("index.off", "COFF\n3 1 0\n0 0 0 -4\n1 0 0 -4\n0 1 0 -4\n" + faces);
-  expect_refused("index.off", "OFF vertex 0 has 1 colour components");
-  write("face.off", "COFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 9 9\n");
-  expect_refused("face.off", "OFF face 0 has 2 colour components");
+  expect_refused("short.off", "line 3: a vertex has 2 numbers, fewer than its kind needs");
+  write("normals.off", "NOFF\n3 1 0\n0 0 0 0 0\n1 0 0 0 0 1\n0 1 0 0 0 1\n" + faces);
+  expect_refused("normals.off", "line 3: a vertex has 5 numbers, fewer than its kind needs");
   write("texture.off", "STOFF\n 5 0\n1\x07\x1f""char\x07\x07""3d\n");
-  expect_refused("texture.off", "has texture coordinates (an ST header)");
-  // CGAL reads the counts as integers: "0+1" is two of them, so this header is complete
-  write("texture_counts.off", "STOFF\n 5 0+1\x07\x1f""char\x07\x07""3d");
-  expect_refused("texture_counts.off", "has texture coordinates (an ST header)");
+  expect_refused("texture.off", "is malformed: line 3");
+  // "0+1" is not a number to us (CGAL read it as two)
   write("counts.off", "OFF\n3 1+0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  EXPECT_NO_THROW(read("counts.off"));
+  expect_refused("counts.off", "the count '1+0' is not a number");
+  write("nan.off", "OFF\n3 1 0\n0 0 0\n1 x 0\n0 1 0\n3 0 1 2\n");
+  expect_refused("nan.off", "line 4: the coordinate 'x' is not a number");
+  write("weight.off", "4OFF\n3 1 0\n0 0 0 1\n1 0 0 0\n0 1 0 1\n3 0 1 2\n");
+  expect_refused("weight.off", "a 4OFF vertex has the weight 0");
+  write("dimension.off", "nOFF\n3\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  expect_refused("dimension.off", "is an nOFF file");
 }
 TEST_F(Reading, HugeIndexIsRefused)
 {
