@@ -46,6 +46,7 @@ struct Smooth_options
   Smoothing_request request;
   unsigned int iterations = 30;
   std::string feature_out; // where to write s of the result as face colours, if anywhere
+  std::string constrained_property, faces_property; // PLY properties that select vertices and faces
   bool quiet = false;
 };
 
@@ -99,6 +100,33 @@ Opened_mesh open_mesh(const std::string& in)
   return opened;
 }
 
+// Whether each item of the PLY element `element` ("vertex" or "face") of the file `in`
+// has a non-zero value of its scalar property `name` (a selection MeshLab writes).
+std::vector<bool> ply_selection(const Opened_mesh& opened, const std::string& in, std::size_t element,
+                                const std::string& name)
+{
+  const Ply_element& e = opened.file.ply->elements[element];
+  const std::size_t p = e.find(name);
+  if(p == e.properties.size() || e.properties[p].is_list)
+    throw File_error(in, "has no scalar " + e.name + " property '" + name + "'");
+  std::vector<bool> selected(e.count);
+  for(std::size_t i = 0; i < e.count; ++i)
+    selected[i] = e.value(i, p) != 0;
+  return selected;
+}
+
+// Constrains the vertices and picks the faces the options name by their PLY properties.
+void select_from_file(const Opened_mesh& opened, const std::string& in, const Smooth_options& o,
+                      Smoothing_request& request)
+{
+  if(!o.constrained_property.empty())
+    request.constrained_vertices = working_vertex_selection(
+      opened.copy, ply_selection(opened, in, opened.file.ply->vertex_element, o.constrained_property));
+  if(!o.faces_property.empty())
+    request.faces =
+      working_face_selection(opened.copy, ply_selection(opened, in, opened.file.ply->face_element, o.faces_property));
+}
+
 void write_result(const Opened_mesh& opened, const std::string& out, bool triangulate)
 {
   Write_options options;
@@ -121,6 +149,8 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
   if(same_file(in, out) && !in_place)
     throw Usage_error(out + ": is the input file; pass --in-place to overwrite it");
   check_output_path(out);
+  if((!o.constrained_property.empty() || !o.faces_property.empty()) && lower_extension(in) != ".ply")
+    throw Usage_error(in + ": --constrained-vertices and --faces name PLY properties; the input is not a PLY file");
   if(!o.feature_out.empty())
   {
     if(same_file(o.feature_out, out) || same_file(o.feature_out, in))
@@ -129,7 +159,9 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
   }
   Opened_mesh opened = open_mesh(in);
   Mesh& mesh = opened.copy.mesh;
-  const auto result = smooth_mesh(mesh, o);
+  Smooth_options selected = o;
+  select_from_file(opened, in, o, selected.request);
+  const auto result = smooth_mesh(mesh, selected);
   write_result(opened, out, triangulate);
   if(!o.feature_out.empty())
     write_face_values(mesh, measure_features(mesh).values, o.feature_out);
@@ -272,6 +304,12 @@ CLI::Validator finite_number(double lowest, double highest = std::numeric_limits
 CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
 {
   auto* smooth = app.add_subcommand("smooth", "smooth a mesh, keeping its sharp features");
+  smooth->footer("OUT keeps IN's vertices in order and its faces (polygons too) as written; only positions change. "
+                 "Written in IN's format, it keeps everything else: every PLY element and property (colours, "
+                 "quality, texture coordinates, custom properties), comments and binary or ASCII encoding; every "
+                 "OBJ line (vt, vn, v/vt/vn faces, groups, materials, vertex colours); OFF colours, texture "
+                 "coordinates and comments; the binary STL header and attribute bytes or the ASCII solid names. "
+                 "Stored normals are recomputed. Repairs of non-manifold input happen on a working copy only.");
   struct Arguments
   {
     Smooth_options options;
@@ -319,6 +357,13 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
   smooth->add_option("--feature-out", so.feature_out,
                      "also write the result with its feature measure s per face: .ply (face colours and "
                      "'quality') or .vtk (cell data)");
+  smooth->add_option("--constrained-vertices", so.constrained_property,
+                     "keep fixed the vertices whose PLY vertex property PROPERTY is non-zero (a MeshLab selection "
+                     "or quality)")
+    ->option_text("PROPERTY");
+  smooth->add_option("--faces", so.faces_property,
+                     "smooth only the faces whose PLY face property PROPERTY is non-zero; the others stay as they are")
+    ->option_text("PROPERTY");
   smooth->add_option("--threads", sr.threads, "worker threads (0: all cores, 1: sequential)")
     ->check(CLI::Range(0, 1024))->capture_default_str();
   smooth->add_flag("--in-place", a->in_place, "allow OUT to be IN");

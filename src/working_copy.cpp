@@ -287,6 +287,26 @@ std::vector<std::array<double, 3>> file_vertex_normals(const Working_copy& copy,
   return normals;
 }
 
+std::vector<bool> working_vertex_selection(const Working_copy& copy, const std::vector<bool>& selected)
+{
+  std::vector<bool> representative_selected(selected.size(), false);
+  for(std::size_t v = 0; v < selected.size(); ++v)
+    if(selected[v])
+      representative_selected[copy.representative[v]] = true;
+  std::vector<bool> working(copy.file_vertex.size());
+  for(std::size_t w = 0; w < working.size(); ++w)
+    working[w] = representative_selected[copy.file_vertex[w]];
+  return working;
+}
+
+std::vector<bool> working_face_selection(const Working_copy& copy, const std::vector<bool>& selected)
+{
+  std::vector<bool> working(copy.file_face.size());
+  for(std::size_t t = 0; t < working.size(); ++t)
+    working[t] = selected[copy.file_face[t]];
+  return working;
+}
+
 std::vector<std::array<std::size_t, 3>> triangle_corners(const Working_copy& copy, const Polygons& polygons)
 {
   std::vector<std::array<std::size_t, 3>> corners;

@@ -47,6 +47,13 @@ std::vector<std::array<double, 3>> file_positions(const Working_copy& copy, cons
 // the normals of its faces, over all its copies); zero where it has none.
 std::vector<std::array<double, 3>> file_vertex_normals(const Working_copy& copy, std::size_t number_of_file_vertices);
 
+// The working vertices that stand for a selected file vertex (`selected`, one per file
+// vertex): a vertex welded with a selected one, or split from one, is selected too.
+std::vector<bool> working_vertex_selection(const Working_copy& copy, const std::vector<bool>& selected);
+
+// The working faces that are (part of) a selected file face (`selected`, one per file face).
+std::vector<bool> working_face_selection(const Working_copy& copy, const std::vector<bool>& selected);
+
 // For each working triangle, in working-face order, the positions in its file face
 // (`polygons[copy.file_face[t]]`) of its three corners.
 std::vector<std::array<std::size_t, 3>> triangle_corners(const Working_copy& copy, const Polygons& polygons);

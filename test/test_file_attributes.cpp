@@ -437,4 +437,54 @@ TEST_F(File_attributes, OffKeepsColoursNormalsTexturesAndComments)
   }
 }
 
+TEST_F(File_attributes, PlyPropertiesSelectConstrainedVerticesAndSmoothedFaces)
+{
+  // the attributed cube with a vertex selection (x < 0.5) and a face selection (z > 0.5)
+  write("in.ply", attributed_ply());
+  fpsmooth::Ply_file file = fpsmooth::read_ply_file(path("in.ply"));
+  const auto positions = fpsmooth::ply_positions(file);
+  const auto faces = fpsmooth::ply_faces(file);
+  fpsmooth::Ply_element& vertices = file.elements[file.vertex_element];
+  fpsmooth::Ply_element& face_element = file.elements[file.face_element];
+  // reuse two properties as the selections: alpha (vertex) and red (face)
+  const std::size_t alpha = vertices.find("alpha"), red = face_element.find("red");
+  for(std::size_t v = 0; v < vertices.count; ++v)
+    vertices.set_value(v, alpha, positions[v][0] < 0.5 ? 1 : 0);
+  std::vector<bool> chosen(faces.size());
+  for(std::size_t f = 0; f < faces.size(); ++f)
+  {
+    chosen[f] = positions[faces[f][0]][2] > 0.5 && positions[faces[f][1]][2] > 0.5 && positions[faces[f][2]][2] > 0.5;
+    face_element.set_value(f, red, chosen[f] ? 1 : 0);
+  }
+  ASSERT_TRUE(fpsmooth::write_ply_file(file, file.encoding, path("selected.ply")));
+  ASSERT_EQ(smooth("selected.ply", "constrained.ply", "--constrained-vertices alpha"), 0) << slurp(path("stderr.txt"));
+  const auto constrained = fpsmooth::ply_positions(fpsmooth::read_ply_file(path("constrained.ply")));
+  std::size_t moved = 0;
+  for(std::size_t v = 0; v < positions.size(); ++v)
+    if(positions[v][0] < 0.5)
+      EXPECT_EQ(constrained[v], positions[v]) << v;
+    else
+      moved += constrained[v] != positions[v];
+  EXPECT_GT(moved, 0u);
+  ASSERT_EQ(smooth("selected.ply", "part.ply", "--faces red"), 0) << slurp(path("stderr.txt"));
+  const auto part = fpsmooth::ply_positions(fpsmooth::read_ply_file(path("part.ply")));
+  std::vector<bool> in_chosen_face(positions.size(), false);
+  for(std::size_t f = 0; f < faces.size(); ++f)
+    for(std::size_t v : faces[f])
+      in_chosen_face[v] = in_chosen_face[v] || chosen[f];
+  moved = 0;
+  for(std::size_t v = 0; v < positions.size(); ++v)
+    if(!in_chosen_face[v])
+      EXPECT_EQ(part[v], positions[v]) << v;
+    else
+      moved += part[v] != positions[v];
+  EXPECT_GT(moved, 0u);
+  // what cannot be a selection is refused with the reason
+  EXPECT_NE(smooth("selected.ply", "no.ply", "--faces absent"), 0);
+  EXPECT_NE(slurp(path("stderr.txt")).find("has no scalar face property 'absent'"), std::string::npos);
+  fpsmooth::write_mesh_atomically(fpsmooth::make_grid_cube(3), path("cube3.off"));
+  EXPECT_NE(smooth("cube3.off", "no.off", "--constrained-vertices alpha"), 0);
+  EXPECT_NE(slurp(path("stderr.txt")).find("the input is not a PLY file"), std::string::npos);
+}
+
 } // namespace
