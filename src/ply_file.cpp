@@ -205,7 +205,7 @@ Header read_header(const std::string& path, const std::string& bytes)
       throw File_error(path, "is malformed or truncated: its PLY header does not end");
     const std::size_t end = std::min(bytes.find('\n', position), bytes.size());
     line = strip_carriage_return(bytes.substr(position, end - position));
-    position = end + 1;
+    position = std::min(end + 1, bytes.size());
     ++number;
   };
   std::string line;
@@ -234,7 +234,11 @@ Header read_header(const std::string& path, const std::string& bytes)
     keyword.clear();
     words >> keyword;
     if(keyword == "end_header")
+    {
+      if(line != "end_header") // the body starts after its line: nothing may follow on it
+        throw File_error(path, "is malformed: its PLY header ends with the line '" + line.substr(0, 40) + "'");
       break;
+    }
     header.file.header_lines.push_back(line);
     if(keyword == "comment" || keyword == "obj_info" || keyword.empty())
       continue;

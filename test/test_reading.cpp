@@ -240,6 +240,15 @@ TEST_F(Reading, PlyElementOnTheFormatLineIsNoElement)
                       "element face 0\nproperty list uchar int vertex_indices\nend_header\n1 2 3\n");
   expect_refused("format.ply", "its PLY format line is 'element ascii 1'");
 }
+TEST_F(Reading, PlyHeaderEndsWithItsOwnLine)
+{
+  // the body of a file whose end_header line never ended started past the end of the
+  // file (a fuzzer find on our reader: a read out of bounds)
+  write("end.ply", std::string("ply\nformat binary_little_endian 1.0\nelement vertex 1\nproperty double x\n"
+                               "property double y\nproperty double z\nelement face 0\n"
+                               "property list uchar int vertex_indices\nend_header\t\xff\xff"));
+  expect_refused("end.ply", "its PLY header ends with the line 'end_header");
+}
 TEST_F(Reading, PlyPropertiesOfUnknownTypeAreRefused)
 {
   // CGAL drops such a property silently; an element left without properties then loops
