@@ -47,6 +47,7 @@ struct Smooth_options
   unsigned int iterations = 30;
   std::string feature_out; // where to write s of the result as face colours, if anywhere
   std::string constrained_property, faces_property; // PLY properties that select vertices and faces
+  Output_encoding encoding = Output_encoding::same;
   bool quiet = false;
 };
 
@@ -127,10 +128,12 @@ void select_from_file(const Opened_mesh& opened, const std::string& in, const Sm
       working_face_selection(opened.copy, ply_selection(opened, in, opened.file.ply->face_element, o.faces_property));
 }
 
-void write_result(const Opened_mesh& opened, const std::string& out, bool triangulate)
+void write_result(const Opened_mesh& opened, const std::string& out, bool triangulate,
+                  Output_encoding encoding = Output_encoding::same)
 {
   Write_options options;
   options.triangles = triangulate;
+  options.encoding = encoding;
   options.report_loss = reporter(out);
   write_mesh_file_atomically(opened.file, opened.copy, out, options);
 }
@@ -162,7 +165,7 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
   Smooth_options selected = o;
   select_from_file(opened, in, o, selected.request);
   const auto result = smooth_mesh(mesh, selected);
-  write_result(opened, out, triangulate);
+  write_result(opened, out, triangulate, o.encoding);
   if(!o.feature_out.empty())
     write_face_values(mesh, measure_features(mesh).values, o.feature_out);
   if(!o.quiet)
@@ -314,6 +317,7 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
   {
     Smooth_options options;
     std::string in, out, filter = "feature";
+    std::string encoding;
     bool in_place = false, triangulate = false, unbounded = false;
   };
   auto a = std::make_shared<Arguments>();
@@ -366,6 +370,9 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     ->option_text("PROPERTY");
   smooth->add_option("--threads", sr.threads, "worker threads (0: all cores, 1: sequential)")
     ->check(CLI::Range(0, 1024))->capture_default_str();
+  smooth->add_option("--encoding", a->encoding,
+                     "encoding of a PLY or STL output (default: the input's; for a PLY from another format, binary)")
+    ->check(CLI::IsMember({"ascii", "binary"}));
   smooth->add_flag("--in-place", a->in_place, "allow OUT to be IN");
   smooth->add_flag("--triangulate", a->triangulate,
                    "write triangles: polygons come out as the triangles they were smoothed as (default: the "
@@ -375,6 +382,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     a->options.request.filter = fpsmooth::filter_names().at(a->filter);
     if(a->unbounded)
       a->options.request.displacement_bound = std::numeric_limits<double>::infinity();
+    if(!a->encoding.empty())
+      a->options.encoding = a->encoding == "ascii" ? Output_encoding::ascii : Output_encoding::binary;
     command = [a] { return run_smooth(a->in, a->out, a->in_place, a->triangulate, a->options); };
   });
   return smooth;

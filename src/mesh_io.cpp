@@ -426,8 +426,19 @@ Polygons vertices_of(const std::vector<Output_face>& faces, const Polygons& poly
   return result;
 }
 
+// The PLY encoding to write: the file's, or the one asked for (binary keeps the file's
+// byte order when it had one).
+Ply_encoding ply_encoding(Ply_encoding file, Output_encoding asked)
+{
+  if(asked == Output_encoding::ascii)
+    return Ply_encoding::ascii;
+  if(asked == Output_encoding::binary && file == Ply_encoding::ascii)
+    return Ply_encoding::binary_little_endian;
+  return file;
+}
+
 void write_ply(const Mesh_file& file, const Working_copy& copy, const std::vector<std::array<double, 3>>& positions,
-               const std::vector<Output_face>* triangulated, const std::string& path)
+               const std::vector<Output_face>* triangulated, Output_encoding encoding, const std::string& path)
 {
   Ply_file out = file.ply ? *file.ply : make_ply_file(positions, file.polygons);
   set_ply_vertices(out, positions, file_vertex_normals(copy, file.points.size()));
@@ -438,7 +449,8 @@ void write_ply(const Mesh_file& file, const Working_copy& copy, const std::vecto
       sources.push_back(face.source);
     set_ply_faces(out, vertices_of(*triangulated, file.polygons), sources);
   }
-  write_file_atomically(path, [&](const std::string& temporary) { return write_ply_file(out, out.encoding, temporary); });
+  const Ply_encoding written = ply_encoding(out.encoding, encoding);
+  write_file_atomically(path, [&](const std::string& temporary) { return write_ply_file(out, written, temporary); });
 }
 
 // The lines that replace each polygon of a triangulated output, `line` making the line
@@ -489,6 +501,39 @@ void write_off(const Off_file& file, const Polygons& polygons, const std::vector
   });
 }
 
+// Whether the file holds more than positions and faces: PLY properties or elements, OBJ
+// lines of other kinds or numbers after a vertex's, OFF normals or numbers after a
+// vertex's or face's indices, STL attribute bytes.
+bool has_attributes(const Mesh_file& file)
+{
+  if(file.ply)
+    return has_ply_attributes(*file.ply);
+  if(file.obj)
+  {
+    for(const std::string& line : file.obj->lines)
+    {
+      const std::vector<std::string> words = words_of(line);
+      if(!words.empty() && ((words[0] != "v" && words[0] != "f") || (words[0] == "v" && words.size() > 4)))
+        return true;
+    }
+    return false;
+  }
+  if(file.off)
+  {
+    const Off_file& off = *file.off;
+    const std::size_t coordinates = off.homogeneous ? 4 : 3;
+    for(std::size_t v = 0; v < off.vertex_line.size(); ++v)
+      if(words_of(off.lines[off.vertex_line[v]]).size() > coordinates)
+        return true;
+    for(std::size_t f = 0; f < off.face_line.size(); ++f)
+      if(words_of(off.lines[off.face_line[f]]).size() > off.faces[f].size() + 1)
+        return true;
+    return false;
+  }
+  return file.stl && std::any_of(file.stl->attributes.begin(), file.stl->attributes.end(),
+                                 [](std::uint16_t a) { return a != 0; });
+}
+
 } // namespace
 
 void write_mesh_file_atomically(const Mesh_file& file, const Working_copy& copy, const std::string& path,
@@ -502,23 +547,24 @@ void write_mesh_file_atomically(const Mesh_file& file, const Working_copy& copy,
   if(triangles)
     triangulated = triangulated_output(file.polygons, copy);
   if(ext == ".ply")
-    return write_ply(file, copy, positions, triangles ? &triangulated : nullptr, path);
+    return write_ply(file, copy, positions, triangles ? &triangulated : nullptr, options.encoding, path);
   if(ext == ".obj" && file.obj)
     return write_obj(*file.obj, file.polygons, positions, triangulated, path);
   const Polygons faces = triangles ? vertices_of(triangulated, file.polygons) : file.polygons;
   if(ext == ".off" && file.off)
     return write_off(*file.off, file.polygons, positions, file_vertex_normals(copy, file.points.size()), triangulated,
                      path);
+  if(has_attributes(file) && !(ext == ".stl" && file.stl) && options.report_loss)
+    options.report_loss("a " + ext.substr(1) + " file cannot hold the input's other attributes: " +
+                        "only positions and faces are written");
   if(ext == ".stl")
   {
-    const Stl_file out = file.stl ? *file.stl : make_stl_file(positions, faces);
+    Stl_file out = file.stl ? *file.stl : make_stl_file(positions, faces);
+    if(options.encoding != Output_encoding::same)
+      set_stl_encoding(out, options.encoding == Output_encoding::binary);
     write_file_atomically(path, [&](const std::string& temporary) { return write_stl_file(out, positions, temporary); });
     return;
   }
-  const bool has_attributes = (file.ply && has_ply_attributes(*file.ply)) || file.obj || file.stl || file.off;
-  if(has_attributes && options.report_loss)
-    options.report_loss("a " + ext.substr(1) + " file cannot hold the input's other attributes: " +
-                        "only positions and faces are written");
   std::vector<Point> points;
   points.reserve(positions.size());
   for(const auto& p : positions)

@@ -52,10 +52,15 @@ Mesh_file read_mesh_file(const std::string& path);
 // smoother works on.
 Mesh read_triangle_mesh(const std::string& path, const Read_options& options = {});
 
+// The encoding of a PLY or STL output: the input's (binary for an input of another
+// format), or the one asked for.
+enum class Output_encoding { same, ascii, binary };
+
 struct Write_options
 {
   // write the working copy's triangles instead of the file's faces
   bool triangles = false;
+  Output_encoding encoding = Output_encoding::same;
   // told what the output's format cannot hold of the input
   std::function<void(const std::string&)> report_loss;
 };

@@ -269,16 +269,32 @@ bool write_stl_file(const Stl_file& file, const std::vector<std::array<double, 3
   return output.close();
 }
 
+void set_stl_encoding(Stl_file& file, bool binary)
+{
+  file.binary = binary;
+  if(binary && file.header.size() != 80)
+  {
+    file.header = "binary STL written by fpsmooth";
+    file.header.resize(80, ' ');
+  }
+  if(binary)
+    file.attributes.resize(file.facets.size(), 0);
+  if(!binary && file.solid_lines.empty())
+  {
+    file.solid_lines = {"solid fpsmooth"};
+    file.solid_first = {0};
+  }
+}
+
 Stl_file make_stl_file(const std::vector<std::array<double, 3>>& positions,
                        const std::vector<std::vector<std::size_t>>& faces)
 {
   Stl_file file;
-  file.solid_lines = {"solid fpsmooth"};
-  file.solid_first = {0};
   file.points = positions;
   for(const auto& face : faces) // a fan of triangles for a polygon
     for(std::size_t k = 2; k < face.size(); ++k)
       file.facets.push_back({{face[0], face[k - 1], face[k]}});
+  set_stl_encoding(file, false);
   return file;
 }
 

@@ -35,6 +35,10 @@ Stl_file read_stl_file(const std::string& path);
 // each facet's normal recomputed from them; false on a write error.
 bool write_stl_file(const Stl_file& file, const std::vector<std::array<double, 3>>& positions, const std::string& path);
 
+// Makes `file` binary or ASCII; what the other encoding lacks is filled in (an 80-byte
+// header naming fpsmooth and zero attribute bytes, or one solid named fpsmooth).
+void set_stl_encoding(Stl_file& file, bool binary);
+
 // An ASCII STL file of `faces` (triangles) on `positions`, as the tool writes a mesh
 // that was not read from an STL file.
 Stl_file make_stl_file(const std::vector<std::array<double, 3>>& positions,

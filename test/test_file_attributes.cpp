@@ -487,4 +487,21 @@ TEST_F(File_attributes, PlyPropertiesSelectConstrainedVerticesAndSmoothedFaces)
   EXPECT_NE(slurp(path("stderr.txt")).find("the input is not a PLY file"), std::string::npos);
 }
 
+TEST_F(File_attributes, EncodingCanBeChosen)
+{
+  write("in.ply", attributed_ply());
+  ASSERT_EQ(smooth("in.ply", "binary.ply", "--encoding binary"), 0) << slurp(path("stderr.txt"));
+  ASSERT_EQ(smooth("binary.ply", "ascii.ply", "--encoding ascii --iterations 1 --displacement-bound 0"), 0);
+  const fpsmooth::Ply_file binary = fpsmooth::read_ply_file(path("binary.ply"));
+  const fpsmooth::Ply_file ascii = fpsmooth::read_ply_file(path("ascii.ply"));
+  EXPECT_EQ(binary.encoding, fpsmooth::Ply_encoding::binary_little_endian);
+  EXPECT_EQ(ascii.encoding, fpsmooth::Ply_encoding::ascii);
+  expect_same_except_vertices(binary, ascii);
+  EXPECT_EQ(fpsmooth::ply_positions(binary), fpsmooth::ply_positions(ascii)); // a zero bound moves nothing
+  ASSERT_EQ(smooth("in.ply", "out.stl", "--encoding binary"), 0);
+  EXPECT_TRUE(fpsmooth::read_stl_file(path("out.stl")).binary);
+  EXPECT_NE(slurp(path("stderr.txt")).find("cannot hold the input's other attributes"), std::string::npos);
+  EXPECT_NE(smooth("in.ply", "out.ply", "--encoding utf8"), 0);
+}
+
 } // namespace
