@@ -3,8 +3,6 @@
 #include "mesh_io.h"
 #include "soup_check.h"
 
-#include <CGAL/IO/OBJ.h>
-#include <CGAL/IO/OFF.h>
 
 #include <algorithm>
 #include <csignal>
@@ -47,130 +45,6 @@ void check_readable_file(const std::string& path)
     throw File_error(path, "cannot be opened for reading");
   if(probe.peek() == std::ifstream::traits_type::eof())
     throw File_error(path, "is empty");
-}
-
-std::int64_t read_big_endian_int32(std::istream& in)
-{
-  unsigned char b[4] = {0, 0, 0, 0};
-  in.read(reinterpret_cast<char*>(b), 4);
-  return std::int32_t(std::uint32_t(b[0]) << 24 | std::uint32_t(b[1]) << 16 | std::uint32_t(b[2]) << 8 | b[3]);
-}
-
-// What the header of an OFF file announces, scanned as CGAL 5.5's File_header_OFF scans
-// it: character by character, not word by word ("OFF\0BINARY\0..." is a binary header to
-// CGAL, one word to a word reader: fuzz/corpus/off_binary_keyword_after_nul).
-struct Off_header
-{
-  bool recognised = false; // an OFF or SKEL keyword: CGAL goes on to read counts
-  bool binary = false;
-  bool edges = false;      // OFF (not SKEL) headers carry an edge count
-  bool plain = false;      // no ST, C, N, 4 or n prefix: three coordinates per vertex
-  bool textures = false, colors = false, normals = false, homogeneous = false, dimensional = false;
-};
-
-// The next run of letters and digits starting with `first`; like CGAL, consumes the byte
-// that ends it and puts it in `ending`.
-std::string read_off_keyword(std::istream& in, char first, char& ending)
-{
-  std::string word(1, first);
-  while(word.size() < 41 && in.get(ending) && std::isalnum(static_cast<unsigned char>(ending)))
-    word += ending;
-  return word;
-}
-
-// Skips white space and '#' comment lines; returns the next byte without consuming it.
-int peek_after_off_comments(std::istream& in)
-{
-  char c;
-  while((in >> c) && c == '#')
-    in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
-  if(!in)
-    return std::char_traits<char>::eof();
-  in.putback(c);
-  return static_cast<unsigned char>(c);
-}
-
-Off_header scan_off_header(std::istream& in)
-{
-  Off_header header;
-  if(peek_after_off_comments(in) == std::char_traits<char>::eof())
-    return header;
-  char ending = '\0';
-  const std::string keyword = read_off_keyword(in, char(in.get()), ending);
-  std::size_t j = 0;
-  const auto prefix = [&](const char* letters) {
-    const bool found = keyword.compare(j, std::strlen(letters), letters) == 0;
-    j += found ? std::strlen(letters) : 0;
-    return found;
-  };
-  header.textures = prefix("ST");
-  header.colors = prefix("C");
-  header.normals = prefix("N");
-  header.homogeneous = prefix("4");
-  header.dimensional = prefix("n");
-  const std::string kind = keyword.substr(j);
-  if(kind != "OFF" && kind != "SKEL")
-    return header;
-  header.edges = kind == "OFF";
-  header.plain = j == 0;
-  const int next = peek_after_off_comments(in);
-  if(next == std::char_traits<char>::eof())
-    return header;
-  if(!std::isdigit(next))
-  {
-    if(read_off_keyword(in, char(in.get()), ending) != "BINARY")
-      return header;
-    if(ending != '\n')
-      in.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
-    header.binary = true;
-  }
-  header.recognised = true;
-  return header;
-}
-
-// The counts of a binary OFF file (big-endian int32 after the "BINARY" line) against its
-// size; for plain "OFF" vertices (three float32 each) every face record is walked too.
-void check_binary_off_counts(const std::string& path, std::istream& in, const Off_header& header,
-                             std::uintmax_t file_size)
-{
-  if(header.dimensional)
-    read_big_endian_int32(in);
-  const std::int64_t vertices = read_big_endian_int32(in), faces = read_big_endian_int32(in);
-  const std::int64_t edges = header.edges ? read_big_endian_int32(in) : 0; // CGAL doubles it in an int
-  const auto fits = [&](std::int64_t bytes) { return bytes >= 0 && std::uintmax_t(bytes) <= file_size; };
-  if(!in || vertices < 0 || faces < 0 || !fits(12 * vertices) || !fits(4 * faces) || !fits(edges))
-    throw File_error(path, "is malformed: its binary OFF header promises " + std::to_string(vertices) +
-                             " vertices and " + std::to_string(faces) + " faces, more than a file of " +
-                             std::to_string(file_size) + " bytes can hold");
-  if(!header.plain || !header.edges)
-    return;
-  in.seekg(std::streamoff(12 * vertices), std::ios::cur);
-  for(std::int64_t f = 0; f < faces && in; ++f)
-  {
-    const std::int64_t size = read_big_endian_int32(in);
-    if(size < 0 || !fits(4 * size))
-      throw File_error(path, "is malformed: binary OFF face " + std::to_string(f) + " promises " +
-                               std::to_string(size) + " vertices");
-    in.seekg(std::streamoff(4 * size), std::ios::cur);
-    const std::int64_t colors = read_big_endian_int32(in);
-    if(colors < 0 || !fits(4 * colors))
-      throw File_error(path, "is malformed: binary OFF face " + std::to_string(f) + " promises " +
-                               std::to_string(colors) + " colour components");
-    in.seekg(std::streamoff(4 * colors), std::ios::cur);
-  }
-}
-
-// Whether the OFF file is binary as CGAL 5.5 reads its header; a binary file's counts
-// must fit in the file (CGAL's reader allocates what they promise before reading:
-// gigabytes for a header of a few bytes, doc/robustness.md).
-bool is_checked_binary_off(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  const Off_header header = scan_off_header(in);
-  if(!header.recognised || !header.binary)
-    return false;
-  check_binary_off_counts(path, in, header, std::uintmax_t(fs::file_size(path)));
-  return true;
 }
 
 // What the smoother needs of every file: faces, finite points, indices in range.
@@ -230,44 +104,6 @@ std::string temporary_sibling(const std::string& path)
   return (target.parent_path() / name).string();
 }
 
-bool write_soup_stream(const std::vector<Point>& points, const Polygons& faces, const std::string& path,
-                       const std::string& ext)
-{
-  std::ofstream os(path, std::ios::binary | std::ios::trunc);
-  if(!os)
-    return false;
-  const auto np = CGAL::parameters::stream_precision(17);
-  bool ok = false;
-  if(ext == ".off")
-    ok = CGAL::IO::write_OFF(os, points, faces, np);
-  else if(ext == ".obj")
-    ok = CGAL::IO::write_OBJ(os, points, faces, np);
-  os.flush();
-  ok = ok && os.good();
-  os.close();
-  return ok && !os.fail();
-}
-
-// Reads a binary OFF file as a polygon soup with CGAL's reader, after the checks that keep
-// it from misbehaving on hostile input.
-void read_binary_off_soup(const std::string& path, std::vector<Point>& points, Polygons& polygons)
-{
-  const std::string malformed = "is malformed or truncated: the off reader";
-  try
-  {
-    if(!CGAL::IO::read_OFF(path, points, polygons, CGAL::parameters::verbose(false)))
-      throw File_error(path, malformed + " could not parse it");
-  }
-  catch(const std::bad_alloc&)
-  {
-    throw File_error(path, "is too large to read into memory (or its counts are absurd)");
-  }
-  catch(const std::length_error&)
-  {
-    // CGAL's readers size vectors from the file's counts: a negative count does this
-    throw File_error(path, malformed + " met an impossible count");
-  }
-}
 
 } // namespace
 
@@ -313,8 +149,6 @@ Mesh_file read_mesh_file(const std::string& path)
     for(const auto& facet : file.stl->facets)
       file.polygons.push_back({facet[0], facet[1], facet[2]});
   }
-  else if(is_checked_binary_off(path))
-    read_binary_off_soup(path, file.points, file.polygons);
   else
   {
     file.off = read_off_file(path);
@@ -453,27 +287,28 @@ void write_ply(const Mesh_file& file, const Working_copy& copy, const std::vecto
   write_file_atomically(path, [&](const std::string& temporary) { return write_ply_file(out, written, temporary); });
 }
 
-// The lines that replace each polygon of a triangulated output, `line` making the line
-// of one triangle from its polygon and its corners' positions in it.
-std::vector<Face_lines> triangle_lines(const std::vector<Output_face>& triangulated, const Polygons& polygons,
-                                       const std::function<std::string(const Output_face&)>& line)
+// What replaces each polygon of a triangulated output (a `Split`: the face, and in its
+// member `parts` one part per triangle, made by `make` from the triangle).
+template <typename Split, typename Part, typename Make>
+std::vector<Split> polygon_splits(const std::vector<Output_face>& triangulated, const Polygons& polygons,
+                                  std::vector<Part> Split::*parts, const Make& make)
 {
-  std::vector<Face_lines> replacements;
+  std::vector<Split> splits;
   for(const Output_face& face : triangulated)
   {
     if(polygons[face.source].size() == face.corners.size())
       continue;
-    if(replacements.empty() || replacements.back().face != face.source)
-      replacements.push_back({face.source, {}});
-    replacements.back().lines.push_back(line(face));
+    if(splits.empty() || splits.back().face != face.source)
+      splits.push_back({face.source, {}});
+    (splits.back().*parts).push_back(make(face));
   }
-  return replacements;
+  return splits;
 }
 
 void write_obj(const Obj_file& file, const Polygons& polygons, const std::vector<std::array<double, 3>>& positions,
                const std::vector<Output_face>& triangulated, const std::string& path)
 {
-  const auto replacements = triangle_lines(triangulated, polygons, [&](const Output_face& face) {
+  const auto replacements = polygon_splits(triangulated, polygons, &Face_lines::lines, [&](const Output_face& face) {
     const std::vector<std::string> tokens = obj_corner_tokens(file, face.source);
     std::string line = "f";
     for(std::size_t c : face.corners)
@@ -490,14 +325,13 @@ void write_off(const Off_file& file, const Polygons& polygons, const std::vector
                const std::vector<std::array<double, 3>>& normals, const std::vector<Output_face>& triangulated,
                const std::string& path)
 {
-  const auto replacements = triangle_lines(triangulated, polygons, [&](const Output_face& face) {
-    std::string line = std::to_string(face.corners.size());
-    for(std::size_t c : face.corners)
-      line += " " + std::to_string(polygons[face.source][c]);
-    return line + off_face_attributes(file, face.source);
-  });
+  const auto splits =
+    polygon_splits(triangulated, polygons, &Off_face_triangles::triangles, [&](const Output_face& face) {
+      const auto& polygon = polygons[face.source];
+      return std::array<std::size_t, 3>{{polygon[face.corners[0]], polygon[face.corners[1]], polygon[face.corners[2]]}};
+    });
   write_file_atomically(path, [&](const std::string& temporary) {
-    return write_off_file(file, positions, normals, replacements, temporary);
+    return write_off_file(file, positions, normals, splits, temporary);
   });
 }
 
@@ -546,39 +380,35 @@ void write_mesh_file_atomically(const Mesh_file& file, const Working_copy& copy,
   const bool triangles = copy.triangulated && (options.triangles || ext == ".stl"); // STL holds triangles only
   if(triangles)
     triangulated = triangulated_output(file.polygons, copy);
+  const bool same_format = (ext == ".ply" && file.ply) || (ext == ".obj" && file.obj) || (ext == ".off" && file.off) ||
+                           (ext == ".stl" && file.stl);
+  if(!same_format && has_attributes(file) && options.report_loss)
+    options.report_loss("a " + ext.substr(1) + " file cannot hold the input's other attributes: " +
+                        "only positions and faces are written");
   if(ext == ".ply")
     return write_ply(file, copy, positions, triangles ? &triangulated : nullptr, options.encoding, path);
   if(ext == ".obj" && file.obj)
     return write_obj(*file.obj, file.polygons, positions, triangulated, path);
-  const Polygons faces = triangles ? vertices_of(triangulated, file.polygons) : file.polygons;
   if(ext == ".off" && file.off)
     return write_off(*file.off, file.polygons, positions, file_vertex_normals(copy, file.points.size()), triangulated,
                      path);
-  if(has_attributes(file) && !(ext == ".stl" && file.stl) && options.report_loss)
-    options.report_loss("a " + ext.substr(1) + " file cannot hold the input's other attributes: " +
-                        "only positions and faces are written");
-  if(ext == ".stl")
-  {
-    Stl_file out = file.stl ? *file.stl : make_stl_file(positions, faces);
-    if(options.encoding != Output_encoding::same)
-      set_stl_encoding(out, options.encoding == Output_encoding::binary);
-    write_file_atomically(path, [&](const std::string& temporary) { return write_stl_file(out, positions, temporary); });
-    return;
-  }
-  std::vector<Point> points;
-  points.reserve(positions.size());
-  for(const auto& p : positions)
-    points.emplace_back(p[0], p[1], p[2]);
-  write_file_atomically(path, [&](const std::string& temporary) { return write_soup_stream(points, faces, temporary, ext); });
+  const Polygons faces = triangles ? vertices_of(triangulated, file.polygons) : file.polygons;
+  if(ext == ".obj")
+    return write_obj(make_obj_file(positions, faces), faces, positions, {}, path);
+  if(ext == ".off")
+    return write_off(make_off_file(positions, faces), faces, positions, {}, {}, path);
+  Stl_file out = file.stl ? *file.stl : make_stl_file(positions, faces);
+  if(options.encoding != Output_encoding::same)
+    set_stl_encoding(out, options.encoding == Output_encoding::binary);
+  write_file_atomically(path, [&](const std::string& temporary) { return write_stl_file(out, positions, temporary); });
 }
 
 void write_mesh_atomically(const Mesh& mesh, const std::string& path)
 {
   check_output_path(path);
   const std::string ext = lower_extension(path);
-  std::vector<Point> points(mesh.points().begin(), mesh.points().end());
   std::vector<std::array<double, 3>> positions;
-  for(const Point& p : points)
+  for(const Point& p : mesh.points())
     positions.push_back({{p.x(), p.y(), p.z()}});
   Polygons faces;
   for(auto f : mesh.faces())
@@ -593,9 +423,11 @@ void write_mesh_atomically(const Mesh& mesh, const std::string& path)
       const Ply_file file = make_ply_file(positions, faces);
       return write_ply_file(file, file.encoding, temporary);
     }
-    if(ext == ".stl")
-      return write_stl_file(make_stl_file(positions, faces), positions, temporary);
-    return write_soup_stream(points, faces, temporary, ext);
+    if(ext == ".obj")
+      return write_obj_file(make_obj_file(positions, faces), positions, {}, {}, temporary);
+    if(ext == ".off")
+      return write_off_file(make_off_file(positions, faces), positions, {}, {}, temporary);
+    return write_stl_file(make_stl_file(positions, faces), positions, temporary);
   });
 }
 

@@ -55,7 +55,7 @@ Obj_corner read_corner(const std::string& path, std::size_t line, const std::str
 Obj_file read_obj_file(const std::string& path)
 {
   Obj_file file;
-  file.lines = read_text_lines(path);
+  file.lines = split_lines(read_whole_file(path));
   std::size_t textures = 0;
   for(std::size_t number = 0; number < file.lines.size(); ++number)
   {
@@ -83,6 +83,32 @@ Obj_file read_obj_file(const std::string& path)
       file.face_line.push_back(number);
       file.faces.push_back(std::move(corners));
     }
+  }
+  return file;
+}
+
+Obj_file make_obj_file(const std::vector<std::array<double, 3>>& positions,
+                       const std::vector<std::vector<std::size_t>>& faces)
+{
+  Obj_file file;
+  file.positions = positions;
+  for(std::size_t v = 0; v < positions.size(); ++v)
+  {
+    file.vertex_line.push_back(file.lines.size());
+    file.lines.push_back("v");
+  }
+  for(const auto& face : faces)
+  {
+    std::string line = "f";
+    std::vector<Obj_corner> corners;
+    for(std::size_t v : face)
+    {
+      line += " " + std::to_string(v + 1);
+      corners.push_back({v, -1, -1});
+    }
+    file.face_line.push_back(file.lines.size());
+    file.lines.push_back(line);
+    file.faces.push_back(std::move(corners));
   }
   return file;
 }

@@ -47,6 +47,11 @@ bool write_obj_file(const Obj_file& file, const std::vector<std::array<double, 3
                     const std::vector<std::array<double, 3>>& normals, const std::vector<Face_lines>& face_replacements,
                     const std::string& path);
 
+// An OBJ file of `positions` and `faces` only, as the tool writes a mesh that was not
+// read from an OBJ file.
+Obj_file make_obj_file(const std::vector<std::array<double, 3>>& positions,
+                       const std::vector<std::vector<std::size_t>>& faces);
+
 // The unit normal of every normal of `file` that face corners use: the area-weighted mean
 // of the normals of the faces whose corners use it, at `positions`; others zero.
 std::vector<std::array<double, 3>> obj_corner_normals(const Obj_file& file,

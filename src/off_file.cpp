@@ -6,7 +6,9 @@
 #include "text_lines.h"
 #include "buffered_output.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 
 namespace fpsmooth {
@@ -49,8 +51,8 @@ bool read_keyword(const std::string& path, const std::string& keyword, Off_file&
     j += found ? p.size() : 0;
     return found;
   };
-  prefix("ST");
-  prefix("C");
+  file.textures = prefix("ST");
+  file.colors = prefix("C");
   file.normals = prefix("N");
   file.homogeneous = prefix("4");
   if(prefix("n"))
@@ -106,20 +108,10 @@ void read_face(const std::string& path, std::size_t line, const std::vector<std:
   file.faces.push_back(std::move(face));
 }
 
-} // namespace
-
-Off_file read_off_file(const std::string& path)
+// Reads the ASCII records after the keyword, which `records` has just read into `words`.
+void read_ascii(const std::string& path, std::size_t file_size, Record_reader& records, std::vector<std::string>& words,
+                std::size_t& line, Off_file& file)
 {
-  Off_file file;
-  file.lines = read_text_lines(path);
-  std::size_t file_size = 0;
-  for(const std::string& text : file.lines)
-    file_size += text.size() + 1;
-  Record_reader records(file);
-  std::vector<std::string> words;
-  std::size_t line = 0;
-  if(!records.next(words, line) || !read_keyword(path, words[0], file))
-    throw File_error(path, "is malformed: it does not start with an OFF keyword");
   words.erase(words.begin());
   if(words.empty() && !records.next(words, line))
     throw File_error(path, "is malformed or truncated: its OFF header has no counts");
@@ -150,16 +142,159 @@ Off_file read_off_file(const std::string& path)
     read_face(path, line, words, file);
     file.face_line.push_back(line);
   }
-  return file;
 }
 
-std::string off_face_attributes(const Off_file& file, std::size_t f)
+// Big-endian 32-bit values of a binary OFF body, read within its bytes.
+class Binary_reader
 {
-  const std::string& line = file.lines[file.face_line[f]];
-  return line.substr(after_words(line, file.faces[f].size() + 1));
+public:
+  Binary_reader(const std::string& path, const std::string& bytes, std::size_t position)
+    : path_(path), bytes_(bytes), position_(position)
+  {}
+
+  std::size_t position() const { return position_; }
+  std::size_t remaining() const { return bytes_.size() - position_; }
+
+  std::uint32_t next(const char* what)
+  {
+    if(remaining() < 4)
+      throw File_error(path_, std::string("is malformed or truncated: its binary OFF body ends in ") + what);
+    const auto* p = reinterpret_cast<const unsigned char*>(bytes_.data()) + position_;
+    position_ += 4;
+    return std::uint32_t(p[0]) << 24 | std::uint32_t(p[1]) << 16 | std::uint32_t(p[2]) << 8 | p[3];
+  }
+
+  // A count: non-negative, and `size` bytes each of them fit in what is left.
+  std::size_t count(const char* what, std::size_t size)
+  {
+    const auto n = std::int32_t(next(what));
+    if(n < 0 || std::size_t(n) > remaining() / size)
+      throw File_error(path_, "is malformed: its binary OFF " + std::string(what) + " is " + std::to_string(n) +
+                                ", more than the " + std::to_string(remaining()) + " bytes left can hold");
+    return std::size_t(n);
+  }
+
+  float next_float(const char* what)
+  {
+    const std::uint32_t bits = next(what);
+    float value;
+    std::memcpy(&value, &bits, 4);
+    return value;
+  }
+
+private:
+  const std::string& path_;
+  const std::string& bytes_;
+  std::size_t position_;
+};
+
+void put_big_endian(std::string& out, std::uint32_t v)
+{
+  const char b[4] = {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+  out.append(b, 4);
 }
 
-namespace {
+void put_big_endian_float(std::string& out, float value)
+{
+  std::uint32_t bits;
+  std::memcpy(&bits, &value, 4);
+  put_big_endian(out, bits);
+}
+
+// Reads the binary body that starts at `start`: the counts, the vertices' floats, the
+// faces' records (count, indices, colour count, colour floats).
+void read_binary(const std::string& path, const std::string& bytes, std::size_t start, Off_file& file)
+{
+  file.binary = true;
+  file.binary_header = bytes.substr(0, start);
+  file.vertex_floats = (file.homogeneous ? 4 : 3) + (file.normals ? 3 : 0) + (file.colors ? 4 : 0) +
+                       (file.textures ? 2 : 0);
+  Binary_reader in(path, bytes, start);
+  const std::size_t vertices = in.count("vertex count", 4 * file.vertex_floats);
+  const std::size_t faces = in.count("face count", 8);
+  file.edges = std::int32_t(in.next("edge count"));
+  file.vertex_values.reserve(vertices * file.vertex_floats);
+  for(std::size_t v = 0; v < vertices; ++v)
+  {
+    float x[4] = {0, 0, 0, 1};
+    for(std::size_t k = 0; k < file.vertex_floats; ++k)
+    {
+      const float value = in.next_float("a vertex");
+      file.vertex_values.push_back(value);
+      if(k < (file.homogeneous ? 4u : 3u))
+        x[k] = value;
+    }
+    if(!(x[3] != 0))
+      throw File_error(path, "is malformed: binary 4OFF vertex " + std::to_string(v) + " has the weight 0");
+    file.positions.push_back({{double(x[0]) / x[3], double(x[1]) / x[3], double(x[2]) / x[3]}});
+    if(file.homogeneous)
+      file.weights.push_back(x[3]);
+  }
+  const std::size_t first_face = in.position();
+  for(std::size_t f = 0; f < faces; ++f)
+  {
+    file.face_offsets.push_back(in.position() - first_face);
+    std::vector<std::size_t> face(in.count("face size", 4));
+    for(std::size_t& v : face)
+    {
+      v = in.next("a face");
+      if(v >= vertices)
+        throw File_error(path, "face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
+                                 " but there are only " + std::to_string(vertices));
+    }
+    const std::size_t colors = in.count("face colour count", 4);
+    for(std::size_t k = 0; k < colors; ++k)
+      in.next("a face colour");
+    file.faces.push_back(std::move(face));
+  }
+  file.face_offsets.push_back(in.position() - first_face);
+  file.face_bytes = bytes.substr(first_face, in.position() - first_face);
+}
+
+// The vertex's coordinates as written: times its weight w in 4OFF.
+std::array<double, 4> written_coordinates(const Off_file& file, std::size_t v, const std::array<double, 3>& position)
+{
+  const double w = file.homogeneous ? file.weights[v] : 1.0;
+  return {{position[0] * w, position[1] * w, position[2] * w, w}};
+}
+
+// Appends vertex `v`'s line: its coordinates (and w in 4OFF), its normal in NOFF, then
+// the rest of its line as written.
+void append_vertex_line(std::string& out, const Off_file& file, std::size_t v, const std::array<double, 3>& position,
+                        const std::array<double, 3>& normal)
+{
+  const std::string& line = file.lines[file.vertex_line[v]];
+  const std::array<double, 4> x = written_coordinates(file, v, position);
+  for(std::size_t k = 0; k < (file.homogeneous ? 4u : 3u); ++k)
+  {
+    append_shortest(out, x[k]);
+    out += ' ';
+  }
+  for(int k = 0; file.normals && k < 3; ++k)
+  {
+    append_shortest(out, normal[k]);
+    out += ' ';
+  }
+  out.pop_back();
+  out.append(line, after_words(line, (file.homogeneous ? 4 : 3) + (file.normals ? 3 : 0)), std::string::npos);
+}
+
+// Appends vertex `v`'s floats: coordinates and normal new, the rest as read.
+void append_vertex_record(std::string& out, const Off_file& file, std::size_t v, const std::array<double, 3>& position,
+                          const std::array<double, 3>& normal)
+{
+  const std::array<double, 4> x = written_coordinates(file, v, position);
+  const std::size_t coordinates = file.homogeneous ? 4 : 3;
+  for(std::size_t k = 0; k < file.vertex_floats; ++k)
+  {
+    double value = file.vertex_values[v * file.vertex_floats + k];
+    if(k < coordinates)
+      value = x[k];
+    else if(file.normals && k < coordinates + 3)
+      value = normal[k - coordinates];
+    put_big_endian_float(out, float(value));
+  }
+}
 
 // The counts line with the face count `faces`: the vertex count and whatever follows
 // the face count as written.
@@ -174,69 +309,157 @@ std::string with_face_count(const std::string& line, std::size_t faces)
   return out + line.substr(after_words(line, keyword + 2));
 }
 
-// Appends vertex `v`'s line: its coordinates (times its weight w, which follows them, in
-// 4OFF), its normal in NOFF, then the rest of its line as written.
-void append_vertex(std::string& out, const Off_file& file, std::size_t v, const std::array<double, 3>& position,
-                   const std::array<double, 3>& normal)
+// Appends the triangles of `split` in the encoding of `file`, each with its face's colour.
+void append_triangles(std::string& out, const Off_file& file, const Off_face_triangles& split)
 {
-  const std::string& line = file.lines[file.vertex_line[v]];
-  const double w = file.homogeneous ? file.weights[v] : 1.0;
-  for(int k = 0; k < 3; ++k)
+  const std::size_t f = split.face, n = file.faces[f].size();
+  for(const auto& t : split.triangles)
+    if(file.binary)
+    {
+      put_big_endian(out, 3);
+      for(std::size_t v : t)
+        put_big_endian(out, std::uint32_t(v));
+      const std::size_t colour = file.face_offsets[f] + 4 * (n + 1); // the colour count and colour
+      out.append(file.face_bytes, colour, file.face_offsets[f + 1] - colour);
+    }
+    else
+    {
+      const std::string& line = file.lines[file.face_line[f]];
+      out += "3 " + std::to_string(t[0]) + " " + std::to_string(t[1]) + " " + std::to_string(t[2]) +
+             line.substr(after_words(line, n + 1)) + "\n";
+    }
+}
+
+bool write_binary(const Off_file& file, const std::vector<std::array<double, 3>>& positions,
+                  const std::vector<std::array<double, 3>>& normals, const std::vector<Off_face_triangles>& splits,
+                  Buffered_output& output)
+{
+  std::string& out = output.buffer();
+  std::size_t faces = file.faces.size();
+  std::vector<const Off_face_triangles*> split_of(file.faces.size(), nullptr);
+  for(const Off_face_triangles& split : splits)
   {
-    append_shortest(out, position[k] * w);
-    out += ' ';
+    split_of[split.face] = &split;
+    faces += split.triangles.size() - 1;
   }
-  if(file.homogeneous)
+  out += file.binary_header;
+  put_big_endian(out, std::uint32_t(positions.size()));
+  put_big_endian(out, std::uint32_t(faces));
+  put_big_endian(out, std::uint32_t(file.edges));
+  for(std::size_t v = 0; v < positions.size(); ++v)
   {
-    append_shortest(out, w);
-    out += ' ';
+    append_vertex_record(out, file, v, positions[v], file.normals ? normals[v] : std::array<double, 3>{{0, 0, 0}});
+    output.flush_when_full();
   }
-  for(int k = 0; file.normals && k < 3; ++k)
+  for(std::size_t f = 0; f < file.faces.size(); ++f)
   {
-    append_shortest(out, normal[k]);
-    out += ' ';
+    if(split_of[f])
+      append_triangles(out, file, *split_of[f]);
+    else
+      out.append(file.face_bytes, file.face_offsets[f], file.face_offsets[f + 1] - file.face_offsets[f]);
+    output.flush_when_full();
   }
-  out.pop_back();
-  out.append(line, after_words(line, (file.homogeneous ? 4 : 3) + (file.normals ? 3 : 0)), std::string::npos);
+  return output.close();
+}
+
+bool write_ascii(const Off_file& file, const std::vector<std::array<double, 3>>& positions,
+                 const std::vector<std::array<double, 3>>& normals, const std::vector<Off_face_triangles>& splits,
+                 Buffered_output& output)
+{
+  // what each line becomes: its vertex, its triangles, or (none of them) itself
+  const std::size_t none = std::size_t(-1);
+  std::vector<std::size_t> vertex_of(file.lines.size(), none), split_of(file.lines.size(), none);
+  for(std::size_t v = 0; v < file.vertex_line.size(); ++v)
+    vertex_of[file.vertex_line[v]] = v;
+  std::size_t faces = file.faces.size();
+  for(std::size_t s = 0; s < splits.size(); ++s)
+  {
+    split_of[file.face_line[splits[s].face]] = s;
+    faces += splits[s].triangles.size() - 1;
+  }
+  std::string& out = output.buffer();
+  for(std::size_t l = 0; l < file.lines.size(); ++l)
+  {
+    if(vertex_of[l] != none)
+      append_vertex_line(out, file, vertex_of[l], positions[vertex_of[l]],
+                         file.normals ? normals[vertex_of[l]] : std::array<double, 3>{{0, 0, 0}});
+    else if(split_of[l] != none)
+    {
+      append_triangles(out, file, splits[split_of[l]]);
+      out.pop_back();
+    }
+    else if(l == file.count_line && !splits.empty())
+      out += with_face_count(file.lines[l], faces);
+    else
+      out += file.lines[l];
+    out += '\n';
+    output.flush_when_full();
+  }
+  return output.close();
 }
 
 } // namespace
 
+Off_file read_off_file(const std::string& path)
+{
+  const std::string bytes = read_whole_file(path);
+  Off_file file;
+  // the keyword's line: "OFF BINARY" (and prefixes) starts a binary body on the next line
+  std::size_t start = 0, end = 0;
+  std::vector<std::string> words;
+  for(; start < bytes.size() && words.empty(); start = end + 1)
+  {
+    end = std::min(bytes.find('\n', start), bytes.size());
+    words = words_of(bytes.substr(start, end - start));
+  }
+  if(words.empty() || !read_keyword(path, words[0], file))
+    throw File_error(path, "is malformed: it does not start with an OFF keyword");
+  if(words.size() >= 2 && words[1] == "BINARY")
+  {
+    read_binary(path, bytes, std::min(end + 1, bytes.size()), file);
+    return file;
+  }
+  file.lines = split_lines(bytes);
+  Record_reader records(file);
+  std::size_t line = 0;
+  records.next(words, line);
+  read_ascii(path, bytes.size(), records, words, line, file);
+  return file;
+}
+
+Off_file make_off_file(const std::vector<std::array<double, 3>>& positions,
+                       const std::vector<std::vector<std::size_t>>& faces)
+{
+  Off_file file;
+  file.positions = positions;
+  file.faces = faces;
+  file.lines = {"OFF", std::to_string(positions.size()) + " " + std::to_string(faces.size()) + " 0"};
+  file.count_line = 1;
+  for(std::size_t v = 0; v < positions.size(); ++v)
+  {
+    file.vertex_line.push_back(file.lines.size());
+    file.lines.push_back("0 0 0");
+  }
+  for(const auto& face : faces)
+  {
+    std::string line = std::to_string(face.size());
+    for(std::size_t v : face)
+      line += " " + std::to_string(v);
+    file.face_line.push_back(file.lines.size());
+    file.lines.push_back(line);
+  }
+  return file;
+}
+
 bool write_off_file(const Off_file& file, const std::vector<std::array<double, 3>>& positions,
-                    const std::vector<std::array<double, 3>>& normals, const std::vector<Face_lines>& face_replacements,
+                    const std::vector<std::array<double, 3>>& normals, const std::vector<Off_face_triangles>& splits,
                     const std::string& path)
 {
-  Buffered_output out(path);
-  if(!out.is_open())
+  Buffered_output output(path);
+  if(!output.is_open())
     return false;
-  // what each line becomes: its vertex, its replacement, or (none of them) itself
-  const std::size_t none = std::size_t(-1);
-  std::vector<std::size_t> vertex_of(file.lines.size(), none), replacement_of(file.lines.size(), none);
-  for(std::size_t v = 0; v < file.vertex_line.size(); ++v)
-    vertex_of[file.vertex_line[v]] = v;
-  std::size_t faces = file.faces.size();
-  for(std::size_t r = 0; r < face_replacements.size(); ++r)
-  {
-    replacement_of[file.face_line[face_replacements[r].face]] = r;
-    faces += face_replacements[r].lines.size() - 1;
-  }
-  for(std::size_t l = 0; l < file.lines.size(); ++l)
-  {
-    std::string& text = out.buffer();
-    if(vertex_of[l] != none)
-      append_vertex(text, file, vertex_of[l], positions[vertex_of[l]],
-                    file.normals ? normals[vertex_of[l]] : std::array<double, 3>{{0, 0, 0}});
-    else if(replacement_of[l] != none)
-      for(std::size_t k = 0; k < face_replacements[replacement_of[l]].lines.size(); ++k)
-        text += (k ? "\n" : "") + face_replacements[replacement_of[l]].lines[k];
-    else if(l == file.count_line && !face_replacements.empty())
-      text += with_face_count(file.lines[l], faces);
-    else
-      text += file.lines[l];
-    text += '\n';
-    out.flush_when_full();
-  }
-  return out.close();
+  return file.binary ? write_binary(file, positions, normals, splits, output)
+                     : write_ascii(file, positions, normals, splits, output);
 }
 
 } // namespace fpsmooth

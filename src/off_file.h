@@ -8,44 +8,66 @@
 #ifndef FPSMOOTH_OFF_FILE_H
 #define FPSMOOTH_OFF_FILE_H
 
-#include "text_lines.h"
-
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace fpsmooth {
 
+// The header's prefixes and what a binary body holds.
 struct Off_file
 {
-  std::vector<std::string> lines;       // every line as written, without its '\n'
-  bool normals = false;                 // N: three normal components after the coordinates
-  bool homogeneous = false;             // 4: a fourth coordinate w, the point being (x, y, z) / w
-  std::vector<std::size_t> vertex_line; // vertex -> its line
+  bool normals = false;      // N: three normal components after the coordinates
+  bool homogeneous = false;  // 4: a fourth coordinate w, the point being (x, y, z) / w
+  bool colors = false;       // C: a colour after the coordinates (and the normal)
+  bool textures = false;     // ST: texture coordinates last
   std::vector<std::array<double, 3>> positions;
-  std::vector<double> weights;          // 4OFF: each vertex's w, else empty
-  std::size_t count_line = 0;           // the line of the vertex, face and edge counts
-  std::vector<std::size_t> face_line;   // face -> its line
+  std::vector<double> weights; // 4OFF: each vertex's w, else empty
   std::vector<std::vector<std::size_t>> faces;
+
+  // ASCII: every line as written, and where the counts, vertices and faces are
+  std::vector<std::string> lines;
+  std::size_t count_line = 0;
+  std::vector<std::size_t> vertex_line, face_line;
+
+  // binary ("OFF BINARY"): the header's bytes, the edge count, each vertex's floats,
+  // and each face's record (count, indices, colour count, colour) as written
+  bool binary = false;
+  std::string binary_header;
+  std::int32_t edges = 0;
+  std::size_t vertex_floats = 0;
+  std::vector<float> vertex_values;
+  std::string face_bytes;
+  std::vector<std::size_t> face_offsets; // faces + 1 offsets into face_bytes
 };
 
-// Reads the ASCII OFF file `path`. Throws `File_error` naming the reason: an unknown
-// header keyword (nOFF, with its dimension, is not read), counts that are not numbers or
-// more than the file can hold, a vertex line with fewer numbers than its kind needs, a
-// face line with fewer indices than it promises or an index out of range, or fewer
-// vertex or face lines than the counts.
+// Reads the OFF file `path`, ASCII or binary. Throws `File_error` naming the reason: an
+// unknown header keyword (nOFF, with its dimension, is not read), counts that are not
+// numbers or more than the file can hold, a vertex with fewer numbers than its kind
+// needs, a face with fewer indices than it promises or an index out of range, or fewer
+// vertices or faces than the counts.
 Off_file read_off_file(const std::string& path);
 
-// Writes `file` to `path` with the vertex positions `positions` and, for NOFF, the unit
-// normals `normals`; a face listed in `face_replacements` gets its lines instead of its
-// own, and the face count follows. False on a write error.
-bool write_off_file(const Off_file& file, const std::vector<std::array<double, 3>>& positions,
-                    const std::vector<std::array<double, 3>>& normals, const std::vector<Face_lines>& face_replacements,
-                    const std::string& path);
+// An ASCII OFF file of `positions` and `faces` only, as the tool writes a mesh that was
+// not read from an OFF file.
+Off_file make_off_file(const std::vector<std::array<double, 3>>& positions,
+                       const std::vector<std::vector<std::size_t>>& faces);
 
-// The text after the indices on the line of face `f` (its colour), as written.
-std::string off_face_attributes(const Off_file& file, std::size_t f);
+// The triangles that take the place of face `face` in an output, each with its colour.
+struct Off_face_triangles
+{
+  std::size_t face;
+  std::vector<std::array<std::size_t, 3>> triangles;
+};
+
+// Writes `file` to `path` in its encoding with the vertex positions `positions` and, for
+// NOFF, the unit normals `normals`; a face listed in `splits` becomes its triangles, and
+// the face count follows. False on a write error.
+bool write_off_file(const Off_file& file, const std::vector<std::array<double, 3>>& positions,
+                    const std::vector<std::array<double, 3>>& normals, const std::vector<Off_face_triangles>& splits,
+                    const std::string& path);
 
 } // namespace fpsmooth
 

@@ -3,6 +3,7 @@
 #include "ply_file.h"
 #include "file_error.h"
 #include "number_text.h"
+#include "text_lines.h"
 #include "buffered_output.h"
 
 #include <algorithm>
@@ -485,20 +486,6 @@ void check_face_indices(const std::string& path, const Ply_file& file)
                                  " but there are only " + std::to_string(std::size_t(vertices)));
     }
   }
-}
-
-std::string read_whole_file(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  if(!in)
-    throw File_error(path, "cannot be opened for reading");
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  in.seekg(0, std::ios::beg);
-  std::string bytes(size > 0 ? std::size_t(size) : 0, '\0');
-  if(!in.read(bytes.data(), std::streamsize(bytes.size())))
-    throw File_error(path, "could not be read");
-  return bytes;
 }
 
 // ---------------------------------------------------------------- writing

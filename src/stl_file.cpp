@@ -3,6 +3,7 @@
 #include "stl_file.h"
 #include "file_error.h"
 #include "number_text.h"
+#include "text_lines.h"
 #include "buffered_output.h"
 
 #include <cmath>
@@ -42,16 +43,6 @@ void weld_corners(const std::string& path, const std::vector<std::array<double, 
     }
     file.facets[c / 3][c % 3] = point[first[c]];
   }
-}
-
-std::string read_whole(const std::string& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  if(!in)
-    throw File_error(path, "cannot be opened for reading");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
 }
 
 std::uint32_t little_endian_uint32(const unsigned char* p)
@@ -208,7 +199,7 @@ void open_solid(std::string& out, const Stl_file& file, std::size_t s)
 
 Stl_file read_stl_file(const std::string& path)
 {
-  const std::string bytes = read_whole(path);
+  const std::string bytes = read_whole_file(path);
   Stl_file file;
   std::vector<std::array<double, 3>> corners;
   if(is_binary(bytes))

@@ -8,23 +8,38 @@
 
 #include "file_error.h"
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 #include <vector>
 
 namespace fpsmooth {
 
-// The lines of the file `path`, without their '\n'.
-inline std::vector<std::string> read_text_lines(const std::string& path)
+// The bytes of the file `path`, read once.
+inline std::string read_whole_file(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
   if(!in)
     throw File_error(path, "cannot be opened for reading");
-  std::vector<std::string> lines;
-  for(std::string line; std::getline(in, line);)
-    lines.push_back(std::move(line));
-  if(in.bad())
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  in.seekg(0, std::ios::beg);
+  std::string bytes(size > 0 ? std::size_t(size) : 0, '\0');
+  if(!in.read(bytes.data(), std::streamsize(bytes.size())))
     throw File_error(path, "could not be read");
+  return bytes;
+}
+
+// The lines of `text` from `first` on, without their '\n'.
+inline std::vector<std::string> split_lines(const std::string& text, std::size_t first = 0)
+{
+  std::vector<std::string> lines;
+  while(first < text.size())
+  {
+    const std::size_t end = std::min(text.find('\n', first), text.size());
+    lines.push_back(text.substr(first, end - first));
+    first = end + 1;
+  }
   return lines;
 }
 

@@ -7,6 +7,7 @@
 // the real binary, read back and compared value by value.
 
 #include "mesh_io.h"
+#include "off_file.h"
 #include "ply_file.h"
 #include "stl_file.h"
 #include "temporary_folder.h"
@@ -15,6 +16,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <random>
 #include <sstream>
 #include <string>
@@ -502,6 +504,59 @@ TEST_F(File_attributes, EncodingCanBeChosen)
   EXPECT_TRUE(fpsmooth::read_stl_file(path("out.stl")).binary);
   EXPECT_NE(slurp(path("stderr.txt")).find("cannot hold the input's other attributes"), std::string::npos);
   EXPECT_NE(smooth("in.ply", "out.ply", "--encoding utf8"), 0);
+}
+
+// Four big-endian bytes of `bits`.
+std::string big_endian_word(std::uint32_t bits)
+{
+  return {char(bits >> 24), char(bits >> 16), char(bits >> 8), char(bits)};
+}
+std::string big_endian_word(float value)
+{
+  std::uint32_t bits;
+  std::memcpy(&bits, &value, 4);
+  return big_endian_word(bits);
+}
+
+TEST_F(File_attributes, BinaryOffKeepsColours)
+{
+  std::vector<std::array<double, 3>> points;
+  fpsmooth::Polygons triangles;
+  noisy_cube(6, points, triangles);
+  std::string off = "# binary\nCOFF BINARY\n" + big_endian_word(std::uint32_t(points.size())) +
+                    big_endian_word(std::uint32_t(triangles.size())) + big_endian_word(std::uint32_t(0));
+  for(std::size_t v = 0; v < points.size(); ++v)
+  {
+    for(double c : points[v])
+      off += big_endian_word(float(c));
+    for(float c : {float(v % 7) / 7, 0.5f, 0.25f, 1.0f})
+      off += big_endian_word(c);
+  }
+  for(std::size_t f = 0; f < triangles.size(); ++f)
+  {
+    off += big_endian_word(std::uint32_t(3));
+    for(std::size_t v : triangles[f])
+      off += big_endian_word(std::uint32_t(v));
+    off += big_endian_word(std::uint32_t(3));
+    for(float c : {float(f % 5) / 5, 0.75f, 0.125f})
+      off += big_endian_word(c);
+  }
+  write("in.off", off);
+  ASSERT_EQ(smooth("in.off", "out.off"), 0) << slurp(path("stderr.txt"));
+  const fpsmooth::Off_file in = fpsmooth::read_off_file(path("in.off"));
+  const fpsmooth::Off_file out = fpsmooth::read_off_file(path("out.off"));
+  EXPECT_TRUE(out.binary);
+  EXPECT_EQ(out.binary_header, in.binary_header);
+  EXPECT_EQ(out.face_bytes, in.face_bytes); // indices and face colours, byte for byte
+  ASSERT_EQ(out.vertex_values.size(), in.vertex_values.size());
+  std::size_t moved = 0;
+  for(std::size_t k = 0; k < in.vertex_values.size(); ++k)
+    if(k % 7 >= 3) // the colour floats
+      EXPECT_EQ(out.vertex_values[k], in.vertex_values[k]) << k;
+    else
+      moved += out.vertex_values[k] != in.vertex_values[k];
+  EXPECT_GT(moved, points.size());
+  EXPECT_EQ(slurp(path("out.off")).size(), off.size());
 }
 
 } // namespace

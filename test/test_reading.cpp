@@ -261,22 +261,24 @@ TEST_F(Reading, PlyPropertiesOfUnknownTypeAreRefused)
 TEST_F(Reading, BinaryOffCountsAreChecked)
 {
   write("ok.off", binary_off_triangle(3, 1, 3));
-  EXPECT_NO_THROW(read("ok.off"));
-  // a face promising 2 * 10^9 indices made CGAL's reader fill 16 GB
+  EXPECT_EQ(read("ok.off").num_faces(), 1u);
+  // a face promising 2 * 10^9 indices made CGAL's reader fill 16 GB; ours checks every
+  // count against the bytes left before it reads
   write("face.off", binary_off_triangle(3, 1, 2000000000));
-  expect_refused("face.off", "binary OFF face 0 promises 2000000000 vertices");
+  expect_refused("face.off", "its binary OFF face size is 2000000000, more than the 16 bytes left can hold");
   write("vertices.off", binary_off_triangle(2000000000, 1, 3));
-  expect_refused("vertices.off", "promises 2000000000 vertices and 1 faces");
-  // CGAL scans keywords byte by byte: a NUL ends "OFF" and "BINARY" as a space would, and
-  // the rest of the BINARY line is skipped (a fuzzer find: 117 million vertices, 2.8 GB)
+  expect_refused("vertices.off", "its binary OFF vertex count is 2000000000");
+  write("short.off", binary_off_triangle(3, 1, 3).substr(0, 40));
+  expect_refused("short.off", "its binary OFF vertex count is 3, more than the 25 bytes left can hold");
+  write("short_face.off", binary_off_triangle(3, 1, 3).substr(0, 70));
+  expect_refused("short_face.off", "its binary OFF face size is 3, more than the 7 bytes left can hold");
+  // CGAL scanned keywords byte by byte, so "OFF\0BINARY" was a binary header to it (a
+  // fuzzer find); to us a NUL is not a blank, and the header is no OFF keyword
   write("nul.off", std::string("OFF\0BINARY\0junk\n", 16) + big_endian(0x07070707) + big_endian(1) + big_endian(0));
-  expect_refused("nul.off", "promises 117901063 vertices and 1 faces");
-  write("nul_ok.off", std::string("OFF\0BINARY\0junk\n", 16) + binary_off_triangle(3, 1, 3).substr(11));
-  EXPECT_NO_THROW(read("nul_ok.off"));
-  // the dimension of a binary nOFF header comes before the counts
+  expect_refused("nul.off", "does not start with an OFF keyword");
   write("dimension.off", std::string("nOFF BINARY\n") + big_endian(3) + big_endian(3) + big_endian(1000000000) +
                            big_endian(0));
-  expect_refused("dimension.off", "promises 3 vertices and 1000000000 faces");
+  expect_refused("dimension.off", "is an nOFF file");
 }
 TEST_F(Reading, OffRecordsAreChecked)
 {
