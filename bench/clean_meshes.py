@@ -7,8 +7,8 @@ change in degrees and the Hausdorff distance relative to the bounding-box diagon
 usage: /usr/bin/python3 bench/clean_meshes.py BUILD [--archive data.tar.gz] [--markdown FILE]
            [--json FILE] [--jobs 2]
 
-Meshes the tool refuses without --triangulate (polygons) or cannot read are left out and
-counted. Goal (issue 11): at most 0.5 degree and 0.1% of the diagonal.
+Meshes with polygons (the goal is about triangle meshes) or that the tool cannot read
+are left out and counted. Goal (issue 11): at most 0.5 degree and 0.1% of the diagonal.
 """
 import argparse
 import json
@@ -31,8 +31,23 @@ def off_members(archive):
                 and m.name.endswith(".off")]
 
 
+def has_polygons(path):
+    """Whether the ASCII OFF file at `path` has a face of more than three vertices."""
+    with open(path, errors="replace") as f:
+        records = [r for r in (line.split("#")[0].split() for line in f) if r]
+    try:
+        counts, first = (records[0][1:], 1) if len(records[0]) > 2 else (records[1], 2)
+        vertices, faces = int(counts[0]), int(counts[1])
+    except (IndexError, ValueError):
+        return False  # the tool decides
+    faces = records[first + vertices:first + vertices + faces]
+    return any(r[0].isdigit() and int(r[0]) > 3 for r in faces)
+
+
 def run_mesh(tool, path, workdir, script):
     name = os.path.basename(path)[:-4]
+    if has_polygons(path):
+        return name, None
     out = os.path.join(workdir, name + "_default.off")
     smoothed = subprocess.run([tool, "smooth", path, out, "--threads", "1"], capture_output=True, text=True,
                               timeout=600)
@@ -42,7 +57,7 @@ def run_mesh(tool, path, workdir, script):
     try:
         c = measure(tool, path, out)
     except subprocess.CalledProcessError:
-        return name, None  # a repaired soup has other faces than the file
+        return name, None
     row["default"] = {"angle": c["mean_normal_angle_degrees"], "hausdorff": c["hausdorff_per_diagonal"]}
     if script:
         out_t = os.path.join(workdir, name + "_taubin.off")
