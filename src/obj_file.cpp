@@ -19,15 +19,29 @@ namespace {
   throw File_error(path, "line " + std::to_string(line + 1) + ": " + what);
 }
 
-// One index of a corner ("-2" relative to the `count` read so far), 0-based; false if it
-// is not a number, is 0 or names nothing read before it.
+// One index of a corner, 0-based: "3" absolute (checked once the whole file is read, as a
+// face may come before its vertices), "-2" relative to the `count` read so far; false if
+// it is not a number, is 0 or is relative to nothing.
 bool resolve_index(const std::string& text, std::size_t count, long long& index)
 {
   long long i = 0;
   if(!parse_integer(text, i) || i == 0)
     return false;
   index = i > 0 ? i - 1 : (long long)(count) + i;
-  return index >= 0 && index < (long long)(count);
+  return index >= 0;
+}
+
+// Every corner names a vertex, texture coordinate and normal of the file.
+void check_corners(const std::string& path, const Obj_file& file, std::size_t textures)
+{
+  for(std::size_t f = 0; f < file.faces.size(); ++f)
+    for(const Obj_corner& corner : file.faces[f])
+      if(corner.vertex >= file.positions.size() || corner.texture >= (long long)(textures) ||
+         corner.normal >= (long long)(file.normal_line.size()))
+        throw_at(path, file.face_line[f], "a face corner names a vertex, texture coordinate or normal the file " +
+                                            std::string("does not have (") + std::to_string(file.positions.size()) +
+                                            " vertices, " + std::to_string(textures) + " texture coordinates, " +
+                                            std::to_string(file.normal_line.size()) + " normals)");
 }
 
 Obj_corner read_corner(const std::string& path, std::size_t line, const std::string& token, std::size_t vertices,
@@ -41,12 +55,12 @@ Obj_corner read_corner(const std::string& path, std::size_t line, const std::str
   Obj_corner corner;
   long long v = 0;
   if(!resolve_index(parts[0], vertices, v))
-    throw_at(path, line, "the face corner '" + token.substr(0, 40) + "' names no vertex read before it");
+    throw_at(path, line, "the face corner '" + token.substr(0, 40) + "' has no vertex index");
   corner.vertex = std::size_t(v);
   if(!parts[1].empty() && !resolve_index(parts[1], textures, corner.texture))
-    throw_at(path, line, "the face corner '" + token.substr(0, 40) + "' names no texture coordinate read before it");
+    throw_at(path, line, "the face corner '" + token.substr(0, 40) + "' has a bad texture coordinate index");
   if(!parts[2].empty() && !resolve_index(parts[2], normals, corner.normal))
-    throw_at(path, line, "the face corner '" + token.substr(0, 40) + "' names no normal read before it");
+    throw_at(path, line, "the face corner '" + token.substr(0, 40) + "' has a bad normal index");
   return corner;
 }
 
@@ -84,6 +98,7 @@ Obj_file read_obj_file(const std::string& path)
       file.faces.push_back(std::move(corners));
     }
   }
+  check_corners(path, file, textures);
   return file;
 }
 

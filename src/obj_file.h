@@ -36,8 +36,8 @@ struct Obj_file
 
 // Reads the OBJ file `path`. Throws `File_error` naming the line when a `v` line has
 // fewer than three numbers, a face has fewer than three corners, or an index is 0, not
-// a number or names no vertex, texture coordinate or normal read before it; lines of
-// other kinds are kept as they are.
+// a number, relative to nothing read before it or names no vertex, texture coordinate or
+// normal of the file; lines of other kinds are kept as they are.
 Obj_file read_obj_file(const std::string& path);
 
 // Writes `file` to `path` with the vertex positions `positions` and, for every normal

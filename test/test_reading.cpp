@@ -306,6 +306,22 @@ TEST_F(Reading, OffRecordsAreChecked)
   write("dimension.off", "nOFF\n3\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
   expect_refused("dimension.off", "is an nOFF file");
 }
+TEST_F(Reading, ObjIndicesNameWhatTheFileHas)
+{
+  // a face may come before its vertices (absolute indices); relative ones count back
+  // from what was read before the face
+  write("forward.obj", "f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n");
+  EXPECT_EQ(read("forward.obj").num_faces(), 1u);
+  write("relative.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n");
+  EXPECT_EQ(read("relative.obj").num_faces(), 1u);
+  write("before.obj", "f -1 -2 -3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n");
+  expect_refused("before.obj", "line 1: the face corner '-1' has no vertex index");
+  write("texture.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/2 2/1 3/1\n");
+  expect_refused("texture.obj", "line 5: a face corner names a vertex, texture coordinate or normal the file does not "
+                                "have (3 vertices, 1 texture coordinates, 0 normals)");
+  write("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n");
+  expect_refused("zero.obj", "has no vertex index");
+}
 TEST_F(Reading, HugeIndexIsRefused)
 {
   write("index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 123456789012345678\n");
