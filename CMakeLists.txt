@@ -72,7 +72,7 @@ fps_tool_library(fpsmooth_tools src/noise.cpp src/metrics.cpp src/demo_cube.cpp 
                  src/smoothing_request.cpp)
 target_link_libraries(fpsmooth_tools PUBLIC fpsmooth_io)
 
-add_executable(fpsmooth src/fpsmooth.cpp)
+add_executable(fpsmooth src/fpsmooth.cpp src/large_pages.cpp)
 target_compile_definitions(fpsmooth PRIVATE FPSMOOTH_VERSION="${PROJECT_VERSION}")
 target_link_libraries(fpsmooth PRIVATE fpsmooth_tools)
 target_compile_options(fpsmooth PRIVATE -Wall -Wextra)
@@ -114,11 +114,11 @@ endif()
 include(CTest)
 option(FPSMOOTH_EXAMPLES "Build the examples and run them as tests" ON)
 # CGAL's data meshes come from Debian's libcgal-demo; extract the ones the tests, the
-# examples and the benchmarks (bench/quality.py, scripts/figures.sh) use, in every build,
+# examples and the benchmarks (bench/quality.py, bench/end_to_end.py, scripts/figures.sh) use, in every build,
 # so that the benchmarks find them after either of the README's commands.
 set(CGAL_DATA_ARCHIVE /usr/share/doc/libcgal-dev/data.tar.gz)
 set(FPS_TEST_DATA ${CMAKE_BINARY_DIR}/data)
-set(FPS_DATA_MESHES fandisk anchor_dense joint turbine part mech-holes-shark bunny00 armadillo elephant cube
+set(FPS_DATA_MESHES fandisk fandisk_large anchor_dense joint turbine part mech-holes-shark bunny00 armadillo elephant cube
                     tetrahedron)
 list(TRANSFORM FPS_DATA_MESHES REPLACE "(.+)" "data/meshes/\\1.off" OUTPUT_VARIABLE FPS_DATA_PATTERNS)
 set(FPS_DATA_MISSING FALSE)
@@ -171,7 +171,7 @@ find_package(benchmark QUIET)
 if(FPSMOOTH_BENCHMARKS AND TARGET benchmark::benchmark AND TARGET CGAL::TBB_support)
   add_executable(benchmark_blocks bench/benchmark_blocks.cpp)
   target_link_libraries(benchmark_blocks PRIVATE fpsmooth_tools benchmark::benchmark)
-  add_executable(fpsmooth_perf bench/fpsmooth_perf.cpp)
+  add_executable(fpsmooth_perf bench/fpsmooth_perf.cpp src/large_pages.cpp)
   target_link_libraries(fpsmooth_perf PRIVATE fpsmooth_tools)
   foreach(bench benchmark_blocks fpsmooth_perf)
     target_compile_options(${bench} PRIVATE -Wall -Wextra)

@@ -9,6 +9,8 @@
 //   fpsmooth_perf run MESH METHOD N THREADS reads MESH, runs METHOD for N iterations
 //                                           with THREADS TBB threads, writes it next to
 //                                           MESH, prints one JSON line of seconds
+//   fpsmooth_perf read_write MESH           times the tool's reading of MESH, its working
+//                                           copy and its writing, prints one JSON line
 //   fpsmooth_perf smooth IN OUT METHOD N [TIME]  runs METHOD for N iterations on IN,
 //                                           sequentially, and writes OUT
 // METHOD: feature (this package's default call), paper (the paper's method: one
@@ -16,6 +18,7 @@
 // flow, time step TIME, 1e-4 by default) or angle_and_area (CGAL's
 // angle_and_area_smoothing with its defaults).
 #include "mesh_io.h"
+#include "working_copy.h"
 
 #include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
 #include <CGAL/Polygon_mesh_processing/angle_and_area_smoothing.h>
@@ -95,6 +98,28 @@ int run(const std::string& path, const std::string& method, unsigned int iterati
   return 0;
 }
 
+// The tool's reading, working copy and writing of `path`, each timed: a file read into
+// its record, its flat triangle copy, the record written back next to it.
+int read_write(const std::string& path)
+{
+  CGAL::Real_timer timer;
+  timer.start();
+  const fpsmooth::Mesh_file file = fpsmooth::read_mesh_file(path);
+  const double read = timer.time();
+  timer.reset();
+  const fpsmooth::Working_copy copy =
+    fpsmooth::make_working_copy(path, file.points, file.polygons, {}, fpsmooth::Working_form::triangles_if_clean);
+  const double working_copy = timer.time();
+  timer.reset();
+  const std::string out = path + ".written.ply";
+  fpsmooth::write_mesh_file_atomically(file, copy, out, {});
+  const double write = timer.time();
+  std::remove(out.c_str());
+  std::printf("{\"faces\": %zu, \"read\": %.6f, \"copy\": %.6f, \"write\": %.6f}\n", file.polygons.size(), read,
+              working_copy, write);
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -106,6 +131,8 @@ int main(int argc, char** argv)
       return subdivide(argv[2], argv[3], unsigned(std::stoul(argv[4])));
     if(command == "run" && argc == 6)
       return run(argv[2], argv[3], unsigned(std::stoul(argv[4])), std::stoi(argv[5]));
+    if(command == "read_write" && argc == 3)
+      return read_write(argv[2]);
     if(command == "smooth" && (argc == 6 || argc == 7))
       return smooth(argv[2], argv[3], argv[4], unsigned(std::stoul(argv[5])), argc == 7 ? std::stod(argv[6]) : 1e-4);
   }
@@ -114,7 +141,8 @@ int main(int argc, char** argv)
     std::cerr << "fpsmooth_perf: " << e.what() << std::endl;
     return 2;
   }
-  std::cerr << "usage: fpsmooth_perf subdivide IN OUT LEVELS | run MESH METHOD N THREADS | smooth IN OUT METHOD N [TIME]\n"
+  std::cerr << "usage: fpsmooth_perf subdivide IN OUT LEVELS | run MESH METHOD N THREADS | read_write MESH | smooth IN OUT "
+               "METHOD N [TIME]\n"
                "  METHOD: feature, paper, smooth_shape or angle_and_area" << std::endl;
   return 1;
 }

@@ -65,12 +65,17 @@ std::function<bool(double)> progress_printer(unsigned int iterations, bool quiet
   };
 }
 
-PMP::Feature_preserving_smoothing_result smooth_mesh(Mesh& mesh, const Smooth_options& o)
+Smoothing_request request_of(const Smooth_options& o)
 {
   Smoothing_request request = o.request;
   request.iterations = o.iterations;
   request.callback = progress_printer(o.iterations, o.quiet);
-  return smooth(mesh, request);
+  return request;
+}
+
+PMP::Feature_preserving_smoothing_result smooth_copy(Working_copy& copy, const Smooth_options& o)
+{
+  return copy.triangles ? smooth(*copy.triangles, request_of(o)) : smooth(copy.mesh, request_of(o));
 }
 
 // A reporter that tells the user, on stderr, something about `path`.
@@ -94,10 +99,10 @@ struct Opened_mesh
   Working_copy copy;
 };
 
-Opened_mesh open_mesh(const std::string& in)
+Opened_mesh open_mesh(const std::string& in, Working_form form = Working_form::mesh)
 {
   Opened_mesh opened{read_mesh_file(in), {}};
-  opened.copy = make_working_copy(in, opened.file.points, opened.file.polygons, reporter(in));
+  opened.copy = make_working_copy(in, opened.file.points, opened.file.polygons, reporter(in), form);
   return opened;
 }
 
@@ -160,17 +165,18 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
       throw Usage_error(o.feature_out + ": --feature-out must be a file of its own");
     check_face_values_path(o.feature_out);
   }
-  Opened_mesh opened = open_mesh(in);
-  Mesh& mesh = opened.copy.mesh;
+  // a clean triangle file is smoothed as flat arrays when nothing needs the mesh
+  const bool needs_mesh = !o.faces_property.empty() || o.request.sharp_angle || !o.feature_out.empty();
+  Opened_mesh opened = open_mesh(in, needs_mesh ? Working_form::mesh : Working_form::triangles_if_clean);
   Smooth_options selected = o;
   select_from_file(opened, in, o, selected.request);
-  const auto result = smooth_mesh(mesh, selected);
+  const auto result = smooth_copy(opened.copy, selected);
   write_result(opened, out, triangulate, o.encoding);
   if(!o.feature_out.empty())
-    write_face_values(mesh, measure_features(mesh).values, o.feature_out);
+    write_face_values(opened.copy.mesh, measure_features(opened.copy.mesh).values, o.feature_out);
   if(!o.quiet)
   {
-    std::cerr << "smoothed " << mesh.num_faces() << " faces in " << result.iterations << " iterations";
+    std::cerr << "smoothed " << number_of_triangles(opened.copy) << " faces in " << result.iterations << " iterations";
     const auto filter = o.request.filter.value_or(PMP::Normal_filter::FEATURE_WEIGHTED);
     if(filter == PMP::Normal_filter::FEATURE_WEIGHTED)
       std::cerr << ", sigma " << std::setprecision(17) << result.sigma;
@@ -259,7 +265,7 @@ int run_demo(const std::string& dir)
     o.request.filter = fpsmooth::filter_names().at(name);
     o.quiet = true;
     const auto start = std::chrono::steady_clock::now();
-    smooth_mesh(mesh, o);
+    smooth(mesh, request_of(o));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     print_demo_row(name, compare_meshes(cube, mesh), seconds);
     write_mesh_atomically(mesh, (fs::path(dir) / (std::string("cube_") + name + ".off")).string());

@@ -275,7 +275,9 @@ void write_ply(const Mesh_file& file, const Working_copy& copy, const std::vecto
                const std::vector<Output_face>* triangulated, Output_encoding encoding, const std::string& path)
 {
   Ply_file out = file.ply ? *file.ply : make_ply_file(positions, file.polygons);
-  set_ply_vertices(out, positions, file_vertex_normals(copy, file.points.size()));
+  set_ply_vertices(out, positions,
+                   has_ply_vertex_normals(out) ? file_vertex_normals(copy, file.points.size())
+                                               : std::vector<std::array<double, 3>>());
   if(triangulated)
   {
     std::vector<std::size_t> sources;

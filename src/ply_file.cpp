@@ -684,6 +684,31 @@ Ply_file make_ply_file(const std::vector<std::array<double, 3>>& positions,
   return file;
 }
 
+namespace {
+
+// The positions of the vertex element's nx, ny and nz; false unless all three are real scalars.
+bool normal_properties(const Ply_file& file, std::size_t (&n)[3])
+{
+  const Ply_element& vertices = file.elements[file.vertex_element];
+  const char* names[3] = {"nx", "ny", "nz"};
+  for(int k = 0; k < 3; ++k)
+  {
+    n[k] = vertices.find(names[k]);
+    if(n[k] >= vertices.properties.size() || vertices.properties[n[k]].is_list ||
+       !is_real(vertices.properties[n[k]].type))
+      return false;
+  }
+  return true;
+}
+
+} // namespace
+
+bool has_ply_vertex_normals(const Ply_file& file)
+{
+  std::size_t n[3];
+  return normal_properties(file, n);
+}
+
 void set_ply_vertices(Ply_file& file, const std::vector<std::array<double, 3>>& positions,
                       const std::vector<std::array<double, 3>>& normals)
 {
@@ -691,11 +716,8 @@ void set_ply_vertices(Ply_file& file, const std::vector<std::array<double, 3>>& 
   for(std::size_t v = 0; v < vertices.count; ++v)
     for(int k = 0; k < 3; ++k)
       vertices.set_value(v, file.coordinates[k], positions[v][k]);
-  const std::size_t n[3] = {vertices.find("nx"), vertices.find("ny"), vertices.find("nz")};
-  const auto is_real_scalar = [&](std::size_t p) {
-    return p < vertices.properties.size() && !vertices.properties[p].is_list && is_real(vertices.properties[p].type);
-  };
-  if(normals.empty() || !is_real_scalar(n[0]) || !is_real_scalar(n[1]) || !is_real_scalar(n[2]))
+  std::size_t n[3];
+  if(normals.empty() || !normal_properties(file, n))
     return;
   for(std::size_t v = 0; v < vertices.count; ++v)
     for(int k = 0; k < 3; ++k)

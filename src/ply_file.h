@@ -86,6 +86,9 @@ std::vector<std::vector<std::size_t>> ply_faces(const Ply_file& file);
 Ply_file make_ply_file(const std::vector<std::array<double, 3>>& positions,
                        const std::vector<std::vector<std::size_t>>& faces);
 
+// Whether the vertex element has normals: real scalar properties nx, ny and nz.
+bool has_ply_vertex_normals(const Ply_file& file);
+
 // Replaces the vertex positions, and the vertex normals (nx, ny, nz) when the file has
 // them, with `positions` and `normals` (one per vertex; normals may be empty).
 void set_ply_vertices(Ply_file& file, const std::vector<std::array<double, 3>>& positions,

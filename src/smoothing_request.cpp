@@ -4,6 +4,7 @@
 #include "smoothing_request.h"
 
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/named_settings.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
@@ -14,6 +15,7 @@
 namespace fpsmooth {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
+namespace fps = CGAL::Polygon_mesh_processing::internal::Feature_preserving_smoothing;
 
 namespace {
 
@@ -30,6 +32,37 @@ PMP::Feature_preserving_smoothing_result smooth_faces(Mesh& mesh, const std::vec
   return PMP::feature_preserving_smoothing<ConcurrencyTag>(faces, mesh, np);
 }
 
+// The named parameters of the request's values (the property maps aside).
+auto named_parameters(const Smoothing_request& r)
+{
+  return PMP::denoising_parameters::number_of_iterations(r.iterations)
+    .normal_filter(r.filter)
+    .sigma(r.sigma)
+    .normal_filter_iterations(r.normal_passes)
+    .spatial_sigma(r.spatial_sigma)
+    .range_sigma(r.range_sigma)
+    .tangential_smoothing(r.tangential)
+    .vertex_update_iterations(r.vertex_steps)
+    .convergence_tolerance(r.tolerance)
+    .displacement_bound(r.displacement_bound)
+    .callback(r.callback);
+}
+
+// Calls `run(CGAL::Sequential_tag())` for one thread, else
+// `run(CGAL::Parallel_if_available_tag())` with TBB limited as the request says.
+template <typename Run>
+PMP::Feature_preserving_smoothing_result with_threads(int threads, const Run& run)
+{
+  if(threads == 1)
+    return run(CGAL::Sequential_tag());
+#ifdef CGAL_LINKED_WITH_TBB
+  std::unique_ptr<tbb::global_control> limit;
+  if(threads > 1)
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+#endif
+  return run(CGAL::Parallel_if_available_tag());
+}
+
 } // namespace
 
 PMP::Feature_preserving_smoothing_result smooth(Mesh& mesh, const Smoothing_request& r)
@@ -40,34 +73,27 @@ PMP::Feature_preserving_smoothing_result smooth(Mesh& mesh, const Smoothing_requ
     constrained_vertices[Mesh::Vertex_index(Mesh::size_type(i))] = r.constrained_vertices[i];
   if(r.sharp_angle)
     PMP::detect_sharp_edges(mesh, *r.sharp_angle, constrained_edges);
-  const auto np = PMP::denoising_parameters::number_of_iterations(r.iterations)
-                    .normal_filter(r.filter)
-                    .sigma(r.sigma)
-                    .normal_filter_iterations(r.normal_passes)
-                    .spatial_sigma(r.spatial_sigma)
-                    .range_sigma(r.range_sigma)
-                    .tangential_smoothing(r.tangential)
-                    .vertex_update_iterations(r.vertex_steps)
-                    .convergence_tolerance(r.tolerance)
-                    .displacement_bound(r.displacement_bound)
-                    .vertex_is_constrained_map(constrained_vertices)
-                    .edge_is_constrained_map(constrained_edges)
-                    .callback(r.callback);
-  PMP::Feature_preserving_smoothing_result result;
-  if(r.threads == 1)
-    result = smooth_faces<CGAL::Sequential_tag>(mesh, r.faces, np);
-  else
-  {
-#ifdef CGAL_LINKED_WITH_TBB
-    std::unique_ptr<tbb::global_control> limit;
-    if(r.threads > 1)
-      limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, r.threads);
-#endif
-    result = smooth_faces<CGAL::Parallel_if_available_tag>(mesh, r.faces, np);
-  }
+  const auto np =
+    named_parameters(r).vertex_is_constrained_map(constrained_vertices).edge_is_constrained_map(constrained_edges);
+  const PMP::Feature_preserving_smoothing_result result =
+    with_threads(r.threads, [&](auto tag) { return smooth_faces<decltype(tag)>(mesh, r.faces, np); });
   mesh.remove_property_map(constrained_vertices);
   mesh.remove_property_map(constrained_edges);
   return result;
+}
+
+bool can_smooth_triangles(const Smoothing_request& r)
+{
+  return r.faces.empty() && !r.sharp_angle;
+}
+
+PMP::Feature_preserving_smoothing_result smooth(Triangle_input& input, const Smoothing_request& r)
+{
+  input.is_constrained.assign(input.points.size(), 0);
+  for(std::size_t i = 0; i < r.constrained_vertices.size() && i < input.points.size(); ++i)
+    input.is_constrained[i] = r.constrained_vertices[i] ? 1 : 0;
+  const fps::Smoothing_settings settings = fps::smoothing_settings_of(named_parameters(r));
+  return with_threads(r.threads, [&](auto tag) { return fps::smooth_triangles<decltype(tag)>(input, settings); });
 }
 
 } // namespace fpsmooth

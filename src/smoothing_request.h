@@ -7,6 +7,7 @@
 #define FPSMOOTH_SMOOTHING_REQUEST_H
 
 #include "mesh_types.h"
+#include "working_copy.h"
 
 #include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
 
@@ -32,6 +33,16 @@ struct Smoothing_request
 
 // Smooths `mesh` as `request` says.
 CGAL::Polygon_mesh_processing::Feature_preserving_smoothing_result smooth(Mesh& mesh, const Smoothing_request& request);
+
+// Whether smooth() on the flat arrays of a clean triangle mesh can serve `request`: it
+// smooths every face and constrains no edge.
+bool can_smooth_triangles(const Smoothing_request& request);
+
+// Smooths the points of `input`, a clean oriented manifold triangle mesh, as smooth()
+// smooths the mesh made of it, to the same bits, without building that mesh
+// (can_smooth_triangles(request) must hold).
+CGAL::Polygon_mesh_processing::Feature_preserving_smoothing_result smooth(Triangle_input& input,
+                                                                          const Smoothing_request& request);
 
 } // namespace fpsmooth
 

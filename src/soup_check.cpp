@@ -22,26 +22,17 @@ bool has_repeated_vertex(const std::vector<std::size_t>& polygon)
   return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
 }
 
-// Every oriented edge (u, v), packed as u * 2^32 + v, used at most once.
-bool oriented_edges_are_unique(const Polygons& polygons)
-{
-  std::vector<std::uint64_t> edges;
-  for(const auto& polygon : polygons)
-    for(std::size_t k = 0; k < polygon.size(); ++k)
-      edges.push_back(std::uint64_t(polygon[k]) << 32 | polygon[(k + 1) % polygon.size()]);
-  std::sort(edges.begin(), edges.end());
-  return std::adjacent_find(edges.begin(), edges.end()) == edges.end();
-}
-
 // The corner of a polygon at a vertex v: the vertex before v and the one after it.
 struct Corner
 {
   std::uint32_t before, after;
 };
 
-// Whether the corners at one vertex form a single fan: with unique oriented edges,
-// corner (a, b) continues into the one corner whose `before` is b (the polygon across
-// the edge v-b), so the corners form paths and cycles; one of them must take them all.
+// Whether the corners at one vertex v use every oriented edge once and form a single
+// fan. The edge v-b leaves v at the corner whose `after` is b and enters it at the one
+// whose `before` is b, so each `after` and each `before` must occur once; then corner
+// (a, b) continues into the one corner whose `before` is b (the polygon across the edge
+// v-b), the corners form paths and cycles, and one of them must take them all.
 bool corners_form_one_fan(const Corner* corners, std::size_t count)
 {
   // the corner whose `member` is `key`, or `count`: a scan at the usual valences, a
@@ -55,7 +46,16 @@ bool corners_form_one_fan(const Corner* corners, std::size_t count)
     by_after = by_before;
     std::sort(by_before.begin(), by_before.end(), [&](auto x, auto y) { return corners[x].before < corners[y].before; });
     std::sort(by_after.begin(), by_after.end(), [&](auto x, auto y) { return corners[x].after < corners[y].after; });
+    for(std::size_t k = 1; k < count; ++k)
+      if(corners[by_before[k]].before == corners[by_before[k - 1]].before ||
+         corners[by_after[k]].after == corners[by_after[k - 1]].after)
+        return false;
   }
+  else
+    for(std::size_t c = 1; c < count; ++c)
+      for(std::size_t d = 0; d < c; ++d)
+        if(corners[c].before == corners[d].before || corners[c].after == corners[d].after)
+          return false;
   const auto find = [&](std::uint32_t Corner::*member, std::uint32_t key, const std::vector<std::uint32_t>& sorted) {
     if(sorted.empty())
       return std::size_t(std::find_if(corners, corners + count, [&](const Corner& o) { return o.*member == key; }) -
@@ -110,7 +110,7 @@ bool is_polygon_soup_a_polygon_mesh(const Polygons& polygons, std::size_t number
   for(const auto& polygon : polygons)
     if(polygon.size() < 3 || has_repeated_vertex(polygon))
       return false;
-  return oriented_edges_are_unique(polygons) && every_vertex_has_one_fan(polygons, number_of_points);
+  return every_vertex_has_one_fan(polygons, number_of_points);
 }
 
 } // namespace fpsmooth

@@ -13,8 +13,9 @@ namespace fpsmooth {
 // PMP::is_polygon_soup_a_polygon_mesh(): every polygon has at least three distinct
 // vertices, no oriented edge is used twice, and the polygons around every vertex form a
 // single fan. CGAL's check builds a std::set of edges and a vector per vertex, the peak of
-// memory of a whole smoothing run; this one sorts packed edges and walks flat corner
-// lists (doc/performance.md, "Measurements behind the code").
+// memory of a whole smoothing run; this one walks flat lists of the corners at each
+// vertex, where a repeated oriented edge shows as two corners leaving it towards the
+// same vertex (doc/performance.md, "Measurements behind the code").
 bool is_polygon_soup_a_polygon_mesh(const std::vector<std::vector<std::size_t>>& polygons,
                                     std::size_t number_of_points);
 

@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <numeric>
 
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -212,10 +214,29 @@ void triangulate(const std::string& path, Working_copy& copy, const std::functio
            std::to_string(mesh.num_faces()) + " triangles");
 }
 
+// The flat arrays of a clean triangle file: its points, its faces, nothing constrained.
+Triangle_input triangle_input(const std::vector<Point>& points, const Polygons& polygons)
+{
+  namespace fps = CGAL::Polygon_mesh_processing::internal::Feature_preserving_smoothing;
+  Triangle_input input;
+  input.points.reserve(points.size());
+  for(const Point& p : points)
+    input.points.push_back(fps::to_vec3(p));
+  input.triangles.reserve(polygons.size());
+  for(const auto& polygon : polygons)
+    input.triangles.push_back({{fps::Index(polygon[0]), fps::Index(polygon[1]), fps::Index(polygon[2])}});
+  return input;
+}
+
+bool all_triangles(const Polygons& polygons)
+{
+  return std::all_of(polygons.begin(), polygons.end(), [](const auto& polygon) { return polygon.size() == 3; });
+}
+
 } // namespace
 
 Working_copy make_working_copy(const std::string& path, const std::vector<Point>& points, const Polygons& polygons,
-                               const std::function<void(const std::string&)>& report_repair)
+                               const std::function<void(const std::string&)>& report_repair, Working_form form)
 {
   if(polygons.empty())
     throw File_error(path, "contains no faces");
@@ -225,7 +246,14 @@ Working_copy make_working_copy(const std::string& path, const std::vector<Point>
   copy.representative = copy.file_vertex;
   copy.file_face.resize(polygons.size());
   std::iota(copy.file_face.begin(), copy.file_face.end(), std::size_t(0));
-  if(is_polygon_soup_a_polygon_mesh(polygons, points.size()))
+  const bool clean = is_polygon_soup_a_polygon_mesh(polygons, points.size());
+  if(clean && form == Working_form::triangles_if_clean && all_triangles(polygons) &&
+     points.size() < std::size_t((std::numeric_limits<std::uint32_t>::max)()))
+  {
+    copy.triangles = triangle_input(points, polygons);
+    return copy;
+  }
+  if(clean)
     PMP::polygon_soup_to_polygon_mesh(points, polygons, copy.mesh);
   else
   {
@@ -239,8 +267,20 @@ Working_copy make_working_copy(const std::string& path, const std::vector<Point>
   return copy;
 }
 
+std::size_t number_of_triangles(const Working_copy& copy)
+{
+  return copy.triangles ? copy.triangles->triangles.size() : std::size_t(copy.mesh.num_faces());
+}
+
 std::vector<std::array<double, 3>> file_positions(const Working_copy& copy, const std::vector<Point>& original)
 {
+  if(copy.triangles)
+  {
+    std::vector<std::array<double, 3>> positions(original.size());
+    for(std::size_t v = 0; v < positions.size(); ++v)
+      positions[v] = {{copy.triangles->points[v].x, copy.triangles->points[v].y, copy.triangles->points[v].z}};
+    return positions;
+  }
   std::vector<std::array<double, 3>> sum(original.size(), {{0, 0, 0}});
   std::vector<std::size_t> copies(original.size(), 0);
   for(auto v : copy.mesh.vertices())
@@ -266,6 +306,17 @@ std::vector<std::array<double, 3>> file_positions(const Working_copy& copy, cons
 std::vector<std::array<double, 3>> file_vertex_normals(const Working_copy& copy, std::size_t number_of_file_vertices)
 {
   std::vector<Vector> sum(number_of_file_vertices, CGAL::NULL_VECTOR);
+  if(copy.triangles)
+    for(const auto& t : copy.triangles->triangles)
+    {
+      // the corners in the order a mesh made from the file turns around the face from its halfedge
+      const auto& p = copy.triangles->points;
+      const Point a(p[t[2]].x, p[t[2]].y, p[t[2]].z), b(p[t[0]].x, p[t[0]].y, p[t[0]].z),
+        c(p[t[1]].x, p[t[1]].y, p[t[1]].z);
+      const Vector twice_area_normal = CGAL::cross_product(b - a, c - a);
+      for(auto v : t)
+        sum[v] += twice_area_normal;
+    }
   for(auto f : copy.mesh.faces())
   {
     const auto h = copy.mesh.halfedge(f);

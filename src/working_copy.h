@@ -9,18 +9,32 @@
 
 #include "mesh_types.h"
 
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/triangle_arrays.h>
+
 #include <array>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace fpsmooth {
 
 using Polygons = std::vector<std::vector<std::size_t>>;
+using Triangle_input = CGAL::Polygon_mesh_processing::internal::Feature_preserving_smoothing::Triangle_input;
+
+// What the copy of a clean triangle mesh is made of: a CGAL mesh, or the file's own
+// vertices and triangles as flat arrays (what the smoothing works on; no halfedge
+// structure is built).
+enum class Working_form
+{
+  mesh,
+  triangles_if_clean
+};
 
 struct Working_copy
 {
-  Mesh mesh;                              // a valid triangle mesh
+  Mesh mesh;                              // a valid triangle mesh, empty when `triangles` holds the copy
+  std::optional<Triangle_input> triangles;// a clean triangle file's vertices and faces, as they are
   std::vector<std::size_t> file_vertex;   // working vertex -> the file vertex it stands for
   std::vector<std::size_t> representative;// file vertex -> the file vertex its copies stand for
   std::vector<std::size_t> file_face;     // working face -> the file face it is (part of)
@@ -35,8 +49,14 @@ struct Working_copy
 // are split into triangles (CGAL's triangulate_face). Throws `File_error` (naming `path`)
 // when no face is left, the soup cannot be made a manifold mesh, or a polygon is not
 // simple enough to triangulate.
+// With `Working_form::triangles_if_clean`, a clean oriented manifold triangle mesh
+// becomes `triangles`, and nothing else: its vertices and faces are the file's.
 Working_copy make_working_copy(const std::string& path, const std::vector<Point>& points, const Polygons& polygons,
-                               const std::function<void(const std::string&)>& report_repair = {});
+                               const std::function<void(const std::string&)>& report_repair = {},
+                               Working_form form = Working_form::mesh);
+
+// The number of working triangles.
+std::size_t number_of_triangles(const Working_copy& copy);
 
 // The position of every file vertex after smoothing the copy: the mean of the working
 // vertices that stand for it (the split copies of a vertex move together); a vertex no

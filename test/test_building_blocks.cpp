@@ -10,6 +10,7 @@
 #include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/face_statistics_block.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/locality.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/mesh_triangles.h>
 
 #include <gtest/gtest.h>
 
@@ -309,6 +310,78 @@ TEST(FaceNeighborhood, LocalityOrderKeepsEveryNeighbourhood)
     EXPECT_EQ(now, before) << t;
     EXPECT_TRUE(std::is_sorted(renumbered.neighbors(t).begin(), renumbered.neighbors(t).end()));
   }
+}
+
+// The arrays of the flat path (triangle_arrays.h) against those of the halfedge path,
+// bit for bit, for a whole mesh: with borders, closed, with an isolated vertex.
+template <typename ConcurrencyTag>
+void expect_flat_arrays_equal_halfedge_arrays(const Soup& soup)
+{
+  namespace fps = PMP::internal::Feature_preserving_smoothing;
+  const Mesh mesh = to_mesh<Mesh>(soup);
+  const auto vpm = get(CGAL::vertex_point, mesh);
+  const auto vim = get(CGAL::vertex_index, mesh);
+  const auto fim = get(CGAL::face_index, mesh);
+  const auto none = CGAL::Static_boolean_property_map<Mesh::Vertex_index, false>();
+  const auto n = PMP::compute_face_neighborhoods(fps::in_locality_order(faces(mesh), mesh, vpm), mesh);
+  const fps::Working_mesh<Mesh> wm = fps::make_working_mesh(mesh, n.faces(), vpm, none, vim, fim);
+
+  const auto input = fps::whole_mesh_triangles(faces(mesh), mesh, vpm, none,
+                                               CGAL::Static_boolean_property_map<Mesh::Edge_index, false>(), vim, fim);
+  ASSERT_TRUE(input.has_value());
+  const fps::Triangle_arrays flat = fps::make_triangle_arrays<ConcurrencyTag>(*input);
+  ASSERT_EQ(flat.input_face.size(), n.size());
+  for(std::size_t t = 0; t < n.size(); ++t)
+  {
+    EXPECT_EQ(flat.input_face[t], std::size_t(n.face(t)));
+    EXPECT_EQ(flat.working.triangles[t], wm.triangles[t]);
+    const auto a = flat.neighbors.row(t), b = n.neighbors(t);
+    EXPECT_EQ(std::vector<fps::Index>(a.begin(), a.end()), std::vector<fps::Index>(b.begin(), b.end())) << t;
+  }
+  ASSERT_EQ(flat.input_vertex.size(), wm.vertices.size());
+  EXPECT_EQ(std::memcmp(&flat.working.origin, &wm.origin, sizeof(fps::Vec3)), 0);
+  for(std::size_t v = 0; v < wm.vertices.size(); ++v)
+  {
+    EXPECT_EQ(flat.input_vertex[v], std::size_t(wm.vertices[v]));
+    EXPECT_EQ(std::memcmp(&flat.working.positions[v], &wm.positions[v], sizeof(fps::Vec3)), 0);
+    const auto a = flat.working.vertex_faces.row(v), b = wm.vertex_faces.row(v);
+    EXPECT_EQ(std::vector<fps::Index>(a.begin(), a.end()), std::vector<fps::Index>(b.begin(), b.end()));
+  }
+  EXPECT_EQ(flat.working.mean_edge_length, wm.mean_edge_length);
+}
+
+TEST(TriangleArrays, FlatPathGivesTheHalfedgePathsArraysBitForBit)
+{
+  Soup open = grid(12);
+  perturb(open, 0.01, 5, false);
+  Soup closed = tetrahedron();
+  Soup with_isolated = cube_corner(5);
+  perturb(with_isolated, 0.01, 6, false);
+  with_isolated.points.push_back({9, 9, 9});
+  for(const Soup* soup : {&open, &closed, &with_isolated})
+  {
+    expect_flat_arrays_equal_halfedge_arrays<CGAL::Sequential_tag>(*soup);
+    expect_flat_arrays_equal_halfedge_arrays<CGAL::Parallel_if_available_tag>(*soup);
+  }
+}
+
+TEST(TriangleArrays, OnlyAWholeManifoldMeshWithoutConstrainedEdgesTakesTheFlatPath)
+{
+  namespace fps = PMP::internal::Feature_preserving_smoothing;
+  Mesh mesh = to_mesh<Mesh>(grid(4));
+  const auto vpm = get(CGAL::vertex_point, mesh);
+  const auto vim = get(CGAL::vertex_index, mesh);
+  const auto fim = get(CGAL::face_index, mesh);
+  const auto no_vertex = CGAL::Static_boolean_property_map<Mesh::Vertex_index, false>();
+  auto ecm = mesh.add_property_map<Mesh::Edge_index, bool>("e:c", false).first;
+  EXPECT_TRUE(fps::whole_mesh_triangles(faces(mesh), mesh, vpm, no_vertex, ecm, vim, fim).has_value());
+  std::vector<face_descriptor> some(faces(mesh).begin(), faces(mesh).end());
+  some.pop_back();
+  EXPECT_FALSE(fps::whole_mesh_triangles(some, mesh, vpm, no_vertex, ecm, vim, fim).has_value());
+  some.push_back(some.front()); // as many faces, one twice
+  EXPECT_FALSE(fps::whole_mesh_triangles(some, mesh, vpm, no_vertex, ecm, vim, fim).has_value());
+  ecm[*edges(mesh).begin()] = true;
+  EXPECT_FALSE(fps::whole_mesh_triangles(faces(mesh), mesh, vpm, no_vertex, ecm, vim, fim).has_value());
 }
 
 TEST(FeatureMeasureEq7Eq8, MedianDeviationIsEq7ForEverySize)

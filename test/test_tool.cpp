@@ -233,6 +233,21 @@ TEST_F(Tool, SmoothWritesEveryFormatWithoutLeftovers)
   EXPECT_EQ(r.code, 0);
   EXPECT_NE(r.out.find("\"mean_normal_angle_degrees\""), std::string::npos);
 }
+TEST_F(Tool, FlatTrianglePathGivesTheMeshPathsResultBitForBit)
+{
+  // a clean triangle file is smoothed on flat arrays; --feature-out needs the CGAL mesh,
+  // so it takes the halfedge path: both outputs must be the same bytes
+  ASSERT_EQ(run("noise " + path("cube.off") + " " + path("noisy.ply") + " --level 0.3 --seed 4").code, 0);
+  for(const std::string extra : {"", " --threads 2"})
+  {
+    ASSERT_EQ(run("smooth " + path("noisy.ply") + " " + path("flat.ply") + " --quiet" + extra).code, 0);
+    ASSERT_EQ(run("smooth " + path("noisy.ply") + " " + path("mesh.ply") + " --quiet --feature-out " + path("s.ply") +
+                  extra).code,
+              0);
+    EXPECT_EQ(slurp(path("flat.ply")), slurp(path("mesh.ply"))) << extra;
+    EXPECT_NE(slurp(path("flat.ply")), slurp(path("noisy.ply")));
+  }
+}
 TEST_F(Tool, FullPrecisionRoundTrip)
 {
   ASSERT_EQ(run("noise " + path("cube.off") + " " + path("noisy.off") + " --level 0.3 --seed 4").code, 0);

@@ -17,12 +17,15 @@
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/smoothing_loop.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/index_maps.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/locality.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/mesh_triangles.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/named_settings.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/working_mesh.h>
 
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/tags.h>
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace CGAL {
@@ -210,21 +213,31 @@ feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
   const auto vim = fps::vertex_index_map_of(tmesh, np);
   const auto fim = fps::face_index_map_of(tmesh, np);
 
-  fps::Smoothing_settings settings;
-  settings.iterations = fps::parameter_or(get_parameter(np, internal_np::number_of_iterations), 30u);
-  settings.filter = fps::parameter_or(get_parameter(np, denoising_np::normal_filter), Normal_filter::FEATURE_WEIGHTED);
-  settings.sigma = fps::optional_parameter(get_parameter(np, denoising_np::sigma));
-  settings.vertex_steps = fps::parameter_or(get_parameter(np, denoising_np::vertex_update_iterations), 1u);
-  settings.normal_passes = fps::parameter_or(get_parameter(np, denoising_np::normal_filter_iterations),
-                                             default_normal_filter_iterations(settings.filter));
-  settings.spatial_sigma = fps::optional_parameter(get_parameter(np, denoising_np::spatial_sigma));
-  settings.tangential = fps::parameter_or(get_parameter(np, denoising_np::tangential_smoothing), 0.0);
-  settings.range_sigma = fps::optional_parameter(get_parameter(np, denoising_np::range_sigma));
-  settings.displacement_bound = fps::optional_parameter(get_parameter(np, denoising_np::displacement_bound));
-  settings.tolerance = fps::parameter_or(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
+  const fps::Smoothing_settings settings = fps::smoothing_settings_of(np);
   constexpr bool want_measures = !is_default_parameter<NamedParameters, denoising_np::face_feature_measure_map_t>::value;
-  settings.want_measures = want_measures;
-  settings.callback = choose_parameter(get_parameter(np, internal_np::callback), std::function<bool(double)>());
+
+  // a whole manifold mesh without constrained edges needs no halfedge walk
+  if(std::optional<fps::Triangle_input> input = fps::whole_mesh_triangles(faces, tmesh, vpm, vcm, ecm, vim, fim))
+  {
+    std::vector<double> measures;
+    const Feature_preserving_smoothing_result outcome =
+      fps::smooth_triangles<ConcurrencyTag>(*input, settings, want_measures ? &measures : nullptr);
+    if(outcome.iterations > 0)
+      for(auto v : vertices(tmesh))
+        if(!input->is_constrained[get(vim, v)] && halfedge(v, tmesh) != boost::graph_traits<TriangleMesh>::null_halfedge())
+        {
+          const fps::Vec3& p = input->points[get(vim, v)];
+          put(vpm, v, Point(p.x, p.y, p.z));
+        }
+    if constexpr(want_measures)
+    {
+      auto measure_map = get_parameter(np, denoising_np::face_feature_measure_map);
+      std::size_t t = 0;
+      for(auto f : faces)
+        put(measure_map, f, measures[t++]);
+    }
+    return outcome;
+  }
 
   // only CGAL's tags go into CGAL's functions; the faces numbered for locality
   const auto neighborhoods = compute_face_neighborhoods(fps::in_locality_order(faces, tmesh, vpm), tmesh,

@@ -66,8 +66,8 @@ struct Iteration_buffers
 
 // The displacement bound of the call: the one given, or the automatic one from the
 // estimated noise level of the input (0 for a clean mesh, which then stays as it is).
-template <typename ConcurrencyTag, typename TriangleMesh>
-void choose_displacement_bound(const Smoothing_settings& settings, const Working_mesh<TriangleMesh>& wm,
+template <typename ConcurrencyTag>
+void choose_displacement_bound(const Smoothing_settings& settings, const Working_arrays& wm,
                                const Compressed_rows& neighbors, const Face_geometry& geometry,
                                Feature_preserving_smoothing_result& outcome)
 {
@@ -111,8 +111,8 @@ void filter_normals(const Smoothing_settings& settings, const Compressed_rows& n
 // `iterations` passes ran or the largest move fell below the tolerance (step 6).
 // The automatic sigma is chosen once, from the feature measures of the input. A
 // callback that returns false stops the loop after a complete iteration.
-template <typename ConcurrencyTag, typename TriangleMesh>
-Feature_preserving_smoothing_result run_smoothing(Working_mesh<TriangleMesh>& wm, const Compressed_rows& neighbors,
+template <typename ConcurrencyTag>
+Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Compressed_rows& neighbors,
                                 const Smoothing_settings& settings, std::vector<double>& measures)
 {
   Feature_preserving_smoothing_result outcome;

@@ -20,19 +20,24 @@ namespace internal {
 namespace Feature_preserving_smoothing {
 
 // The triangles being smoothed as flat arrays: the mesh data structure is read once
-// here and written once at the end; every iteration works on these arrays.
-template <typename TriangleMesh>
-struct Working_mesh
+// into them and written once at the end; every iteration works on these arrays.
+struct Working_arrays
 {
-  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
-
-  std::vector<vertex_descriptor> vertices;   // local vertex -> mesh vertex
   std::vector<Triangle> triangles;           // local face -> its three local vertices
   Vec3 origin;                               // positions are relative to this point of the mesh
   std::vector<Vec3> positions;               // local vertex -> position - origin
   std::vector<unsigned char> is_fixed;       // constrained, or touching a face outside the set
   Compressed_rows vertex_faces;              // local vertex -> its local faces
   double mean_edge_length = 0;               // over the distinct edges of the set
+};
+
+// The working arrays of faces of a mesh, and the mesh vertex of each local vertex.
+template <typename TriangleMesh>
+struct Working_mesh : Working_arrays
+{
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+
+  std::vector<vertex_descriptor> vertices;   // local vertex -> mesh vertex
 };
 
 // The faces around each vertex, in increasing order, by a counting sort of the corners

@@ -1,0 +1,50 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_NAMED_SETTINGS_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_NAMED_SETTINGS_H
+
+#include <CGAL/Polygon_mesh_processing/denoising_parameters.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/index_maps.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/smoothing_loop.h>
+
+#include <CGAL/Named_function_parameters.h>
+
+#include <functional>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Feature_preserving_smoothing {
+
+// The settings of the smoothing loop that the named parameters `np` of a call of
+// feature_preserving_smoothing() ask for (the property maps aside).
+template <typename NamedParameters>
+Smoothing_settings smoothing_settings_of(const NamedParameters& np)
+{
+  using parameters::choose_parameter;
+  using parameters::get_parameter;
+  Smoothing_settings settings;
+  settings.iterations = parameter_or(get_parameter(np, internal_np::number_of_iterations), 30u);
+  settings.filter = parameter_or(get_parameter(np, denoising_np::normal_filter), Normal_filter::FEATURE_WEIGHTED);
+  settings.sigma = optional_parameter(get_parameter(np, denoising_np::sigma));
+  settings.vertex_steps = parameter_or(get_parameter(np, denoising_np::vertex_update_iterations), 1u);
+  settings.normal_passes = parameter_or(get_parameter(np, denoising_np::normal_filter_iterations),
+                                        default_normal_filter_iterations(settings.filter));
+  settings.spatial_sigma = optional_parameter(get_parameter(np, denoising_np::spatial_sigma));
+  settings.tangential = parameter_or(get_parameter(np, denoising_np::tangential_smoothing), 0.0);
+  settings.range_sigma = optional_parameter(get_parameter(np, denoising_np::range_sigma));
+  settings.displacement_bound = optional_parameter(get_parameter(np, denoising_np::displacement_bound));
+  settings.tolerance = parameter_or(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
+  settings.want_measures =
+    !parameters::is_default_parameter<NamedParameters, denoising_np::face_feature_measure_map_t>::value;
+  settings.callback = choose_parameter(get_parameter(np, internal_np::callback), std::function<bool(double)>());
+  return settings;
+}
+
+} // namespace Feature_preserving_smoothing
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,224 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The working arrays and the neighbourhoods made straight from triangles given by the
+// numbers of their corners, without a halfedge structure. This holds for a whole mesh
+// in which the triangles around every vertex form one fan and no edge is constrained:
+// then N(T), the triangles sharing a vertex with T, is the union of the faces around
+// T's three corners. feature_preserving_smoothing() takes this path for such a mesh,
+// and the tool for a file that is one; the arrays are those of in_locality_order(),
+// compute_face_neighborhoods() and make_working_mesh() over the same triangles, bit for
+// bit (tested), so both give the library's result.
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_TRIANGLE_ARRAYS_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_TRIANGLE_ARRAYS_H
+
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compressed_rows.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/locality.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/parallel_for.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/smoothing_loop.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/working_mesh.h>
+
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Feature_preserving_smoothing {
+
+constexpr Index no_face = (std::numeric_limits<Index>::max)();
+
+// The triangles to smooth, as the numbers of their corners among `points`.
+struct Triangle_input
+{
+  std::vector<Vec3> points;                   // by input vertex
+  std::vector<Triangle> triangles;            // by input face
+  std::vector<unsigned char> is_constrained;  // by input vertex; empty: none
+};
+
+// What the smoothing loop works on, and the way back to the input.
+struct Triangle_arrays
+{
+  Working_arrays working;
+  Compressed_rows neighbors;        // local face -> N(T), in increasing order
+  std::vector<Index> input_vertex;  // local vertex -> input vertex
+  std::vector<Index> input_face;    // local face -> input face (the locality order)
+};
+
+// The input faces in the order of the Morton curve through their centroids, the
+// centroids summed as in_locality_order() sums them.
+inline std::vector<Index> locality_order(const Triangle_input& input)
+{
+  std::vector<Vec3> centroids(input.triangles.size());
+  for(std::size_t t = 0; t < centroids.size(); ++t)
+  {
+    Vec3 sum;
+    for(Index v : input.triangles[t])
+      sum += input.points[v];
+    centroids[t] = (1.0 / 3.0) * sum;
+  }
+  return morton_order(centroids);
+}
+
+// The faces of the sorted rows `a`, `b` and `c`, once each and `self` left out, in
+// increasing order, written at `out` (when not null); returns how many.
+inline std::size_t merge_rows(Index_span a, Index_span b, Index_span c, Index self, Index* out)
+{
+  const Index* p[3] = {a.begin(), b.begin(), c.begin()};
+  const Index* end[3] = {a.end(), b.end(), c.end()};
+  std::size_t count = 0;
+  for(;;)
+  {
+    Index least = no_face;
+    for(int r = 0; r < 3; ++r)
+      if(p[r] != end[r] && *p[r] < least)
+        least = *p[r];
+    if(least == no_face)
+      return count;
+    for(int r = 0; r < 3; ++r)
+      if(p[r] != end[r] && *p[r] == least)
+        ++p[r];
+    if(least != self)
+    {
+      if(out)
+        out[count] = least;
+      ++count;
+    }
+  }
+}
+
+// N(T) of every face: the faces around its three corners, T left out, in increasing
+// order. Each row is counted, then written, both independently per face.
+template <typename ConcurrencyTag>
+Compressed_rows vertex_sharing_neighbors(const std::vector<Triangle>& triangles, const Compressed_rows& vertex_faces)
+{
+  const auto merged = [&](std::size_t t, Index* out) {
+    const Triangle& tri = triangles[t];
+    return merge_rows(vertex_faces.row(tri[0]), vertex_faces.row(tri[1]), vertex_faces.row(tri[2]), Index(t), out);
+  };
+  std::vector<std::size_t> offsets(triangles.size() + 1, 0);
+  parallel_for<ConcurrencyTag>(triangles.size(), [&](std::size_t first, std::size_t last) {
+    for(std::size_t t = first; t < last; ++t)
+      offsets[t + 1] = merged(t, nullptr);
+  });
+  for(std::size_t t = 0; t < triangles.size(); ++t)
+    offsets[t + 1] += offsets[t];
+  std::vector<Index> items(offsets.back());
+  parallel_for<ConcurrencyTag>(triangles.size(), [&](std::size_t first, std::size_t last) {
+    for(std::size_t t = first; t < last; ++t)
+      merged(t, items.data() + offsets[t]);
+  });
+  return Compressed_rows(std::move(offsets), std::move(items));
+}
+
+// The face other than `t` around both `a` and `b` (the one across their edge), or
+// `no_face` on a border.
+inline Index face_across(const Compressed_rows& vertex_faces, Index a, Index b, Index t)
+{
+  const Index_span ra = vertex_faces.row(a), rb = vertex_faces.row(b);
+  for(const Index* i = ra.begin(), *j = rb.begin(); i != ra.end() && j != rb.end();)
+  {
+    if(*i < *j)
+      ++i;
+    else if(*j < *i)
+      ++j;
+    else if(*i == t)
+      ++i, ++j;
+    else
+      return *i;
+  }
+  return no_face;
+}
+
+// The mean length of the distinct edges, each counted from the face with the smaller
+// number, in the order of mean_edge_length() over a mesh.
+inline double mean_edge_length_of_triangles(const Working_arrays& wm)
+{
+  double sum = 0;
+  std::size_t count = 0;
+  for(std::size_t t = 0; t < wm.triangles.size(); ++t)
+    for(int k = 0; k < 3; ++k)
+    {
+      const Index a = wm.triangles[t][k], b = wm.triangles[t][(k + 2) % 3];
+      const Index other = face_across(wm.vertex_faces, a, b, Index(t));
+      if(other == no_face || other > t)
+      {
+        sum += length(wm.positions[a] - wm.positions[b]);
+        ++count;
+      }
+    }
+  return count == 0 ? 0.0 : sum / double(count);
+}
+
+// The arrays of `input`, whose triangles around every vertex form one fan: faces in
+// locality order, vertices numbered as the faces first meet them, positions relative to
+// the first, as make_working_mesh() makes them.
+template <typename ConcurrencyTag>
+Triangle_arrays make_triangle_arrays(const Triangle_input& input)
+{
+  Triangle_arrays arrays;
+  Working_arrays& wm = arrays.working;
+  arrays.input_face = locality_order(input);
+  std::vector<Index> local_vertex(input.points.size(), no_face);
+  wm.triangles.resize(input.triangles.size());
+  for(std::size_t t = 0; t < wm.triangles.size(); ++t)
+    for(int k = 0; k < 3; ++k)
+    {
+      const Index v = input.triangles[arrays.input_face[t]][k];
+      if(local_vertex[v] == no_face)
+      {
+        local_vertex[v] = Index(arrays.input_vertex.size());
+        arrays.input_vertex.push_back(v);
+      }
+      wm.triangles[t][k] = local_vertex[v];
+    }
+  if(!arrays.input_vertex.empty())
+    wm.origin = input.points[arrays.input_vertex.front()];
+  wm.positions.resize(arrays.input_vertex.size());
+  wm.is_fixed.assign(arrays.input_vertex.size(), 0);
+  for(std::size_t v = 0; v < arrays.input_vertex.size(); ++v)
+  {
+    wm.positions[v] = input.points[arrays.input_vertex[v]] - wm.origin;
+    if(!input.is_constrained.empty())
+      wm.is_fixed[v] = input.is_constrained[arrays.input_vertex[v]] ? 1 : 0;
+  }
+  wm.vertex_faces = incident_faces(wm.triangles, wm.positions.size());
+  arrays.neighbors = vertex_sharing_neighbors<ConcurrencyTag>(wm.triangles, wm.vertex_faces);
+  wm.mean_edge_length = mean_edge_length_of_triangles(wm);
+  return arrays;
+}
+
+// The smoothing of `input` as feature_preserving_smoothing() runs it: moves the points
+// of the vertices that are not constrained (those no triangle uses stay) and, when
+// `measures` is not null, gives the feature measure of every input face.
+template <typename ConcurrencyTag>
+Feature_preserving_smoothing_result smooth_triangles(Triangle_input& input, const Smoothing_settings& settings,
+                                                     std::vector<double>* measures = nullptr)
+{
+  Triangle_arrays arrays = make_triangle_arrays<ConcurrencyTag>(input);
+  std::vector<double> local_measures;
+  const Feature_preserving_smoothing_result outcome =
+    run_smoothing<ConcurrencyTag>(arrays.working, arrays.neighbors, settings, local_measures);
+  const Working_arrays& wm = arrays.working;
+  if(outcome.iterations > 0) // else the points stay bit for bit
+    for(std::size_t v = 0; v < wm.positions.size(); ++v)
+      if(!wm.is_fixed[v])
+        input.points[arrays.input_vertex[v]] = wm.positions[v] + wm.origin;
+  if(measures)
+  {
+    measures->assign(input.triangles.size(), 0.0);
+    for(std::size_t t = 0; t < local_measures.size(); ++t)
+      (*measures)[arrays.input_face[t]] = local_measures[t];
+  }
+  return outcome;
+}
+
+} // namespace Feature_preserving_smoothing
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif
