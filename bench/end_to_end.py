@@ -12,7 +12,8 @@ PLY of doubles). For each size, each run in its own process, the least wall time
 --repeats runs and the largest peak resident memory (the kernel's count for the child):
 
   * fpsmooth smooth, the default call (30 iterations), 1 and 2 threads;
-  * fpsmooth_perf read_write: the tool's reading, working copy and writing, each timed;
+  * fpsmooth_perf read_write: the tool's reading, working copy and writing, each timed,
+    and the ASCII writing's speed in MB per second;
   * fpsmooth smooth --iterations 1, 1 thread: what the set-up costs besides;
   * meshlabserver with TwoStep Smooth 30 x 1 x 1 at 60 degrees, PLY in and out.
 
@@ -80,8 +81,9 @@ def main():
             io = [json.loads(subprocess.run([os.path.join(args.build, "fpsmooth_perf"), "read_write", scan],
                                             check=True, capture_output=True, text=True).stdout)
                   for _ in range(args.repeats)]
-            for key in ("read", "copy", "write"):
+            for key in ("read", "copy", "write", "write_ascii"):
                 row[key] = min(r[key] for r in io)
+            row["ascii_mb_per_s"] = io[0]["ascii_mb"] / row["write_ascii"]
             row["one_iteration"], _ = best_of(smooth + ["--threads", "1", "--iterations", "1"], args.repeats)
             row["output_same_encoding"] = open(out, "rb").read(64).split(b"\n")[1] == \
                 open(scan, "rb").read(64).split(b"\n")[1]
@@ -100,12 +102,12 @@ def main():
 
 def print_row(row, header):
     if header:
-        print(f"{'faces':>9} {'MB in':>6} {'fps 1t s':>8} {'fps 2t s':>8} {'2t gain':>7} {'read s':>6} {'copy s':>6} {'write s':>7} "
+        print(f"{'faces':>9} {'MB in':>6} {'fps 1t s':>8} {'fps 2t s':>8} {'2t gain':>7} {'read s':>6} {'copy s':>6} {'write s':>7} {'ASCII MB/s':>10} "
               f"{'1 it s':>6} {'MeshLab s':>9} {'ML/fps':>6} {'fps MB':>7} {'ML MB':>6} {'same enc':>8}")
     ml = row.get("meshlab")
     print(f"{row['faces']:>9} {row['input_mb']:>6.1f} {row['fps_1']:>8.2f} {row['fps_2']:>8.2f} "
           f"{row['fps_1'] / row['fps_2']:>7.2f} {row['read']:>6.2f} {row['copy']:>6.2f} {row['write']:>7.2f} "
-          f"{row['one_iteration']:>6.2f} "
+          f"{row['ascii_mb_per_s']:>10.0f} {row['one_iteration']:>6.2f} "
           f"{'-' if ml is None else round(ml, 2)!s:>9} {'-' if ml is None else round(ml / row['fps_1'], 2)!s:>6} "
           f"{row['fps_1_mb']:>7.0f} {row.get('meshlab_mb', float('nan')):>6.0f} {row['output_same_encoding']!s:>8}",
           flush=True)

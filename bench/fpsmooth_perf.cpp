@@ -10,7 +10,8 @@
 //                                           with THREADS TBB threads, writes it next to
 //                                           MESH, prints one JSON line of seconds
 //   fpsmooth_perf read_write MESH           times the tool's reading of MESH, its working
-//                                           copy and its writing, prints one JSON line
+//                                           copy and its writing (as it is, then in ASCII),
+//                                           prints one JSON line
 //   fpsmooth_perf smooth IN OUT METHOD N [TIME]  runs METHOD for N iterations on IN,
 //                                           sequentially, and writes OUT
 // METHOD: feature (this package's default call), paper (the paper's method: one
@@ -29,6 +30,7 @@
 #include <tbb/global_control.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -114,9 +116,16 @@ int read_write(const std::string& path)
   const std::string out = path + ".written.ply";
   fpsmooth::write_mesh_file_atomically(file, copy, out, {});
   const double write = timer.time();
+  timer.reset();
+  fpsmooth::Write_options ascii;
+  ascii.encoding = fpsmooth::Output_encoding::ascii;
+  fpsmooth::write_mesh_file_atomically(file, copy, out, ascii);
+  const double write_ascii = timer.time();
+  const double ascii_mb = double(std::filesystem::file_size(out)) / 1e6;
   std::remove(out.c_str());
-  std::printf("{\"faces\": %zu, \"read\": %.6f, \"copy\": %.6f, \"write\": %.6f}\n", file.polygons.size(), read,
-              working_copy, write);
+  std::printf("{\"faces\": %zu, \"read\": %.6f, \"copy\": %.6f, \"write\": %.6f, \"write_ascii\": %.6f, "
+              "\"ascii_mb\": %.3f}\n",
+              file.polygons.size(), read, working_copy, write, write_ascii, ascii_mb);
   return 0;
 }
 
