@@ -365,6 +365,23 @@ TEST(TriangleArrays, FlatPathGivesTheHalfedgePathsArraysBitForBit)
   }
 }
 
+TEST(TriangleArrays, MeshWithRemovedVerticesIsSmoothedAsTheSameMeshWithout)
+{
+  // removed elements stay in a Surface_mesh until collect_garbage(), and the vertices'
+  // indices then run past num_vertices()
+  Soup soup = grid(8);
+  perturb(soup, 0.02, 7, true);
+  Mesh with_garbage;
+  const auto removed = with_garbage.add_vertex(Point(5, 5, 5));
+  Mesh clean = to_mesh<Mesh>(soup);
+  with_garbage.join(clean);
+  with_garbage.remove_vertex(removed);
+  ASSERT_TRUE(with_garbage.has_garbage());
+  PMP::feature_preserving_smoothing(with_garbage);
+  PMP::feature_preserving_smoothing(clean);
+  EXPECT_EQ(positions(with_garbage), positions(clean)); // the live vertices, in the same order
+}
+
 TEST(TriangleArrays, OnlyAWholeManifoldMeshWithoutConstrainedEdgesTakesTheFlatPath)
 {
   namespace fps = PMP::internal::Feature_preserving_smoothing;

@@ -14,6 +14,7 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/property_map.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -84,9 +85,13 @@ std::optional<Triangle_input> whole_mesh_triangles(const FaceRange& faces, const
 {
   if(!is_every_triangle_once(faces, tmesh, fim) || has_constrained_edge(tmesh, ecm) || !has_one_fan_per_vertex(tmesh))
     return std::nullopt;
+  // a mesh with removed elements may number its vertices beyond num_vertices()
+  std::size_t vertex_index_bound = 0;
+  for(auto v : vertices(tmesh))
+    vertex_index_bound = (std::max)(vertex_index_bound, std::size_t(get(vim, v)) + 1);
   Triangle_input input;
-  input.points.resize(num_vertices(tmesh));
-  input.is_constrained.resize(num_vertices(tmesh));
+  input.points.resize(vertex_index_bound);
+  input.is_constrained.resize(vertex_index_bound);
   for(auto v : vertices(tmesh))
   {
     input.points[get(vim, v)] = to_vec3(get(vpm, v));
