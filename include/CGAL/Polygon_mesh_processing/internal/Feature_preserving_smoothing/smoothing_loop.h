@@ -58,7 +58,6 @@ struct Iteration_buffers
 {
   Face_geometry geometry;
   std::vector<Vec3> targets, new_positions;
-  std::vector<Vec3> current_normals;  // kept while later filter passes overwrite the normals
   std::vector<double> later_measures; // the measures of the later passes (not returned)
   std::vector<double> squared_moves;  // per vertex, for the largest move
   std::vector<Vec3> input_positions;  // where the vertices were, when their moves are bounded
@@ -85,25 +84,22 @@ void choose_displacement_bound(const Smoothing_settings& settings, const Working
 // Steps 1-4 of section 3, `normal_passes` times: each pass filters the normals the one
 // before it left (areas and centroids stay those of the current positions), as Sun et
 // al. 2007 iterate their normal filter before each vertex update. Leaves the filtered
-// normals in `buffers.targets`, the current ones back in `buffers.geometry`, and in
-// `measures` (for the feature-weighted filter) the feature measures of the current
-// normals.
+// normals in `buffers.targets` and in `measures` (for the feature-weighted filter) the
+// feature measures of the current normals. After more than one pass the normals of
+// `buffers.geometry` are those the last pass filtered: the vertex update reads only
+// areas, centroids and targets, and the next iteration recomputes the geometry.
 template <typename ConcurrencyTag>
 void filter_normals(const Smoothing_settings& settings, const Compressed_rows& neighbors,
                     const Feature_preserving_smoothing_result& sigmas, Iteration_buffers& buffers, std::vector<double>& measures)
 {
   Face_geometry& geometry = buffers.geometry;
   filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, sigmas, measures, buffers.targets);
-  if(settings.normal_passes <= 1)
-    return;
-  buffers.current_normals = geometry.normals;
   for(unsigned int pass = 1; pass < settings.normal_passes; ++pass)
   {
     geometry.normals.swap(buffers.targets);
     filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, sigmas, buffers.later_measures,
                                              buffers.targets);
   }
-  geometry.normals.swap(buffers.current_normals);
 }
 
 // The iteration of section 3: filter the face normals (steps 1-4), fit the vertices
