@@ -82,11 +82,6 @@ PMP::Feature_preserving_smoothing_result smooth(Mesh& mesh, const Smoothing_requ
   return result;
 }
 
-bool can_smooth_triangles(const Smoothing_request& r)
-{
-  return r.faces.empty() && !r.sharp_angle;
-}
-
 PMP::Feature_preserving_smoothing_result smooth(Triangle_input& input, const Smoothing_request& r)
 {
   input.is_constrained.assign(input.points.size(), 0);

@@ -34,13 +34,10 @@ struct Smoothing_request
 // Smooths `mesh` as `request` says.
 CGAL::Polygon_mesh_processing::Feature_preserving_smoothing_result smooth(Mesh& mesh, const Smoothing_request& request);
 
-// Whether smooth() on the flat arrays of a clean triangle mesh can serve `request`: it
-// smooths every face and constrains no edge.
-bool can_smooth_triangles(const Smoothing_request& request);
-
 // Smooths the points of `input`, a clean oriented manifold triangle mesh, as smooth()
-// smooths the mesh made of it, to the same bits, without building that mesh
-// (can_smooth_triangles(request) must hold).
+// smooths the mesh made of it, to the same bits, without building that mesh. Every face
+// is smoothed and no edge constrained: `request.faces` and `request.sharp_angle` are
+// not read (the caller takes the mesh path for them).
 CGAL::Polygon_mesh_processing::Feature_preserving_smoothing_result smooth(Triangle_input& input,
                                                                           const Smoothing_request& request);
 
