@@ -154,7 +154,8 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
                            std::optional<double> vertex_steps, std::optional<double> tolerance,
                            std::optional<py::array> constrained, std::optional<double> sharp_angle,
                            std::optional<py::array> faces, int threads, std::optional<double> spatial_sigma,
-                           std::optional<double> range_sigma, std::optional<double> displacement_bound)
+                           std::optional<double> range_sigma, std::optional<double> displacement_bound,
+                           std::optional<double> rms_displacement_bound)
 {
   Mesh mesh = checked_mesh(v, f);
   fpsmooth::Smoothing_request a;
@@ -172,6 +173,9 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
   if(displacement_bound && !(*displacement_bound >= 0)) // infinity allowed: unbounded
     throw py::value_error("displacement_bound must be non-negative (inf: unbounded)");
   a.displacement_bound = displacement_bound;
+  if(rms_displacement_bound && !(*rms_displacement_bound >= 0))
+    throw py::value_error("rms_displacement_bound must be non-negative (inf: unbounded)");
+  a.rms_displacement_bound = rms_displacement_bound;
   if(filter)
   {
     const auto named = fpsmooth::filter_names().find(*filter);
@@ -254,7 +258,7 @@ PYBIND11_MODULE(_fpsmooth, m)
         py::arg("tolerance") = py::none(), py::arg("constrained") = py::none(),
         py::arg("sharp_angle") = py::none(), py::arg("faces") = py::none(), py::arg("threads") = 1,
         py::arg("spatial_sigma") = py::none(), py::arg("range_sigma") = py::none(),
-        py::arg("displacement_bound") = py::none());
+        py::arg("displacement_bound") = py::none(), py::arg("rms_displacement_bound") = py::none());
   m.def("feature_measure", &feature_measure, py::arg("V"), py::arg("F"));
   m.def("add_noise", &add_noise, py::arg("V"), py::arg("F"), py::arg("level"), py::arg("seed") = 1,
         py::arg("direction") = "normal");

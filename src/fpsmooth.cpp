@@ -185,6 +185,8 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
                 << result.range_sigma;
     if(std::isfinite(result.displacement_bound))
       std::cerr << ", displacement bound " << std::setprecision(6) << result.displacement_bound;
+    if(std::isfinite(result.rms_displacement_bound))
+      std::cerr << ", rms displacement bound " << std::setprecision(6) << result.rms_displacement_bound;
     if(result.noise_level > 0 || (result.iterations == 0 && o.iterations > 0))
       std::cerr << " (estimated noise level " << std::setprecision(6) << result.noise_level << ")";
     std::cerr << " -> " << out << "\n";
@@ -324,7 +326,7 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     Smooth_options options;
     std::string in, out, filter = "feature";
     std::string encoding;
-    bool in_place = false, triangulate = false, unbounded = false;
+    bool in_place = false, triangulate = false, unbounded = false, rms_unbounded = false;
   };
   auto a = std::make_shared<Arguments>();
   Smooth_options& so = a->options;
@@ -357,8 +359,19 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
                                    "no vertex moves farther than this from its input position (default: 4 x the "
                                    "noise level estimated from the input; a clean mesh stays as it is)")
                   ->check(finite_number(0));
-  smooth->add_flag("--unbounded", a->unbounded, "let vertices move freely, as in the paper (no displacement bound)")
-    ->excludes(bound);
+  auto* rms_bound =
+    smooth->add_option("--rms-displacement-bound", sr.rms_displacement_bound,
+                       "stop once the vertices' root mean square distance from their input positions reaches this "
+                       "(default: the noise level estimated from the input; none when --displacement-bound is given)")
+      ->check(finite_number(0));
+  auto* rms_unbounded = smooth->add_flag("--rms-unbounded", a->rms_unbounded,
+                                         "no root mean square displacement bound (the vertex bound alone)")
+                          ->excludes(rms_bound);
+  smooth->add_flag("--unbounded", a->unbounded,
+                   "let vertices move freely, as in the paper (no displacement bound of either kind)")
+    ->excludes(bound)
+    ->excludes(rms_bound)
+    ->excludes(rms_unbounded);
   smooth->add_option("--tolerance", sr.tolerance,
                      "stop when no vertex moves more than this many mean edge lengths (default 0: run every iteration)")
     ->check(finite_number(0));
@@ -388,6 +401,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     a->options.request.filter = fpsmooth::filter_names().at(a->filter);
     if(a->unbounded)
       a->options.request.displacement_bound = std::numeric_limits<double>::infinity();
+    if(a->rms_unbounded)
+      a->options.request.rms_displacement_bound = std::numeric_limits<double>::infinity();
     if(!a->encoding.empty())
       a->options.encoding = a->encoding == "ascii" ? Output_encoding::ascii : Output_encoding::binary;
     command = [a] { return run_smooth(a->in, a->out, a->in_place, a->triangulate, a->options); };

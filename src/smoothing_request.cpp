@@ -45,6 +45,7 @@ auto named_parameters(const Smoothing_request& r)
     .vertex_update_iterations(r.vertex_steps)
     .convergence_tolerance(r.tolerance)
     .displacement_bound(r.displacement_bound)
+    .rms_displacement_bound(r.rms_displacement_bound)
     .callback(r.callback);
 }
 

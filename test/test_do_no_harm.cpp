@@ -33,6 +33,15 @@ double largest_move(const fpsmooth::Mesh& before, const fpsmooth::Mesh& after)
   return largest;
 }
 
+// The root mean square distance between the vertices of `before` and `after`.
+double rms_move(const fpsmooth::Mesh& before, const fpsmooth::Mesh& after)
+{
+  double sum = 0;
+  for(auto v : before.vertices())
+    sum += CGAL::squared_distance(before.point(v), after.point(v));
+  return std::sqrt(sum / double(before.number_of_vertices()));
+}
+
 fpsmooth::Mesh noisy_grid_cube(double level, unsigned seed = 1)
 {
   fpsmooth::Mesh mesh = fpsmooth::make_grid_cube(16);
@@ -74,6 +83,7 @@ TEST(DoNoHarm, TheEstimateReadsTheLevelOfGaussianNoise)
       EXPECT_GT(result.noise_level, 0.7 * level * edge) << level << " " << seed;
       EXPECT_LT(result.noise_level, 1.3 * level * edge) << level << " " << seed;
       EXPECT_DOUBLE_EQ(result.displacement_bound, 4.0 * result.noise_level);
+      EXPECT_DOUBLE_EQ(result.rms_displacement_bound, 1.5 * result.noise_level);
     }
 }
 
@@ -123,4 +133,41 @@ TEST(DoNoHarm, TheBoundKeepsTheResultCloseToTheInputOnThinTriangles)
   EXPECT_LE(largest_move(noisy, bounded), result.displacement_bound * (1 + 1e-12));
   EXPECT_LT(fpsmooth::compare_meshes(clean, bounded).hausdorff_per_diagonal,
             fpsmooth::compare_meshes(clean, unbounded).hausdorff_per_diagonal);
+}
+
+TEST(DoNoHarm, TheRmsBoundStopsTheSmoothingOnceTheVerticesMovedAsFarAsTheNoiseExplains)
+{
+  const fpsmooth::Mesh noisy = noisy_grid_cube(0.3);
+  fpsmooth::Mesh automatic = noisy, given = noisy, vertex_bound_only = noisy;
+  const auto result = PMP::feature_preserving_smoothing(automatic);
+  EXPECT_LE(rms_move(noisy, automatic), result.rms_displacement_bound * (1 + 1e-12));
+
+  // a smaller bound stops the loop early, with the displacements scaled onto the bound
+  const double bound = 0.25 * result.rms_displacement_bound;
+  const auto given_result = PMP::feature_preserving_smoothing(given, dp::rms_displacement_bound(bound));
+  EXPECT_EQ(given_result.rms_displacement_bound, bound);
+  EXPECT_EQ(given_result.displacement_bound, result.displacement_bound); // still automatic
+  EXPECT_LT(given_result.iterations, 30u);
+  EXPECT_NEAR(rms_move(noisy, given), bound, 1e-9 * bound);
+
+  // a vertex bound given alone replaces the automatic rule: no root mean square bound
+  const auto vertex_result =
+    PMP::feature_preserving_smoothing(vertex_bound_only, dp::displacement_bound(result.displacement_bound));
+  EXPECT_EQ(vertex_result.rms_displacement_bound, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(vertex_result.iterations, 30u);
+  EXPECT_GT(rms_move(noisy, vertex_bound_only), rms_move(noisy, given));
+}
+
+TEST(DoNoHarm, TheRmsBoundChangesACleanCurvedMeshLess)
+{
+  // elephant, clean and coarse: its shape varies at the scale of its edges, which the
+  // estimate reads as noise; the root mean square bound limits how much of it goes
+  // (measured: 9.2 degrees of normal change without it, 6.7 with it)
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");
+  fpsmooth::Mesh with_bound = clean, without = clean;
+  const auto result = PMP::feature_preserving_smoothing(with_bound);
+  PMP::feature_preserving_smoothing(without, dp::rms_displacement_bound(std::numeric_limits<double>::infinity()));
+  EXPECT_LE(rms_move(clean, with_bound), result.rms_displacement_bound * (1 + 1e-12));
+  EXPECT_LT(fpsmooth::compare_meshes(clean, with_bound).mean_normal_angle_degrees,
+            0.85 * fpsmooth::compare_meshes(clean, without).mean_normal_angle_degrees);
 }

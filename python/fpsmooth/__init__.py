@@ -20,15 +20,16 @@ __all__ = ["smooth", "feature_measure", "add_noise", "compare"]
 
 def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None, tangential=None,
            vertex_steps=None, tolerance=None, constrained=None, sharp_angle=None, faces=None, threads=1,
-           spatial_sigma=None, range_sigma=None, displacement_bound=None):
+           spatial_sigma=None, range_sigma=None, displacement_bound=None, rms_displacement_bound=None):
     """Smooth a triangle mesh, keeping its sharp edges and corners.
 
     Filters the face normals over 1-ring face neighbourhoods and moves the vertices to fit
     them, ``iterations`` times. With every argument left out this is the library's default
     call, ``PMP::feature_preserving_smoothing(mesh)``: 30 iterations of two feature-weighted
-    filter passes and one vertex update, the automatic sigma, and no vertex moving farther
-    than 4 times the noise level estimated from the input (so a clean mesh comes back
-    unchanged). An argument left out (None) takes the library's default.
+    filter passes and one vertex update, the automatic sigma, no vertex moving farther than
+    4 times the noise level estimated from the input, and a stop once the vertices have
+    moved 1.5 times that level in root mean square (so a clean mesh comes back unchanged).
+    An argument left out (None) takes the library's default.
 
     Parameters
     ----------
@@ -53,6 +54,10 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
     spatial_sigma, range_sigma : float > 0, the bilateral filter's sigmas (default: automatic)
     displacement_bound : float >= 0, no vertex moves farther than this from its input
         position (default: automatic; ``float("inf")``: unbounded, as in the paper)
+    rms_displacement_bound : float >= 0, stop once the root mean square distance of the
+        vertices from their input positions reaches this (default: automatic, 1.5 times
+        the estimated noise level; none when ``displacement_bound`` is given alone;
+        ``float("inf")``: none)
 
     Returns
     -------
@@ -61,7 +66,8 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
     return _smooth(V, F, iterations=iterations, filter=filter, sigma=sigma, normal_passes=normal_passes,
                    tangential=tangential, vertex_steps=vertex_steps, tolerance=tolerance, constrained=constrained,
                    sharp_angle=sharp_angle, faces=faces, threads=threads, spatial_sigma=spatial_sigma,
-                   range_sigma=range_sigma, displacement_bound=displacement_bound)
+                   range_sigma=range_sigma, displacement_bound=displacement_bound,
+                   rms_displacement_bound=rms_displacement_bound)
 
 
 def feature_measure(V, F):

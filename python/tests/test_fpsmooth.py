@@ -90,6 +90,8 @@ def test_default_call_matches_the_tool_on_a_noisy_fandisk(noisy_fandisk):
     ({"sharp_angle": 60, "iterations": 3}, ["--sharp-angle", 60, "--iterations", 3]),
     ({"displacement_bound": float("inf"), "iterations": 3}, ["--unbounded", "--iterations", 3]),
     ({"displacement_bound": 0.002, "iterations": 3}, ["--displacement-bound", 0.002, "--iterations", 3]),
+    ({"rms_displacement_bound": 0.001}, ["--rms-displacement-bound", 0.001]),
+    ({"rms_displacement_bound": float("inf"), "iterations": 3}, ["--rms-unbounded", "--iterations", 3]),
     ({"filter": "bilateral", "spatial_sigma": 0.03, "range_sigma": 0.3, "iterations": 2},
      ["--filter", "bilateral", "--spatial-sigma", 0.03, "--range-sigma", 0.3, "--iterations", 2]),
     ({"tolerance": 0.5}, ["--tolerance", 0.5]),
@@ -195,6 +197,12 @@ def test_the_displacement_bound_holds():
     assert np.linalg.norm(result - v, axis=1).max() <= 0.004 * (1 + 1e-12)
 
 
+def test_the_rms_displacement_bound_holds():
+    v, f = grid(12, noise=0.03)
+    result = fpsmooth.smooth(v, f, rms_displacement_bound=0.002)
+    assert np.sqrt((np.linalg.norm(result - v, axis=1) ** 2).mean()) <= 0.002 * (1 + 1e-12)
+
+
 def test_calls_from_two_threads_at_once_give_their_own_results():
     v, f = grid(16, noise=0.02)
     expected = fpsmooth.smooth(v, f)
@@ -263,6 +271,8 @@ def test_a_non_manifold_edge_raises():
     ({"sharp_angle": 200.0}, ValueError),
     ({"displacement_bound": -1.0}, ValueError),
     ({"displacement_bound": float("nan")}, ValueError),
+    ({"rms_displacement_bound": -1.0}, ValueError),
+    ({"rms_displacement_bound": float("nan")}, ValueError),
     ({"threads": -1}, ValueError),
     ({"constrained": np.zeros(3, dtype=bool)}, ValueError),
     ({"constrained": np.zeros(len(V_OK))}, TypeError),

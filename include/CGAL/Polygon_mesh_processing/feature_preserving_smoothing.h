@@ -45,9 +45,11 @@ namespace Polygon_mesh_processing {
 /// `normal_filter_iterations(1)`. Other filters, the bilateral filter of Zheng et al.
 /// 2011 among them, are chosen with `normal_filter`.
 /// No vertex moves farther from its input position than `displacement_bound`, by default
-/// four times the noise level estimated from the input: a mesh without noise comes back
-/// as it went in (with `iterations` 0), a noisy one is smoothed only as far as its noise
-/// explains. The paper's method lets vertices move freely (`displacement_bound(infinity)`).
+/// four times the noise level estimated from the input, and the loop stops once the root
+/// mean square distance of the vertices from their input positions reaches
+/// `rms_displacement_bound`, by default 1.5 times that level: a mesh without noise comes
+/// back as it went in (with `iterations` 0), a noisy one is smoothed only as far as its
+/// noise explains. The paper's method lets vertices move freely (`displacement_bound(infinity)`).
 /// Only vertices move whose faces all belong to `faces` and that are not constrained;
 /// border vertices move too (along face normals only, so a border never shrinks inward).
 ///
@@ -115,9 +117,20 @@ namespace Polygon_mesh_processing {
 ///                           result stays within the band of the input that noise can explain}
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{automatic: 4 times the noise level estimated from the input (the smaller of a
-///                       nearest-normal and a bi-Laplacian estimate, see doc/algorithm.md), so that a
+///                       nearest-normal and a 2-ring quadric-fit estimate, see doc/algorithm.md), so that a
 ///                       mesh without noise is returned as it is; `std::numeric_limits<double>::infinity()`
 ///                       lets vertices move freely, as in the paper}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{rms_displacement_bound}
+///     \cgalParamDescription{the loop stops once the root mean square distance of the free vertices from
+///                           their input positions exceeds this; the displacements of that last
+///                           iteration are then scaled down onto it (the discrepancy principle: the
+///                           result is not moved farther from the input than its noise explains)}
+///     \cgalParamType{double}
+///     \cgalParamDefault{automatic: 1.5 times the estimated noise level, when `displacement_bound` is
+///                       automatic too; none when `displacement_bound` is given and this is not;
+///                       `std::numeric_limits<double>::infinity()`: none}
+///     \cgalParamExtra{the per-iteration cost is one pass over the vertices}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_update_iterations}
 ///     \cgalParamDescription{Jacobi vertex-update steps per normal-filter pass, with the same target normals}

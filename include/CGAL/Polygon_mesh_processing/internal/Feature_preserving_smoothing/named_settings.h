@@ -35,6 +35,7 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
   settings.tangential = parameter_or(get_parameter(np, denoising_np::tangential_smoothing), 0.0);
   settings.range_sigma = optional_parameter(get_parameter(np, denoising_np::range_sigma));
   settings.displacement_bound = optional_parameter(get_parameter(np, denoising_np::displacement_bound));
+  settings.rms_displacement_bound = optional_parameter(get_parameter(np, denoising_np::rms_displacement_bound));
   settings.tolerance = parameter_or(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
   settings.want_measures =
     !parameters::is_default_parameter<NamedParameters, denoising_np::face_feature_measure_map_t>::value;

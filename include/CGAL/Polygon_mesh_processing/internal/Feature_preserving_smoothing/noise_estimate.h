@@ -44,6 +44,11 @@ constexpr double rounding_noise_floor = 1e-9;
 // doc/algorithm.md, "Do no harm".
 constexpr double automatic_displacement_bound_factor = 4.0;
 
+// The automatic root mean square displacement bound is this many times the estimated
+// noise level: the smoothing stops once the vertices have moved, on average, as far
+// as the noise explains (the discrepancy principle; doc/algorithm.md, "Do no harm").
+constexpr double automatic_rms_displacement_bound_factor = 1.5;
+
 // The face term of the estimate: the median over the faces T with a neighbour of
 // |n(T) - e(T)| l(T), the distance from the normal to the nearest normal of the 1-ring
 // (eq. 9) times the mean edge length of T. Zero on a clean CAD mesh (a face has a

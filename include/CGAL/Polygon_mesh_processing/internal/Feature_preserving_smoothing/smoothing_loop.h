@@ -13,6 +13,8 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
+#include <numeric>
 #include <optional>
 #include <vector>
 
@@ -33,6 +35,7 @@ struct Smoothing_settings
   std::optional<double> spatial_sigma;      // bilateral filter: centroid-distance sigma
   std::optional<double> range_sigma;        // bilateral filter: normal-difference sigma
   std::optional<double> displacement_bound; // largest distance a vertex may move from its input position
+  std::optional<double> rms_displacement_bound; // largest root mean square distance of the vertices from their input positions
   double tolerance = 0;                     // relative to the mean edge length; 0: run every iteration
   bool want_measures = false;
   std::function<bool(double)> callback; // told the fraction done after each iteration; false stops
@@ -63,22 +66,54 @@ struct Iteration_buffers
   std::vector<Vec3> input_positions;  // where the vertices were, when their moves are bounded
 };
 
-// The displacement bound of the call: the one given, or the automatic one from the
+// The displacement bounds of the call, each the one given or the automatic one from the
 // estimated noise level of the input (0 for a clean mesh, which then stays as it is).
+// A bound given for single vertices alone replaces the automatic rule: the root mean
+// square bound is then none, unless it is given too.
 template <typename ConcurrencyTag>
-void choose_displacement_bound(const Smoothing_settings& settings, const Working_arrays& wm,
-                               const Compressed_rows& neighbors, const Face_geometry& geometry,
-                               Feature_preserving_smoothing_result& outcome)
+void choose_displacement_bounds(const Smoothing_settings& settings, const Working_arrays& wm,
+                                const Compressed_rows& neighbors, const Face_geometry& geometry,
+                                Feature_preserving_smoothing_result& outcome)
 {
-  if(settings.displacement_bound)
+  const double none = std::numeric_limits<double>::infinity();
+  if(!settings.displacement_bound)
   {
-    outcome.displacement_bound = *settings.displacement_bound;
-    return;
+    const double noise =
+      estimate_noise_level<ConcurrencyTag>(wm.triangles, wm.positions, neighbors, wm.vertex_faces, geometry);
+    outcome.noise_level = noise > rounding_noise_floor * wm.mean_edge_length ? noise : 0.0;
   }
-  const double noise =
-    estimate_noise_level<ConcurrencyTag>(wm.triangles, wm.positions, neighbors, wm.vertex_faces, geometry);
-  outcome.noise_level = noise > rounding_noise_floor * wm.mean_edge_length ? noise : 0.0;
-  outcome.displacement_bound = automatic_displacement_bound_factor * outcome.noise_level;
+  outcome.displacement_bound =
+    settings.displacement_bound.value_or(automatic_displacement_bound_factor * outcome.noise_level);
+  outcome.rms_displacement_bound = settings.rms_displacement_bound.value_or(
+    settings.displacement_bound ? none : automatic_rms_displacement_bound_factor * outcome.noise_level);
+}
+
+// The root mean square distance of the free vertices from their input positions
+// `anchors`; `squares` is scratch. The sum runs in one order whatever the threads, so
+// the result does not depend on them.
+template <typename ConcurrencyTag>
+double rms_displacement(const std::vector<Vec3>& positions, const std::vector<Vec3>& anchors,
+                        const std::vector<unsigned char>& is_fixed, std::vector<double>& squares)
+{
+  squares.resize(positions.size());
+  parallel_for<ConcurrencyTag>(positions.size(), [&](std::size_t first, std::size_t last) {
+    for(std::size_t v = first; v < last; ++v)
+      squares[v] = is_fixed[v] ? 0.0 : squared_length(positions[v] - anchors[v]);
+  });
+  const std::size_t free_vertices = std::count(is_fixed.begin(), is_fixed.end(), 0);
+  const double sum = std::accumulate(squares.begin(), squares.end(), 0.0);
+  return free_vertices == 0 ? 0.0 : std::sqrt(sum / double(free_vertices));
+}
+
+// Brings every vertex back towards its anchor by `factor` (0 < factor <= 1) of its
+// displacement: the displacements keep their directions and relative sizes.
+template <typename ConcurrencyTag>
+void scale_displacements(std::vector<Vec3>& positions, const std::vector<Vec3>& anchors, double factor)
+{
+  parallel_for<ConcurrencyTag>(positions.size(), [&](std::size_t first, std::size_t last) {
+    for(std::size_t v = first; v < last; ++v)
+      positions[v] = anchors[v] + factor * (positions[v] - anchors[v]);
+  });
 }
 
 // Steps 1-4 of section 3, `normal_passes` times: each pass filters the normals the one
@@ -126,18 +161,17 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
     compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry);
     if(it == 0)
     {
-      choose_displacement_bound<ConcurrencyTag>(settings, wm, neighbors, geometry, outcome);
-      if(!(outcome.displacement_bound > 0.0)) // nothing may move
+      choose_displacement_bounds<ConcurrencyTag>(settings, wm, neighbors, geometry, outcome);
+      if(!(outcome.displacement_bound > 0.0 && outcome.rms_displacement_bound > 0.0)) // nothing may move
       {
         if(settings.want_measures)
           compute_feature_measures<ConcurrencyTag>(neighbors, geometry.normals, measures);
         break;
       }
-      if(std::isfinite(outcome.displacement_bound))
-      {
+      if(std::isfinite(outcome.displacement_bound) || std::isfinite(outcome.rms_displacement_bound))
         buffers.input_positions = wm.positions;
+      if(std::isfinite(outcome.displacement_bound))
         limit = Displacement_limit{&buffers.input_positions, outcome.displacement_bound};
-      }
     }
     // the feature-weighted pass computes the measures itself; they are needed before it
     // only to choose sigma, once, and for other filters only when the caller wants them
@@ -160,6 +194,16 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
       wm.positions.swap(buffers.new_positions);
     }
     outcome.iterations = it + 1;
+    if(std::isfinite(outcome.rms_displacement_bound))
+    {
+      const double rms = rms_displacement<ConcurrencyTag>(wm.positions, buffers.input_positions, wm.is_fixed,
+                                                          buffers.squared_moves);
+      if(rms > outcome.rms_displacement_bound)
+      {
+        scale_displacements<ConcurrencyTag>(wm.positions, buffers.input_positions, outcome.rms_displacement_bound / rms);
+        break;
+      }
+    }
     if(largest_move <= move_tolerance && settings.tolerance > 0)
       break;
     if(settings.callback && !settings.callback(double(it + 1) / settings.iterations))
