@@ -78,17 +78,27 @@ def meshlab_args(script):
 # name -> (label, command maker, peer needed); the package's methods first
 METHODS = {
     "default": ("this package, default call", fpsmooth_args(), None),
-    "paper": ("the paper's method (feature-weighted, 1 pass, no displacement bound)",
-              fpsmooth_args("--filter", "feature", "--normal-passes", "1", "--unbounded"), None),
+    "paper": ("the paper's method (feature-weighted, 1 pass, no tangential relaxation, no displacement bound)",
+              fpsmooth_args("--filter", "feature", "--normal-passes", "1", "--tangential", "0", "--unbounded"), None),
     "default_unbounded": ("the default without its displacement bounds", fpsmooth_args("--unbounded"), None),
     "default_rms_unbounded": ("the default without its root mean square displacement bound",
                               fpsmooth_args("--rms-unbounded"), None),
     "feature_3": ("feature-weighted, 3 passes", fpsmooth_args("--filter", "feature", "--normal-passes", "3"), None),
-    "tangential": ("default + tangential smoothing 0.02", fpsmooth_args("--tangential", "0.02"), None),
+    "tangential": ("default + tangential smoothing 0.02 (the default's own value now)", fpsmooth_args("--tangential", "0.02"),
+                   None),
+    "default_no_tangential": ("the default without its tangential relaxation", fpsmooth_args("--tangential", "0"), None),
     "bilateral": ("bilateral filter (Zheng et al. 2011), automatic sigmas", fpsmooth_args("--filter", "bilateral"),
                   None),
     "bilateral_fixed": ("bilateral filter, range sigma 0.35", fpsmooth_args("--filter", "bilateral", "--range-sigma",
                                                                           "0.35"), None),
+    "bilateral_20x10": ("bilateral filter, range sigma 0.35, 20 iterations of 10 vertex steps",
+                        fpsmooth_args("--filter", "bilateral", "--range-sigma", "0.35", "--iterations", "20",
+                                      "--vertex-steps", "10"), None),
+    "guided": ("guided filter (Zhang et al. 2015), its settings: range sigma 0.35, 20 iterations of 10 vertex steps",
+               fpsmooth_args("--filter", "guided", "--iterations", "20"), None),
+    "guided_25": ("guided filter, range sigma 0.25, 20 iterations of 10 vertex steps",
+                  fpsmooth_args("--filter", "guided", "--range-sigma", "0.25", "--iterations", "20",
+                                "--vertex-steps", "10"), None),
     "mean": ("mean filter (eqs. 2-3)", fpsmooth_args("--filter", "mean"), None),
     "median": ("angle-median filter (eq. 1)", fpsmooth_args("--filter", "median"), None),
     "nearest": ("nearest-normal filter (eq. 9)", fpsmooth_args("--filter", "nearest"), None),
@@ -270,6 +280,7 @@ def markdown(data):
                 lines.append(f"| {r['label']} | " + " | ".join(cells) + " |")
             lines.append("")
     lines += wins(data, methods)
+    lines += volume_and_folds(data, methods)
     return "\n".join(lines)
 
 
@@ -293,6 +304,33 @@ def wins(data, methods):
             o, o_who = min((mean_over(rows, m, "angle"), m) for m in own)
             p, p_who = min((mean_over(rows, m, "angle"), m) for m in peers)
             lines.append(f"| {model} | {c} | {d:.2f} | {o:.2f} ({o_who}) | {p:.2f} ({p_who}) | {d / p:.2f} |")
+    return lines + [""]
+
+
+def volume_and_folds(data, methods):
+    """Per model and case: the default call's relative volume change (closed models only;
+    the largest magnitude over the seeds) and its faces folded over (more than 90 degrees
+    from the clean normal; mean over the seeds) against the fewest any peer folds."""
+    records = data["records"]
+    peers = [m for m in methods if m in METHODS and METHODS[m][2]]
+    if "default" not in methods or not peers:
+        return []
+    lines = ["### Volume change and faces folded over", "",
+             "Volume: the default call's relative volume change, the largest magnitude over the seeds "
+             "(closed models only, '-' for open ones). Folded: faces whose normal ends more than 90 degrees "
+             "from the clean mesh's, mean over the seeds, for the default call and the peer that folds fewest.",
+             "", "| model | case | default: volume change | default: folded | fewest folded by a peer |",
+             "|---|---|---:|---:|---|"]
+    for model in data["models"]:
+        for c in data["cases"]:
+            rows = [r for r in group(records, model, c) if "default" in r["results"]]
+            if not rows:
+                continue
+            volumes = [r["results"]["default"].get("volume") for r in rows]
+            volume = "-" if any(v is None for v in volumes) else f"{max(volumes, key=abs):+.4f}"
+            folded = mean_over(rows, "default", "flipped")
+            p, p_who = min((mean_over(rows, m, "flipped"), m) for m in peers)
+            lines.append(f"| {model} | {c} | {volume} | {folded:.1f} | {p:.1f} ({p_who}) |")
     return lines + [""]
 
 

@@ -180,7 +180,7 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
   {
     const auto named = fpsmooth::filter_names().find(*filter);
     if(named == fpsmooth::filter_names().end())
-      throw py::value_error("filter must be one of feature, mean, median, nearest, bilateral, not '" + *filter + "'");
+      throw py::value_error("filter must be one of feature, mean, median, nearest, bilateral, guided, not '" + *filter + "'");
     a.filter = named->second;
   }
   if(constrained)

@@ -20,7 +20,8 @@ inline const std::map<std::string, CGAL::Polygon_mesh_processing::Normal_filter>
                                                              {"mean", Normal_filter::MEAN},
                                                              {"median", Normal_filter::ANGLE_MEDIAN},
                                                              {"nearest", Normal_filter::NEAREST},
-                                                             {"bilateral", Normal_filter::BILATERAL}};
+                                                             {"bilateral", Normal_filter::BILATERAL},
+                                                             {"guided", Normal_filter::GUIDED}};
   return names;
 }
 

@@ -180,7 +180,7 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
     const auto filter = o.request.filter.value_or(PMP::Normal_filter::FEATURE_WEIGHTED);
     if(filter == PMP::Normal_filter::FEATURE_WEIGHTED)
       std::cerr << ", sigma " << std::setprecision(17) << result.sigma;
-    if(filter == PMP::Normal_filter::BILATERAL)
+    if(filter == PMP::Normal_filter::BILATERAL || filter == PMP::Normal_filter::GUIDED)
       std::cerr << ", spatial sigma " << std::setprecision(17) << result.spatial_sigma << ", range sigma "
                 << result.range_sigma;
     if(std::isfinite(result.displacement_bound))
@@ -340,20 +340,21 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     ->capture_default_str();
   smooth->add_option("--sigma", sr.sigma, "sigma of the feature weight (default: automatic)")
     ->check(finite_number(0, std::numeric_limits<double>::max(), true));
-  smooth->add_option("--vertex-steps", sr.vertex_steps, "vertex-update steps per normal pass (default: 1)")
+  smooth->add_option("--vertex-steps", sr.vertex_steps,
+                     "vertex-update steps per normal pass (default: 10 for guided, 1 for the others)")
     ->check(CLI::Range(1u, 1000u));
   smooth->add_option("--normal-passes", sr.normal_passes,
                      "normal-filter passes before each vertex update (default: 2 for feature, 1 for the others)")
     ->check(CLI::Range(1u, 1000u));
   smooth->add_option("--tangential", sr.tangential,
-                     "tangential smoothing after each vertex update (default 0: off; 0.02 helps noise in random "
-                     "directions)")
+                     "tangential smoothing after each vertex update (default 0.02; 0 is the paper's update)")
     ->check(finite_number(0, 1));
   smooth->add_option("--spatial-sigma", sr.spatial_sigma,
-                     "sigma of the bilateral filter's centroid-distance weight (default: automatic)")
+                     "sigma of the bilateral and guided filters' centroid-distance weight (default: automatic)")
     ->check(finite_number(0, std::numeric_limits<double>::max(), true));
   smooth->add_option("--range-sigma", sr.range_sigma,
-                     "sigma of the bilateral filter's normal-difference weight (default: automatic)")
+                     "sigma of the bilateral and guided filters' normal-difference weight (default: automatic for "
+                     "bilateral, 0.35 for guided)")
     ->check(finite_number(0, std::numeric_limits<double>::max(), true));
   auto* bound = smooth->add_option("--displacement-bound", sr.displacement_bound,
                                    "no vertex moves farther than this from its input position (default: 4 x the "

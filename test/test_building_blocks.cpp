@@ -9,6 +9,7 @@
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/face_statistics_block.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/guided_filter.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/locality.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/mesh_triangles.h>
 
@@ -212,6 +213,99 @@ TEST(BilateralFilterZheng2011, KeepsTheCleanCubeCornerWhereTheMeanRoundsIt)
 }
 
 // eq. 1: the member of {T} u N(T) with the least sum of angles to the others.
+namespace {
+
+namespace fps = PMP::internal::Feature_preserving_smoothing;
+
+// A strip of four triangles, each sharing an edge with the next, of unit area, with
+// the normals given (patch_consistency() reads normals, areas and corners only).
+struct Triangle_strip
+{
+  std::vector<fps::Triangle> triangles{{0, 1, 2}, {1, 2, 3}, {2, 3, 4}, {3, 4, 5}};
+  fps::Face_geometry geometry;
+  std::vector<fps::Index> others{1, 2, 3};
+
+  explicit Triangle_strip(const std::vector<fps::Vec3>& normals)
+  {
+    geometry.resize(4);
+    geometry.normals = normals;
+    std::fill(geometry.areas.begin(), geometry.areas.end(), 1.0);
+  }
+  fps::Patch_consistency patch_of_face_0() const
+  {
+    std::vector<fps::Index> scratch;
+    return fps::patch_consistency(0, {others.data(), others.data() + others.size()}, triangles, geometry, scratch);
+  }
+};
+
+fps::Vec3 unit_vector(double x, double y, double z)
+{
+  return fps::normalized_or_zero(fps::Vec3{x, y, z}, 0.0);
+}
+
+} // namespace
+
+// Zhang et al. 2015, eq. 3: H(P) = (largest normal difference in P) x (largest across an
+// edge of P) / (sum across the edges of P); by hand on a strip of four triangles.
+TEST(GuidedFilterZhang2015, PatchConsistencyIsZeroWhenFlatAndLargestAcrossOneFeature)
+{
+  const fps::Vec3 up{0, 0, 1}, side = unit_vector(1, 0, 1), tilted = unit_vector(0.1, 0, 1);
+  const double crease = fps::length(up - side), wobble = fps::length(up - tilted);
+
+  const auto flat = Triangle_strip({up, up, up, up}).patch_of_face_0();
+  EXPECT_EQ(flat.inconsistency, 0.0);
+  EXPECT_NEAR(fps::length(flat.mean - up), 0.0, 1e-15);
+
+  // one feature between faces 1 and 2: the largest difference, once across an edge
+  const auto feature = Triangle_strip({up, up, side, side}).patch_of_face_0();
+  EXPECT_NEAR(feature.inconsistency, crease * crease / (crease + fps::patch_variation_floor), 1e-12);
+  EXPECT_NEAR(fps::length(feature.mean - fps::normalized_or_zero(2.0 * up + 2.0 * side, 0)), 0.0, 1e-15);
+
+  // small variation on every edge: a third of the largest difference across one edge
+  const auto noisy = Triangle_strip({up, tilted, up, tilted}).patch_of_face_0();
+  EXPECT_NEAR(noisy.inconsistency, wobble * wobble / (3 * wobble + fps::patch_variation_floor), 1e-12);
+  EXPECT_LT(noisy.inconsistency, feature.inconsistency);
+}
+
+TEST(GuidedFilterZhang2015, GuidanceIsTheMeanOfTheMostConsistentPatchAroundTheFace)
+{
+  const std::vector<fps::Vec3> normals{{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {}}; // face 3 degenerate
+  std::vector<fps::Patch_consistency> patches(4);
+  patches[0] = {1.0, unit_vector(1, 0, 1)};
+  patches[1] = {0.5, unit_vector(0, 1, 1)};
+  patches[2] = {0.1, unit_vector(0, 0, 1)};
+  patches[3] = {0.0, unit_vector(1, 1, 0)}; // the least, but of a degenerate face
+  const std::vector<fps::Index> row{1, 2, 3};
+  const fps::Vec3 g = fps::guidance_normal(0, {row.data(), row.data() + row.size()}, normals, patches);
+  EXPECT_EQ(g.x, patches[2].mean.x);
+  EXPECT_EQ(g.y, patches[2].mean.y);
+  EXPECT_EQ(g.z, patches[2].mean.z);
+}
+
+// eq. 1 of Zhang et al.: with equal guidance normals and a huge spatial sigma every
+// weight is the area, so it is the area-weighted mean of eqs. 2-3; guidance across a
+// feature (here: face 3's) takes that face out.
+TEST(GuidedFilterZhang2015, WeighsByAreaCentroidDistanceAndGuidanceDistance)
+{
+  const std::vector<fps::Vec3> normals{unit_vector(0, 0, 1), unit_vector(0.1, 0, 1), unit_vector(0, 0.2, 1),
+                                       unit_vector(1, 0, 0)};
+  Triangle_strip strip(normals);
+  strip.geometry.areas = {1.0, 2.0, 0.5, 1.0};
+  const fps::Index_span row{strip.others.data(), strip.others.data() + strip.others.size()};
+  const std::vector<fps::Vec3> same(4, fps::Vec3{0, 0, 1});
+  const fps::Vec3 all = fps::guided_normal(0, row, strip.geometry, same, 1e9, 0.35);
+  const fps::Vec3 mean = fps::normalized_or_zero(1.0 * normals[0] + 2.0 * normals[1] + 0.5 * normals[2] + normals[3], 0);
+  EXPECT_NEAR(fps::length(all - mean), 0.0, 1e-12);
+
+  std::vector<fps::Vec3> guidance = same;
+  guidance[3] = fps::Vec3{1, 0, 0}; // |g3 - g0| = sqrt(2): weight exp(-1 / 0.35^2 ) ~ 3e-4
+  const fps::Vec3 one_side = fps::guided_normal(0, row, strip.geometry, guidance, 1e9, 0.35);
+  const double w3 = std::exp(-2.0 / (2 * 0.35 * 0.35));
+  const fps::Vec3 expected =
+    fps::normalized_or_zero(1.0 * normals[0] + 2.0 * normals[1] + 0.5 * normals[2] + w3 * normals[3], 0);
+  EXPECT_NEAR(fps::length(one_side - expected), 0.0, 1e-12);
+}
+
 TEST(AngleMedianFilterEq1, PicksTheCentralNormal)
 {
   Mesh mesh = to_mesh<Mesh>(strip()); // every window is the three faces
@@ -617,7 +711,9 @@ TEST(FeaturePreservingFilters, CleanCubeCornerIsAFixedPointOfTheFeatureAndBilate
   const Mesh clean = to_mesh<Mesh>(cube_corner(4));
   Mesh feature = clean, mean = clean, bilateral = clean;
   // the filters themselves, with no displacement bound (which alone keeps a clean mesh)
-  const auto unbounded = PMP::denoising_parameters::displacement_bound(std::numeric_limits<double>::infinity());
+  // and the paper's vertex update (the tangential relaxation evens out the triangles)
+  const auto unbounded =
+    PMP::denoising_parameters::displacement_bound(std::numeric_limits<double>::infinity()).tangential_smoothing(0.0);
   PMP::feature_preserving_smoothing(feature, unbounded);
   // the automatic range sigma of a clean mesh is 0: the bilateral filter keeps it too
   PMP::feature_preserving_smoothing(bilateral, unbounded.normal_filter(PMP::Normal_filter::BILATERAL));

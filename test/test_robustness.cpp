@@ -46,7 +46,8 @@ std::vector<std::vector<std::size_t>> connectivity(const Mesh& mesh)
 void expect_harmless_for_every_filter(const Mesh& mesh, unsigned int iterations = 30)
 {
   for(auto filter : {PMP::Normal_filter::FEATURE_WEIGHTED, PMP::Normal_filter::MEAN,
-                     PMP::Normal_filter::ANGLE_MEDIAN, PMP::Normal_filter::NEAREST, PMP::Normal_filter::BILATERAL})
+                     PMP::Normal_filter::ANGLE_MEDIAN, PMP::Normal_filter::NEAREST, PMP::Normal_filter::BILATERAL,
+                     PMP::Normal_filter::GUIDED})
   {
     Mesh smoothed = mesh;
     PMP::feature_preserving_smoothing(smoothed, dp::normal_filter(filter).number_of_iterations(iterations));

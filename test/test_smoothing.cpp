@@ -149,6 +149,17 @@ TEST(FeaturePreservingSmoothing, BilateralFilterKeepsTheCubeEdgesToo)
   EXPECT_GT(normal_error(cube.clean, mean), 2 * normal_error(cube.clean, bilateral));
 }
 
+TEST(FeaturePreservingSmoothing, GuidedFilterKeepsTheCubeEdgesBetterThanTheBilateralOne)
+{
+  const Noisy_cube cube(12);
+  fpsmooth::Mesh guided = cube.noisy, bilateral = cube.noisy;
+  const auto result = PMP::feature_preserving_smoothing(guided, dp::normal_filter(PMP::Normal_filter::GUIDED));
+  PMP::feature_preserving_smoothing(bilateral, dp::normal_filter(PMP::Normal_filter::BILATERAL));
+  EXPECT_EQ(result.range_sigma, 0.35); // Zhang et al.'s value
+  EXPECT_GT(result.spatial_sigma, 0);
+  EXPECT_LT(normal_error(cube.clean, guided), normal_error(cube.clean, bilateral));
+}
+
 // The automatic range sigma: 4 times the median of |n(T) - e(T)| over the input's faces,
 // recomputed here from the public building blocks.
 TEST(FeaturePreservingSmoothing, AutomaticRangeSigmaIsFourMedianNearestNormalDistances)
@@ -180,7 +191,8 @@ TEST(FeaturePreservingSmoothing, TwoNormalPassesFilterTheFilteredNormals)
   const Noisy_cube cube(6);
   fpsmooth::Mesh library = cube.noisy, blocks = cube.noisy;
   PMP::feature_preserving_smoothing(
-    library, dp::normal_filter(PMP::Normal_filter::MEAN).normal_filter_iterations(2).number_of_iterations(1));
+    library,
+    dp::normal_filter(PMP::Normal_filter::MEAN).normal_filter_iterations(2).tangential_smoothing(0.0).number_of_iterations(1));
   auto normals = blocks.add_property_map<fpsmooth::Mesh::Face_index, Vector>("f:n").first;
   auto once = blocks.add_property_map<fpsmooth::Mesh::Face_index, Vector>("f:1").first;
   auto twice = blocks.add_property_map<fpsmooth::Mesh::Face_index, Vector>("f:2").first;
@@ -195,10 +207,14 @@ TEST(FeaturePreservingSmoothing, TwoNormalPassesFilterTheFilteredNormals)
       EXPECT_NEAR(a[v][c], b[v][c], 1e-12) << "vertex " << v;
   EXPECT_EQ(PMP::default_normal_filter_iterations(PMP::Normal_filter::FEATURE_WEIGHTED), 2u);
   EXPECT_EQ(PMP::default_normal_filter_iterations(PMP::Normal_filter::BILATERAL), 1u);
+  EXPECT_EQ(PMP::default_normal_filter_iterations(PMP::Normal_filter::GUIDED), 1u);
+  EXPECT_EQ(PMP::default_vertex_update_iterations(PMP::Normal_filter::GUIDED), 10u);
+  EXPECT_EQ(PMP::default_vertex_update_iterations(PMP::Normal_filter::FEATURE_WEIGHTED), 1u);
 }
 
 // Noise in random directions has a tangential part that the paper's vertex update, which
-// moves vertices along normals only, keeps; the tangential smoothing removes it.
+// moves vertices along normals only, keeps; the tangential smoothing, 0.02 by default,
+// removes it.
 TEST(FeaturePreservingSmoothing, TangentialSmoothingHelpsAgainstNoiseInRandomDirections)
 {
   const fpsmooth::Mesh clean = fpsmooth::make_grid_cube(16);
@@ -208,9 +224,9 @@ TEST(FeaturePreservingSmoothing, TangentialSmoothingHelpsAgainstNoiseInRandomDir
   PMP::feature_preserving_smoothing(plain);
   PMP::feature_preserving_smoothing(zero, dp::tangential_smoothing(0.0));
   PMP::feature_preserving_smoothing(tangential, dp::tangential_smoothing(0.02));
-  EXPECT_EQ(positions(zero), positions(plain)); // 0 is the paper's update, bit for bit
-  EXPECT_LT(normal_error(clean, tangential), 0.8 * normal_error(clean, plain))
-    << normal_error(clean, plain) << " -> " << normal_error(clean, tangential);
+  EXPECT_EQ(positions(tangential), positions(plain)); // the default, bit for bit
+  EXPECT_LT(normal_error(clean, tangential), 0.8 * normal_error(clean, zero))
+    << normal_error(clean, zero) << " -> " << normal_error(clean, tangential);
   EXPECT_TRUE(all_finite(tangential));
 }
 
@@ -355,7 +371,7 @@ TEST(FeaturePreservingSmoothing, ParallelEqualsSequentialBitForBit)
   // ranges of blocks of faces
   const Noisy_cube cube(48);
   for(auto filter : {PMP::Normal_filter::FEATURE_WEIGHTED, PMP::Normal_filter::ANGLE_MEDIAN,
-                     PMP::Normal_filter::BILATERAL})
+                     PMP::Normal_filter::BILATERAL, PMP::Normal_filter::GUIDED})
   {
     fpsmooth::Mesh sequential = cube.noisy, parallel = cube.noisy;
     PMP::feature_preserving_smoothing<CGAL::Sequential_tag>(sequential, dp::normal_filter(filter));
@@ -392,7 +408,8 @@ TEST(FeaturePreservingSmoothing, DegenerateTrianglesAndBordersGiveFiniteOutput)
   soup.points[soup.triangles[30][1]] = soup.points[soup.triangles[30][0]];
   Surface_mesh mesh = to_mesh<Surface_mesh>(soup);
   for(auto filter : {PMP::Normal_filter::FEATURE_WEIGHTED, PMP::Normal_filter::MEAN,
-                     PMP::Normal_filter::ANGLE_MEDIAN, PMP::Normal_filter::NEAREST, PMP::Normal_filter::BILATERAL})
+                     PMP::Normal_filter::ANGLE_MEDIAN, PMP::Normal_filter::NEAREST, PMP::Normal_filter::BILATERAL,
+                     PMP::Normal_filter::GUIDED})
   {
     Surface_mesh copy = mesh;
     PMP::feature_preserving_smoothing(copy, dp::normal_filter(filter));
@@ -594,6 +611,7 @@ TEST(PaperMethodPin, LibraryMatchesTheTranscribedEquations)
   // the paper's method: the feature-weighted filter, one normal pass per vertex update
   const auto paper_method = dp::normal_filter(PMP::Normal_filter::FEATURE_WEIGHTED)
                               .normal_filter_iterations(1)
+                              .tangential_smoothing(0.0)
                               .displacement_bound(std::numeric_limits<double>::infinity());
   const Noisy_cube cube(4, 0.3, 5);
   const Soup soup = soup_of(cube.noisy);

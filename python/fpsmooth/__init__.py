@@ -26,7 +26,8 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
     Filters the face normals over 1-ring face neighbourhoods and moves the vertices to fit
     them, ``iterations`` times. With every argument left out this is the library's default
     call, ``PMP::feature_preserving_smoothing(mesh)``: 30 iterations of two feature-weighted
-    filter passes and one vertex update, the automatic sigma, no vertex moving farther than
+    filter passes and one vertex update with tangential relaxation 0.02, the automatic
+    sigma, no vertex moving farther than
     4 times the noise level estimated from the input, and a stop once the vertices have
     moved 1.5 times that level in root mean square (so a clean mesh comes back unchanged).
     An argument left out (None) takes the library's default.
@@ -36,12 +37,14 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
     V : (n, 3) float array
     F : (m, 3) integer array
     iterations : int, normal-filter passes each followed by the vertex update (default 30)
-    filter : "feature" (default), "mean", "median", "nearest" or "bilateral"
+    filter : "feature" (default), "mean", "median", "nearest", "bilateral" or "guided"
     sigma : float > 0, sigma of the feature weight (default: automatic)
     normal_passes : int, filter passes before each vertex update (default 2 for "feature",
         1 for the others; the paper's method is 1)
-    tangential : float in [0, 1], tangential relaxation after each vertex update (default 0)
-    vertex_steps : int, vertex-update steps per normal pass (default 1)
+    tangential : float in [0, 1], tangential relaxation after each vertex update (default
+        0.02; 0 is the paper's update)
+    vertex_steps : int, vertex-update steps per normal pass (default 10 for "guided",
+        1 for the others)
     tolerance : float >= 0, stop when no vertex moved more than this many mean edge
         lengths (default 0: run every iteration)
     constrained : (n,) bool array, vertices that never move
@@ -51,7 +54,8 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
         whose faces are all among them move (default: all faces)
     threads : int, 1 sequential (default), 0 all cores, k at most k threads; the result
         is the same for every count
-    spatial_sigma, range_sigma : float > 0, the bilateral filter's sigmas (default: automatic)
+    spatial_sigma, range_sigma : float > 0, the bilateral and guided filters' sigmas
+        (default: automatic; the guided filter's range sigma 0.35)
     displacement_bound : float >= 0, no vertex moves farther than this from its input
         position (default: automatic; ``float("inf")``: unbounded, as in the paper)
     rms_displacement_bound : float >= 0, stop once the root mean square distance of the

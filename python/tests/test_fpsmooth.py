@@ -84,6 +84,7 @@ def test_default_call_matches_the_tool_on_a_noisy_fandisk(noisy_fandisk):
     ({"iterations": 3}, ["--iterations", 3]),
     ({"filter": "bilateral", "iterations": 3}, ["--filter", "bilateral", "--iterations", 3]),
     ({"filter": "median", "iterations": 2}, ["--filter", "median", "--iterations", 2]),
+    ({"filter": "guided", "iterations": 2}, ["--filter", "guided", "--iterations", 2]),
     ({"sigma": 0.05, "normal_passes": 1, "iterations": 3}, ["--sigma", 0.05, "--normal-passes", 1, "--iterations", 3]),
     ({"tangential": 0.02, "vertex_steps": 2, "iterations": 3},
      ["--tangential", 0.02, "--vertex-steps", 2, "--iterations", 3]),

@@ -24,7 +24,8 @@ enum class Normal_filter
   MEAN,             ///< eqs. 2-3: area-weighted mean over the 1-ring face neighbourhood
   ANGLE_MEDIAN,     ///< eq. 1: the neighbour normal with the least sum of angles to the others
   NEAREST,          ///< eq. 9: the neighbour normal nearest to the face's own
-  BILATERAL         ///< Zheng et al. 2011: weighted by area, centroid distance and normal difference
+  BILATERAL,        ///< Zheng et al. 2011: weighted by area, centroid distance and normal difference
+  GUIDED            ///< Zhang et al. 2015: bilateral, with the range weight on guidance normals (the mean normals of the most consistent patches)
 };
 
 /// \ingroup PkgFeaturePreservingSmoothingRef
@@ -36,6 +37,17 @@ enum class Normal_filter
 constexpr unsigned int default_normal_filter_iterations(Normal_filter filter)
 {
   return filter == Normal_filter::FEATURE_WEIGHTED ? 2 : 1;
+}
+
+/// \ingroup PkgFeaturePreservingSmoothingRef
+/// The default of the named parameter `vertex_update_iterations` for `filter`: 10 for the
+/// guided filter (Zhang et al. 2015 fit the vertices to each filtered normal field in 10
+/// steps), 1 for the others (the paper's update).
+/// \param filter the normal filter
+/// \returns the number of vertex-update steps after each filter pass
+constexpr unsigned int default_vertex_update_iterations(Normal_filter filter)
+{
+  return filter == Normal_filter::GUIDED ? 10 : 1;
 }
 
 /// \ingroup PkgFeaturePreservingSmoothingRef

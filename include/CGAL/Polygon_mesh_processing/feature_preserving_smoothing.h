@@ -43,7 +43,7 @@ namespace Polygon_mesh_processing {
 /// By default the feature-weighted filter runs twice before each vertex update, the second
 /// time over the normals the first left (`normal_filter_iterations`); the paper's method exactly is
 /// `normal_filter_iterations(1)`. Other filters, the bilateral filter of Zheng et al.
-/// 2011 among them, are chosen with `normal_filter`.
+/// 2011 and the guided filter of Zhang et al. 2015 among them, are chosen with `normal_filter`.
 /// No vertex moves farther from its input position than `displacement_bound`, by default
 /// four times the noise level estimated from the input, and the loop stops once the root
 /// mean square distance of the vertices from their input positions reaches
@@ -91,17 +91,20 @@ namespace Polygon_mesh_processing {
 ///                       1 for the others (measured in doc/results.md); the paper's method is 1}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{spatial_sigma}
-///     \cgalParamDescription{sigma of the bilateral filter's weight of the distance between centroids}
+///     \cgalParamDescription{sigma of the bilateral and guided filters' weight of the distance between centroids}
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{automatic: the mean distance between the centroids of neighbouring faces of the input}
-///     \cgalParamExtra{read by `Normal_filter::BILATERAL` only}
+///     \cgalParamExtra{read by `Normal_filter::BILATERAL` and `Normal_filter::GUIDED` only}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{range_sigma}
-///     \cgalParamDescription{sigma of the bilateral filter's weight of the distance between unit normals}
+///     \cgalParamDescription{sigma of the bilateral filter's weight of the distance between unit normals (the
+///                           guided filter's: between guidance normals)}
 ///     \cgalParamType{double}
-///     \cgalParamDefault{automatic: 4 times the median, over the input's faces, of the distance from a
-///                       face's normal to the nearest normal of its neighbourhood}
-///     \cgalParamExtra{read by `Normal_filter::BILATERAL` only; larger values smooth more}
+///     \cgalParamDefault{automatic: for `Normal_filter::BILATERAL` 4 times the median, over the input's faces,
+///                       of the distance from a face's normal to the nearest normal of its neighbourhood; for
+///                       `Normal_filter::GUIDED` 0.35, Zhang et al.'s value}
+///     \cgalParamExtra{read by `Normal_filter::BILATERAL` and `Normal_filter::GUIDED` only; larger values
+///                     smooth more}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{tangential_smoothing}
 ///     \cgalParamDescription{after each vertex update, each free vertex also moves by this fraction of
@@ -109,8 +112,9 @@ namespace Polygon_mesh_processing {
 ///                           orthogonal to the mean filtered normal of its faces: it evens out the
 ///                           triangles, which removes the tangential part of noise in random directions}
 ///     \cgalParamType{double}
-///     \cgalParamDefault{`0`: the paper's vertex update}
-///     \cgalParamExtra{0.02 measured best in doc/results.md (one seed); larger values round sharp edges}
+///     \cgalParamDefault{`0.02` (measured in doc/results.md: 6% less error than 0 over the benchmark, and
+///                       far fewer faces folded over); `0` is the paper's vertex update}
+///     \cgalParamExtra{larger values round sharp edges}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{displacement_bound}
 ///     \cgalParamDescription{no vertex ends farther than this distance from where it was: the
@@ -135,7 +139,8 @@ namespace Polygon_mesh_processing {
 ///   \cgalParamNBegin{vertex_update_iterations}
 ///     \cgalParamDescription{Jacobi vertex-update steps per normal-filter pass, with the same target normals}
 ///     \cgalParamType{unsigned int}
-///     \cgalParamDefault{`1`, as in the paper}
+///     \cgalParamDefault{`default_vertex_update_iterations(filter)`: 10 for `Normal_filter::GUIDED`
+///                       (Zhang et al. 2015), 1 for the others, as in the paper}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{convergence_tolerance}
 ///     \cgalParamDescription{stop before `number_of_iterations` when no vertex moved farther than this

@@ -14,6 +14,8 @@
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/normal_filters.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/parallel_for.h>
 
+#include <CGAL/assertions.h>
+
 #include <algorithm>
 #include <vector>
 
@@ -162,6 +164,9 @@ void filter_face_normals_pass(Normal_filter filter, const Compressed_rows& neigh
         case Normal_filter::BILATERAL:
           targets[i] = bilateral_normal(i, nb, normals, geometry.areas, geometry.centroids, sigmas.spatial_sigma,
                                         sigmas.range_sigma);
+          break;
+        case Normal_filter::GUIDED: // guided_filter_pass(), which reads the triangles too
+          CGAL_assertion_msg(false, "the guided filter runs in guided_filter_pass()");
           break;
       }
     }

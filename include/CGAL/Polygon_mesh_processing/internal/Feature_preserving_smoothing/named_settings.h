@@ -17,6 +17,11 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Feature_preserving_smoothing {
 
+// The tangential relaxation of the default call: over the quality benchmark's 45 cases
+// it has 6% less error than none (geometric mean) and folds 2 to 10 times fewer faces
+// (doc/results.md, "Tangential relaxation by default").
+constexpr double default_tangential_smoothing = 0.02;
+
 // The settings of the smoothing loop that the named parameters `np` of a call of
 // feature_preserving_smoothing() ask for (the property maps aside).
 template <typename NamedParameters>
@@ -28,11 +33,12 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
   settings.iterations = parameter_or(get_parameter(np, internal_np::number_of_iterations), 30u);
   settings.filter = parameter_or(get_parameter(np, denoising_np::normal_filter), Normal_filter::FEATURE_WEIGHTED);
   settings.sigma = optional_parameter(get_parameter(np, denoising_np::sigma));
-  settings.vertex_steps = parameter_or(get_parameter(np, denoising_np::vertex_update_iterations), 1u);
+  settings.vertex_steps = parameter_or(get_parameter(np, denoising_np::vertex_update_iterations),
+                                       default_vertex_update_iterations(settings.filter));
   settings.normal_passes = parameter_or(get_parameter(np, denoising_np::normal_filter_iterations),
                                         default_normal_filter_iterations(settings.filter));
   settings.spatial_sigma = optional_parameter(get_parameter(np, denoising_np::spatial_sigma));
-  settings.tangential = parameter_or(get_parameter(np, denoising_np::tangential_smoothing), 0.0);
+  settings.tangential = parameter_or(get_parameter(np, denoising_np::tangential_smoothing), default_tangential_smoothing);
   settings.range_sigma = optional_parameter(get_parameter(np, denoising_np::range_sigma));
   settings.displacement_bound = optional_parameter(get_parameter(np, denoising_np::displacement_bound));
   settings.rms_displacement_bound = optional_parameter(get_parameter(np, denoising_np::rms_displacement_bound));

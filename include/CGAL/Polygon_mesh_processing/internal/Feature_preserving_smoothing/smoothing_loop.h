@@ -7,6 +7,7 @@
 #include <CGAL/Polygon_mesh_processing/denoising_parameters.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/face_geometry.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/filter_pass.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/guided_filter.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/noise_estimate.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vertex_update.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/working_mesh.h>
@@ -41,10 +42,12 @@ struct Smoothing_settings
   std::function<bool(double)> callback; // told the fraction done after each iteration; false stops
 };
 
-// The sigmas of the bilateral filter the user left automatic, from the input: the mean
-// distance between neighbouring centroids (as Zheng et al. 2011) and a multiple of the
-// median distance to the nearest neighbour normal, which measures the noise and not the
-// features (on a clean CAD mesh it is nearly 0, so the filter keeps it as it is).
+// The sigmas of the bilateral or guided filter the user left automatic, from the input:
+// the mean distance between neighbouring centroids (as Zheng et al. 2011 and Zhang et
+// al. 2015) and, for the bilateral filter, a multiple of the median distance to the
+// nearest neighbour normal, which measures the noise and not the features (on a clean
+// CAD mesh it is nearly 0, so the filter keeps it as it is); for the guided filter,
+// whose guidance normals are already smooth, Zhang et al.'s fixed range sigma.
 inline void choose_bilateral_sigmas(const Smoothing_settings& settings, const Compressed_rows& neighbors,
                                     const Face_geometry& geometry,
                                     Feature_preserving_smoothing_result& sigmas)
@@ -52,7 +55,9 @@ inline void choose_bilateral_sigmas(const Smoothing_settings& settings, const Co
   if(!settings.spatial_sigma)
     sigmas.spatial_sigma = mean_neighbor_centroid_distance(neighbors, geometry);
   if(!settings.range_sigma)
-    sigmas.range_sigma = automatic_range_sigma_factor * median_nearest_normal_distance(neighbors, geometry.normals);
+    sigmas.range_sigma = settings.filter == Normal_filter::GUIDED
+                           ? guided_range_sigma
+                           : automatic_range_sigma_factor * median_nearest_normal_distance(neighbors, geometry.normals);
 }
 
 // The arrays one iteration works on, allocated in the first iteration and reused by the
@@ -64,6 +69,7 @@ struct Iteration_buffers
   std::vector<double> later_measures; // the measures of the later passes (not returned)
   std::vector<double> squared_moves;  // per vertex, for the largest move
   std::vector<Vec3> input_positions;  // where the vertices were, when their moves are bounded
+  Guidance_buffers guidance;          // the guided filter's patches and guidance normals
 };
 
 // The displacement bounds of the call, each the one given or the automatic one from the
@@ -124,16 +130,24 @@ void scale_displacements(std::vector<Vec3>& positions, const std::vector<Vec3>& 
 // `buffers.geometry` are those the last pass filtered: the vertex update reads only
 // areas, centroids and targets, and the next iteration recomputes the geometry.
 template <typename ConcurrencyTag>
-void filter_normals(const Smoothing_settings& settings, const Compressed_rows& neighbors,
-                    const Feature_preserving_smoothing_result& sigmas, Iteration_buffers& buffers, std::vector<double>& measures)
+void filter_normals(const Smoothing_settings& settings, const std::vector<Triangle>& triangles,
+                    const Compressed_rows& neighbors, const Feature_preserving_smoothing_result& sigmas,
+                    Iteration_buffers& buffers, std::vector<double>& measures)
 {
   Face_geometry& geometry = buffers.geometry;
-  filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, sigmas, measures, buffers.targets);
-  for(unsigned int pass = 1; pass < settings.normal_passes; ++pass)
+  auto pass = [&](std::vector<double>& pass_measures) {
+    if(settings.filter == Normal_filter::GUIDED)
+      guided_filter_pass<ConcurrencyTag>(triangles, neighbors, geometry, sigmas.spatial_sigma, sigmas.range_sigma,
+                                         buffers.guidance, buffers.targets);
+    else
+      filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, sigmas, pass_measures,
+                                               buffers.targets);
+  };
+  pass(measures);
+  for(unsigned int p = 1; p < settings.normal_passes; ++p)
   {
     geometry.normals.swap(buffers.targets);
-    filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, sigmas, buffers.later_measures,
-                                             buffers.targets);
+    pass(buffers.later_measures);
   }
 }
 
@@ -180,9 +194,9 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
       compute_feature_measures<ConcurrencyTag>(neighbors, geometry.normals, measures);
     if(choose_sigma)
       outcome.sigma = automatic_sigma(measures, geometry.normals);
-    if(it == 0 && settings.filter == Normal_filter::BILATERAL)
+    if(it == 0 && (settings.filter == Normal_filter::BILATERAL || settings.filter == Normal_filter::GUIDED))
       choose_bilateral_sigmas(settings, neighbors, geometry, outcome);
-    filter_normals<ConcurrencyTag>(settings, neighbors, outcome, buffers, measures);
+    filter_normals<ConcurrencyTag>(settings, wm.triangles, neighbors, outcome, buffers, measures);
     double largest_move = 0;
     for(unsigned int step = 0; step < settings.vertex_steps; ++step)
     {
