@@ -19,38 +19,26 @@ namespace Feature_preserving_smoothing {
 
 // The tangential relaxation of P: `lambda` times the part of (the area-weighted mean of
 // the centroids of its faces - P) orthogonal to the area-weighted mean of their target
-// normals. It evens out the triangles (noise in random directions has a tangential part
-// that eqs. 4-5, which move P along normals only, never remove) without moving P off
-// the surface to first order.
-inline Vec3 tangential_relaxation(const Vec3& p, Index_span incident_faces, const Face_geometry& geometry,
-                                  const std::vector<Vec3>& targets, double lambda)
+// normals, from the sums `weighted_centroids` (of A(T) C(T)) and `weighted_normals` (of
+// A(T) m(T)) over faces of total area `total_area` > 0. It evens out the triangles (noise
+// in random directions has a tangential part that eqs. 4-5, which move P along normals
+// only, never remove) without moving P off the surface to first order.
+inline Vec3 tangential_relaxation(const Vec3& p, const Vec3& weighted_centroids, const Vec3& weighted_normals,
+                                  double total_area, double lambda)
 {
-  Vec3 centroid, normal;
-  double total_area = 0.0;
-  for(Index t : incident_faces)
-  {
-    const double area = geometry.areas[t];
-    if(area == 0.0 || is_zero(targets[t]))
-      continue;
-    centroid += area * geometry.centroids[t];
-    normal += area * targets[t];
-    total_area += area;
-  }
-  if(!(total_area > 0.0))
-    return Vec3{};
-  const Vec3 n = normalized_or_zero(normal, min_normal_length * total_area);
-  const Vec3 d = (1.0 / total_area) * centroid - p;
+  const Vec3 n = normalized_or_zero(weighted_normals, min_normal_length * total_area);
+  const Vec3 d = (1.0 / total_area) * weighted_centroids - p;
   return lambda * (d - dot(d, n) * n);
 }
 
 // eqs. 4-5 for one vertex P: P' = P + (1 / sum A(T)) sum_T A(T) [PC . m(T)] m(T) over
 // the faces T around P that are not degenerate and have a target normal m(T); P stays
 // where it is when there is none. With `tangential` > 0, the tangential relaxation
-// above is added.
+// above is added, its sums taken in the same walk over the faces.
 inline Vec3 fitted_position(const Vec3& p, Index_span incident_faces, const Face_geometry& geometry,
                             const std::vector<Vec3>& targets, double tangential = 0.0)
 {
-  Vec3 displacement;
+  Vec3 displacement, weighted_centroids, weighted_normals;
   double total_area = 0.0;
   for(Index t : incident_faces)
   {
@@ -58,13 +46,18 @@ inline Vec3 fitted_position(const Vec3& p, Index_span incident_faces, const Face
     const double area = geometry.areas[t];
     if(area == 0.0 || is_zero(m))
       continue;
-    displacement += (area * dot(geometry.centroids[t] - p, m)) * m; // eq. 5
+    const Vec3& c = geometry.centroids[t];
+    displacement += (area * dot(c - p, m)) * m; // eq. 5
+    weighted_centroids += area * c;
+    weighted_normals += area * m;
     total_area += area;
   }
   if(!(total_area > 0.0))
     return p;
   const Vec3 fitted = p + (1.0 / total_area) * displacement; // eq. 4
-  return tangential > 0.0 ? fitted + tangential_relaxation(p, incident_faces, geometry, targets, tangential) : fitted;
+  return tangential > 0.0
+           ? fitted + tangential_relaxation(p, weighted_centroids, weighted_normals, total_area, tangential)
+           : fitted;
 }
 
 // How far vertices may end from where they started (the displacement bound): no
