@@ -17,7 +17,6 @@
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
 
 #include <algorithm>
-#include <cmath>
 #include <vector>
 
 CGAL_FPS_BEGIN_UNFUSED_ARITHMETIC
@@ -103,30 +102,13 @@ inline Vec3 guidance_normal(std::size_t i, Index_span neighbors, const std::vect
   return is_zero(best->mean) ? normals[i] : best->mean;
 }
 
-// Zhang et al., eq. 1: the normals of T and N(T), weighted by area, by a Gaussian of the
-// distance between centroids (sigma_spatial) and by a Gaussian of the distance between
-// the guidance normals (sigma_range), normalised; n(T) itself when the sum vanishes.
+// Zhang et al., eq. 1: the joint bilateral normal of T with the guidance normals as range
+// keys, so that the range weight compares guidance, not the noisy normals.
 inline Vec3 guided_normal(std::size_t i, Index_span neighbors, const Face_geometry& geometry,
                           const std::vector<Vec3>& guidance, double sigma_spatial, double sigma_range)
 {
-  const std::vector<Vec3>& normals = geometry.normals;
-  const Vec3& ni = normals[i];
-  if(is_zero(ni))
-    return Vec3{};
-  Vec3 sum = geometry.areas[i] * ni;
-  double total_area = geometry.areas[i];
-  for(Index j : neighbors)
-  {
-    if(is_zero(normals[j]))
-      continue;
-    const double w =
-      std::exp(gaussian_exponent(squared_length(geometry.centroids[j] - geometry.centroids[i]), sigma_spatial) +
-               gaussian_exponent(squared_length(guidance[j] - guidance[i]), sigma_range));
-    sum += (geometry.areas[j] * w) * normals[j];
-    total_area += geometry.areas[j];
-  }
-  const Vec3 g = normalized_or_zero(sum, min_normal_length * total_area);
-  return is_zero(g) ? ni : g;
+  return joint_bilateral_normal(i, neighbors, geometry.normals, geometry.areas, geometry.centroids, guidance,
+                                sigma_spatial, sigma_range);
 }
 
 // The arrays of a guided pass, kept between passes.

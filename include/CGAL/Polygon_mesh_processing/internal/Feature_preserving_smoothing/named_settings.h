@@ -38,7 +38,8 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
   settings.normal_passes = parameter_or(get_parameter(np, denoising_np::normal_filter_iterations),
                                         default_normal_filter_iterations(settings.filter));
   settings.spatial_sigma = optional_parameter(get_parameter(np, denoising_np::spatial_sigma));
-  settings.tangential = parameter_or(get_parameter(np, denoising_np::tangential_smoothing), default_tangential_smoothing);
+  settings.tangential =
+    parameter_or(get_parameter(np, denoising_np::tangential_smoothing), default_tangential_smoothing);
   settings.range_sigma = optional_parameter(get_parameter(np, denoising_np::range_sigma));
   settings.displacement_bound = optional_parameter(get_parameter(np, denoising_np::displacement_bound));
   settings.rms_displacement_bound = optional_parameter(get_parameter(np, denoising_np::rms_displacement_bound));

@@ -210,15 +210,13 @@ inline Vec3 feature_weighted_normal(const Vec3& mean, const Vec3& nearest, doubl
   return is_zero(blend) ? nearest : blend;
 }
 
-// Zheng et al. 2011, "Bilateral normal filtering for mesh denoising", eq. 6 (the local
-// scheme): the normals of T and N(T), weighted by area, by a Gaussian of the distance
-// between centroids (sigma_spatial) and by a Gaussian of the distance between normals
-// (sigma_range), normalised. A neighbour across a sharp edge differs in normal by far
-// more than sigma_range and so weighs (nearly) nothing; on a smooth patch this is the
-// mean. n(T) itself when the sum (nearly) vanishes.
-inline Vec3 bilateral_normal(std::size_t i, Index_span neighbors, const std::vector<Vec3>& normals,
-                             const std::vector<double>& areas, const std::vector<Vec3>& centroids,
-                             double sigma_spatial, double sigma_range)
+// The joint bilateral normal of T: the normals of T and N(T), weighted by area, by a
+// Gaussian of the distance between centroids (sigma_spatial) and by a Gaussian of the
+// distance between the range keys of T and of the neighbour (sigma_range), normalised;
+// n(T) itself when the sum (nearly) vanishes. Degenerate faces take no part.
+inline Vec3 joint_bilateral_normal(std::size_t i, Index_span neighbors, const std::vector<Vec3>& normals,
+                                   const std::vector<double>& areas, const std::vector<Vec3>& centroids,
+                                   const std::vector<Vec3>& range_keys, double sigma_spatial, double sigma_range)
 {
   const Vec3& ni = normals[i];
   if(is_zero(ni))
@@ -231,12 +229,23 @@ inline Vec3 bilateral_normal(std::size_t i, Index_span neighbors, const std::vec
     if(is_zero(nj))
       continue;
     const double w = std::exp(gaussian_exponent(squared_length(centroids[j] - centroids[i]), sigma_spatial) +
-                              gaussian_exponent(squared_length(nj - ni), sigma_range));
+                              gaussian_exponent(squared_length(range_keys[j] - range_keys[i]), sigma_range));
     sum += (areas[j] * w) * nj;
     total_area += areas[j];
   }
   const Vec3 b = normalized_or_zero(sum, min_normal_length * total_area);
   return is_zero(b) ? ni : b;
+}
+
+// Zheng et al. 2011, "Bilateral normal filtering for mesh denoising", eq. 6 (the local
+// scheme): the joint bilateral normal with the normals themselves as range keys. A
+// neighbour across a sharp edge differs in normal by far more than sigma_range and so
+// weighs (nearly) nothing; on a smooth patch this is the mean.
+inline Vec3 bilateral_normal(std::size_t i, Index_span neighbors, const std::vector<Vec3>& normals,
+                             const std::vector<double>& areas, const std::vector<Vec3>& centroids,
+                             double sigma_spatial, double sigma_range)
+{
+  return joint_bilateral_normal(i, neighbors, normals, areas, centroids, normals, sigma_spatial, sigma_range);
 }
 
 } // namespace Feature_preserving_smoothing

@@ -36,7 +36,7 @@ struct Smoothing_settings
   std::optional<double> spatial_sigma;      // bilateral filter: centroid-distance sigma
   std::optional<double> range_sigma;        // bilateral filter: normal-difference sigma
   std::optional<double> displacement_bound; // largest distance a vertex may move from its input position
-  std::optional<double> rms_displacement_bound; // largest root mean square distance of the vertices from their input positions
+  std::optional<double> rms_displacement_bound; // largest root mean square distance from the input positions
   double tolerance = 0;                     // relative to the mean edge length; 0: run every iteration
   bool want_measures = false;
   std::function<bool(double)> callback; // told the fraction done after each iteration; false stops
@@ -214,7 +214,8 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
                                                           buffers.squared_moves);
       if(rms > outcome.rms_displacement_bound)
       {
-        scale_displacements<ConcurrencyTag>(wm.positions, buffers.input_positions, outcome.rms_displacement_bound / rms);
+        const double factor = outcome.rms_displacement_bound / rms;
+        scale_displacements<ConcurrencyTag>(wm.positions, buffers.input_positions, factor);
         break;
       }
     }
