@@ -7,13 +7,14 @@ wall time. The published benchmark inputs (noisy file and ground truth, faces ma
 index) run through the same methods once each.
 
 usage: /usr/bin/python3 bench/quality.py BUILD [--models fandisk,...] [--cases normal:0.1,...]
-           [--seeds 1,2,3,4,5] [--methods default,...] [--literature DIR] [--jobs 2]
+           [--seeds 1,2,3,4,5] [--methods default,...] [--literature DIR] [--meshsdfilter PROGRAM] [--jobs 2]
            [--json FILE] [--markdown FILE] [--plots DIR] [--from-json FILE]
 
 BUILD is the build folder holding fpsmooth and fpsmooth_perf (CGAL's functions); the
 models are CGAL's data meshes unpacked there by the build (BUILD/data/data/meshes). Peers
-that are not installed (meshlabserver and xvfb-run, python3-open3d) are skipped with a
-note. Run with Debian's /usr/bin/python3: python3-open3d is built for it.
+that are not installed (meshlabserver and xvfb-run, python3-open3d, MeshSDFilter's
+MeshDenoiser given as --meshsdfilter) are skipped with a note. Run with Debian's
+/usr/bin/python3: python3-open3d is built for it.
 """
 import argparse
 import hashlib
@@ -52,6 +53,15 @@ mesh = mesh.filter_smooth_taubin(number_of_iterations=30)
 sys.exit(0 if open3d.io.write_triangle_mesh(sys.argv[2], mesh, write_ascii=True) else 1)
 """
 SMOOTH_SHAPE_TIME_STEPS = ["1e-6", "1e-5", "1e-4"]
+# MeshSDFilter's shipped DenoisingOptions.txt (Zhang et al. 2019, github bldeng/MeshSDFilter)
+MESHSDFILTER_OPTIONS = """Lambda 2
+Eta 1.5
+Mu 1.5
+Nu 0.3
+MeshUpdateClosenessWeight 0.001
+MeshUpdateIterations 20
+OuterIterations 5
+"""
 
 
 def fpsmooth_args(*options):
@@ -75,11 +85,17 @@ def meshlab_args(script):
     return command
 
 
+def meshsdfilter_args(tools, noisy, out):
+    """MeshSDFilter's MeshDenoiser at its shipped options, on one OpenMP thread like the others."""
+    return ["env", "OMP_NUM_THREADS=1", tools.meshsdfilter, tools.script(MESHSDFILTER_OPTIONS, ".txt"), noisy, out]
+
+
 # name -> (label, command maker, peer needed); the package's methods first
 METHODS = {
     "default": ("this package, default call", fpsmooth_args(), None),
-    "paper": ("the paper's method (feature-weighted, 1 pass, no tangential relaxation, no displacement bound)",
-              fpsmooth_args("--filter", "feature", "--normal-passes", "1", "--tangential", "0", "--unbounded"), None),
+    "paper": ("the paper's method (feature-weighted, 1 pass, no tangential relaxation or fold untangling, no "
+              "displacement bound)", fpsmooth_args("--filter", "feature", "--normal-passes", "1", "--tangential", "0",
+                                                   "--untangle", "0", "--unbounded"), None),
     "default_unbounded": ("the default without its displacement bounds", fpsmooth_args("--unbounded"), None),
     "default_rms_unbounded": ("the default without its root mean square displacement bound",
                               fpsmooth_args("--rms-unbounded"), None),
@@ -87,6 +103,7 @@ METHODS = {
     "tangential": ("default + tangential smoothing 0.02 (the default's own value now)", fpsmooth_args("--tangential", "0.02"),
                    None),
     "default_no_tangential": ("the default without its tangential relaxation", fpsmooth_args("--tangential", "0"), None),
+    "default_no_untangling": ("the default without its fold untangling", fpsmooth_args("--untangle", "0"), None),
     "bilateral": ("bilateral filter (Zheng et al. 2011), automatic sigmas", fpsmooth_args("--filter", "bilateral"),
                   None),
     "bilateral_fixed": ("bilateral filter, range sigma 0.35", fpsmooth_args("--filter", "bilateral", "--range-sigma",
@@ -112,6 +129,8 @@ METHODS = {
                        "meshlab"),
     "taubin_open3d": ("Open3D Taubin, 30 it.", lambda tools, noisy, out: ["/usr/bin/python3", tools.script(
         OPEN3D_TAUBIN, ".py"), noisy, out], "open3d"),
+    "meshsdfilter": ("MeshSDFilter (Zhang et al. 2019), its shipped denoising options", meshsdfilter_args,
+                     "meshsdfilter"),
 }
 METRICS = ["angle", "ev", "hausdorff", "volume", "seconds"]
 
@@ -119,9 +138,10 @@ METRICS = ["angle", "ev", "hausdorff", "volume", "seconds"]
 class Tools:
     """The binaries and the temporary scripts the methods run."""
 
-    def __init__(self, build, workdir):
+    def __init__(self, build, workdir, meshsdfilter=""):
         self.fpsmooth = os.path.join(build, "fpsmooth")
         self.perf = os.path.join(build, "fpsmooth_perf")
+        self.meshsdfilter = meshsdfilter
         self.workdir = workdir
         self.scripts = {}
 
@@ -134,8 +154,9 @@ class Tools:
         return self.scripts[text]
 
 
-def available_peers(build):
+def available_peers(build, meshsdfilter):
     have = {"perf": os.path.exists(os.path.join(build, "fpsmooth_perf"))}
+    have["meshsdfilter"] = bool(meshsdfilter) and os.access(meshsdfilter, os.X_OK)
     have["meshlab"] = bool(shutil.which("meshlabserver") and shutil.which("xvfb-run"))
     have["open3d"] = subprocess.run(["/usr/bin/python3", "-c", "import open3d"], capture_output=True).returncode == 0
     return have
@@ -286,7 +307,7 @@ def markdown(data):
 
 def wins(data, methods):
     """Per model and case: the default call's error against the best of the package's
-    other methods and against the best peer (CGAL, MeshLab, Open3D)."""
+    other methods and against the best peer (CGAL, MeshLab, Open3D, MeshSDFilter)."""
     records = data["records"]
     peers = [m for m in methods if m in METHODS and METHODS[m][2]]
     own = [m for m in methods if m in METHODS and not METHODS[m][2] and m != "default"]
@@ -378,6 +399,9 @@ def main():
     p.add_argument("--literature", default="",
                    help="folder of the published inputs: guided-denoising/, mesh-tgv/ and gcn-denoiser/ "
                         "with the noisy and ground-truth files of those projects (default: none)")
+    p.add_argument("--meshsdfilter", default="",
+                   help="MeshSDFilter's MeshDenoiser program, built from a snapshot of github bldeng/MeshSDFilter "
+                        "(scripts/build_meshsdfilter.sh); without it that peer is skipped")
     p.add_argument("--jobs", type=int, default=2, help="noisy files processed at once")
     p.add_argument("--json", help="write the raw figures here")
     p.add_argument("--from-json", help="skip the runs: make the tables and plots from this raw file")
@@ -400,7 +424,7 @@ def main():
 
 
 def benchmark(a):
-    have = available_peers(a.build)
+    have = available_peers(a.build, a.meshsdfilter)
     methods = []
     for m in a.methods.split(","):
         if m not in METHODS:
@@ -413,7 +437,7 @@ def benchmark(a):
     data = {"models": [m for m in a.models.split(",") if m], "cases": a.cases.split(","), "seeds": a.seeds.split(","),
             "iterations": 30, "methods": methods, "records": []}
     with tempfile.TemporaryDirectory() as workdir:
-        tools = Tools(a.build, workdir)
+        tools = Tools(a.build, workdir, a.meshsdfilter)
         jobs = synthetic_jobs(tools, os.path.join(a.build, "data", "data", "meshes"), data["models"],
                               data["cases"], data["seeds"])
         if a.literature:

@@ -24,7 +24,7 @@ smooth() { "$tool" smooth "$@" --quiet --threads 1; }
 variants() { # NAME NOISY.ply
   local name=$1 noisy=$2
   smooth "$noisy" "$work/${name}_default.ply"
-  smooth "$noisy" "$work/${name}_paper.ply" --normal-passes 1 --tangential 0 --unbounded
+  smooth "$noisy" "$work/${name}_paper.ply" --normal-passes 1 --tangential 0 --untangle 0 --unbounded
   smooth "$noisy" "$work/${name}_mean.ply" --filter mean
   smooth "$noisy" "$work/${name}_median.ply" --filter median
   smooth "$noisy" "$work/${name}_bilateral.ply" --filter bilateral
@@ -43,7 +43,7 @@ render "$out/fig1_cube.png" --azimuth 35 --elevation 30 --zoom 1.2 "noisy=$work/
 "$tool" noise "$meshes/fandisk.off" "$work/fandisk_noisy.ply" --level 0.2 --seed 1
 "$tool" histogram "$work/fandisk_noisy.ply" "$out/fig4_histogram_fandisk.svg"
 variants fandisk "$work/fandisk_noisy.ply"
-smooth "$work/fandisk_noisy.ply" "$work/fandisk_x.ply" --normal-passes 1 --tangential 0 --iterations 1 \
+smooth "$work/fandisk_noisy.ply" "$work/fandisk_x.ply" --normal-passes 1 --tangential 0 --untangle 0 --iterations 1 \
   --feature-out "$work/fandisk_s_noisy.ply"
 smooth "$work/fandisk_noisy.ply" "$work/fandisk_y.ply" --feature-out "$work/fandisk_s_default.ply"
 render "$out/fig4_feature_measure_fandisk.png" --azimuth -120 --elevation 20 --zoom 1.1 \

@@ -3,9 +3,11 @@
 # Debian 12 machine: installs what is missing (the build's packages, CGAL's data meshes,
 # Google Benchmark for the CGAL peer program, and the peers: MeshLab, xvfb, Open3D,
 # matplotlib, VTK), builds into build/, runs bench/quality.py over CGAL's models (and the
-# published inputs, given as --literature DIR) and bench/clean_meshes.py over every clean
-# mesh of CGAL's data folder, and remakes the figures.
-# A whole run (no options but --literature) writes doc/results/benchmark.{json,md},
+# published inputs, given as --literature DIR; MeshSDFilter as a peer, given as
+# --meshsdfilter SNAPSHOT, a snapshot of github bldeng/MeshSDFilter built here by
+# scripts/build_meshsdfilter.sh) and bench/clean_meshes.py over every clean mesh of CGAL's
+# data folder, and remakes the figures.
+# A whole run (no options but --literature and --meshsdfilter) writes doc/results/benchmark.{json,md},
 # doc/results/clean_meshes.{json,md}, doc/figures/error_vs_noise.svg and the figures of
 # scripts/figures.sh; a partial run (any other option, e.g. `--seeds 1 --models fandisk`,
 # a quick look) writes its tables into build/quality/ and leaves doc/ alone, unless
@@ -22,6 +24,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --update-doc) update_doc=true ;;
     --literature) args+=("$1" "$2"); shift ;;
+    --meshsdfilter) args+=("$1" "$(bash "$root/scripts/build_meshsdfilter.sh" "$2")"); shift ;;
     *) partial=true; args+=("$1") ;;
   esac
   shift

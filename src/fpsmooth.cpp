@@ -187,6 +187,8 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
       std::cerr << ", displacement bound " << std::setprecision(6) << result.displacement_bound;
     if(std::isfinite(result.rms_displacement_bound))
       std::cerr << ", rms displacement bound " << std::setprecision(6) << result.rms_displacement_bound;
+    if(result.folded_faces > 0)
+      std::cerr << ", " << result.folded_faces << " folded faces untangled";
     if(result.noise_level > 0 || (result.iterations == 0 && o.iterations > 0))
       std::cerr << " (estimated noise level " << std::setprecision(6) << result.noise_level << ")";
     std::cerr << " -> " << out << "\n";
@@ -348,6 +350,10 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     ->check(CLI::Range(1u, 1000u));
   smooth->add_option("--tangential", sr.tangential,
                      "tangential smoothing after each vertex update (default 0.02; 0 is the paper's update)")
+    ->check(finite_number(0, 1));
+  smooth->add_option("--untangle", sr.fold_untangling,
+                     "tangential smoothing at faces folded against their neighbours, whose targets become their "
+                     "neighbours' (default 0.25; 0: none, the paper's update)")
     ->check(finite_number(0, 1));
   smooth->add_option("--spatial-sigma", sr.spatial_sigma,
                      "sigma of the bilateral and guided filters' centroid-distance weight (default: automatic)")

@@ -9,6 +9,7 @@
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/face_statistics_block.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/fold_untangling.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/guided_filter.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/locality.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/mesh_triangles.h>
@@ -304,6 +305,100 @@ TEST(GuidedFilterZhang2015, WeighsByAreaCentroidDistanceAndGuidanceDistance)
   const fps::Vec3 expected =
     fps::normalized_or_zero(1.0 * normals[0] + 2.0 * normals[1] + 0.5 * normals[2] + w3 * normals[3], 0);
   EXPECT_NEAR(fps::length(one_side - expected), 0.0, 1e-12);
+}
+
+namespace {
+
+// A flat n x n grid with its middle vertex pushed sideways by 1.5 cells, past its
+// neighbour: some of its triangles turn over in the plane (normal -z).
+Soup grid_with_a_fold(int n)
+{
+  Soup soup = grid(n);
+  soup.points[std::size_t((n / 2) * (n + 1) + n / 2)][0] += 1.5 / n;
+  return soup;
+}
+
+fps::Face_geometry geometry_of(const Soup& soup)
+{
+  std::vector<fps::Triangle> triangles;
+  for(const auto& t : soup.triangles)
+    triangles.push_back({fps::Index(t[0]), fps::Index(t[1]), fps::Index(t[2])});
+  std::vector<fps::Vec3> positions;
+  for(const auto& p : soup.points)
+    positions.push_back({p[0], p[1], p[2]});
+  fps::Face_geometry geometry;
+  fps::compute_face_geometry<CGAL::Sequential_tag>(triangles, positions, geometry);
+  return geometry;
+}
+
+std::size_t faces_facing_down(const Mesh& mesh)
+{
+  std::size_t down = 0;
+  for(auto f : faces(mesh))
+    down += PMP::compute_face_normal(f, mesh).z() < 0;
+  return down;
+}
+
+} // namespace
+
+// Fold untangling, step 1: exactly the faces turned over (normal -z in a flat grid) are
+// flagged, and none of the grid before the push.
+TEST(FoldUntangling, FlagsTheFacesTurnedOverInTheTangentPlane)
+{
+  for(const Soup& soup : {grid(8), grid_with_a_fold(8)})
+  {
+    const Mesh mesh = to_mesh<Mesh>(soup);
+    const auto n = PMP::compute_face_neighborhoods(mesh);
+    const fps::Face_geometry geometry = geometry_of(soup);
+    std::vector<unsigned char> folded;
+    const std::size_t count = fps::flag_folded_faces<CGAL::Sequential_tag>(n.rows(), geometry, folded);
+    std::size_t down = 0;
+    for(std::size_t t = 0; t < folded.size(); ++t)
+    {
+      EXPECT_EQ(bool(folded[t]), geometry.normals[t].z < 0) << "face " << t;
+      down += geometry.normals[t].z < 0;
+    }
+    EXPECT_EQ(count, down);
+  }
+  EXPECT_GT(faces_facing_down(to_mesh<Mesh>(grid_with_a_fold(8))), 0u);
+}
+
+// Step 2: a folded face takes the unit area-weighted mean of its unfolded neighbours'
+// targets; a folded face with no unfolded neighbour and the unfolded faces keep theirs.
+TEST(FoldUntangling, FoldedFacesTakeTheAreaWeightedTargetOfTheirUnfoldedNeighbours)
+{
+  fps::Compressed_rows rows;
+  const std::vector<std::vector<fps::Index>> neighbors{{1, 2, 3}, {0, 2}, {0, 1}, {0}};
+  for(const auto& row : neighbors)
+    rows.push_row(row.begin(), row.end());
+  fps::Face_geometry geometry;
+  geometry.resize(4);
+  geometry.areas = {1.0, 1.0, 3.0, 1.0};
+  const std::vector<unsigned char> folded{1, 0, 0, 1};
+  std::vector<fps::Vec3> targets{{0, 0, -1}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}};
+  const std::vector<fps::Vec3> before = targets;
+  fps::give_folded_faces_their_neighbors_target<CGAL::Sequential_tag>(rows, geometry, folded, targets);
+  const fps::Vec3 expected = unit_vector(3, 0, 1); // 1 x (0, 0, 1) + 3 x (1, 0, 0); face 3 is folded
+  EXPECT_NEAR(fps::length(targets[0] - expected), 0.0, 1e-15);
+  for(int t : {1, 2, 3})
+    EXPECT_EQ(fps::length(targets[t] - before[t]), 0.0) << "face " << t;
+}
+
+// Step 3, through the library: moving vertices along normals only (eqs. 4-5) cannot turn
+// the fold back; the tangential relaxation at folded faces does.
+TEST(FoldUntangling, TurnsAFoldBackWhereMovingAlongNormalsCannot)
+{
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto free_moves =
+    PMP::denoising_parameters::displacement_bound(inf).rms_displacement_bound(inf).tangential_smoothing(0.0);
+  Mesh along_normals = to_mesh<Mesh>(grid_with_a_fold(8)), untangled = along_normals;
+  const std::size_t down = faces_facing_down(along_normals);
+  PMP::feature_preserving_smoothing(along_normals, free_moves.fold_untangling(0.0));
+  const PMP::Feature_preserving_smoothing_result result =
+    PMP::feature_preserving_smoothing(untangled, free_moves.fold_untangling(0.25));
+  EXPECT_EQ(faces_facing_down(along_normals), down);
+  EXPECT_EQ(faces_facing_down(untangled), 0u);
+  EXPECT_EQ(result.folded_faces, down);
 }
 
 TEST(AngleMedianFilterEq1, PicksTheCentralNormal)
@@ -713,7 +808,7 @@ TEST(FeaturePreservingFilters, CleanCubeCornerIsAFixedPointOfTheFeatureAndBilate
   // the filters themselves, with no displacement bound (which alone keeps a clean mesh)
   // and the paper's vertex update (the tangential relaxation evens out the triangles)
   const auto unbounded =
-    PMP::denoising_parameters::displacement_bound(std::numeric_limits<double>::infinity()).tangential_smoothing(0.0);
+    PMP::denoising_parameters::displacement_bound(std::numeric_limits<double>::infinity()).tangential_smoothing(0.0).fold_untangling(0.0);
   PMP::feature_preserving_smoothing(feature, unbounded);
   // the automatic range sigma of a clean mesh is 0: the bilateral filter keeps it too
   PMP::feature_preserving_smoothing(bilateral, unbounded.normal_filter(PMP::Normal_filter::BILATERAL));

@@ -192,7 +192,7 @@ TEST(FeaturePreservingSmoothing, TwoNormalPassesFilterTheFilteredNormals)
   fpsmooth::Mesh library = cube.noisy, blocks = cube.noisy;
   PMP::feature_preserving_smoothing(
     library,
-    dp::normal_filter(PMP::Normal_filter::MEAN).normal_filter_iterations(2).tangential_smoothing(0.0).number_of_iterations(1));
+    dp::normal_filter(PMP::Normal_filter::MEAN).normal_filter_iterations(2).tangential_smoothing(0.0).fold_untangling(0.0).number_of_iterations(1));
   auto normals = blocks.add_property_map<fpsmooth::Mesh::Face_index, Vector>("f:n").first;
   auto once = blocks.add_property_map<fpsmooth::Mesh::Face_index, Vector>("f:1").first;
   auto twice = blocks.add_property_map<fpsmooth::Mesh::Face_index, Vector>("f:2").first;
@@ -220,14 +220,39 @@ TEST(FeaturePreservingSmoothing, TangentialSmoothingHelpsAgainstNoiseInRandomDir
   const fpsmooth::Mesh clean = fpsmooth::make_grid_cube(16);
   fpsmooth::Mesh noisy = clean;
   fpsmooth::add_gaussian_noise(noisy, 0.3, fpsmooth::median_edge_length(clean), 3, fpsmooth::Noise_direction::RANDOM);
-  fpsmooth::Mesh plain = noisy, zero = noisy, tangential = noisy;
+  fpsmooth::Mesh plain = noisy, given = noisy, zero = noisy, tangential = noisy;
   PMP::feature_preserving_smoothing(plain);
-  PMP::feature_preserving_smoothing(zero, dp::tangential_smoothing(0.0));
-  PMP::feature_preserving_smoothing(tangential, dp::tangential_smoothing(0.02));
-  EXPECT_EQ(positions(tangential), positions(plain)); // the default, bit for bit
+  PMP::feature_preserving_smoothing(given, dp::tangential_smoothing(0.02));
+  EXPECT_EQ(positions(given), positions(plain)); // the default, bit for bit
+  // the relaxation alone, without the fold untangling
+  PMP::feature_preserving_smoothing(zero, dp::tangential_smoothing(0.0).fold_untangling(0.0));
+  PMP::feature_preserving_smoothing(tangential, dp::tangential_smoothing(0.02).fold_untangling(0.0));
   EXPECT_LT(normal_error(clean, tangential), 0.8 * normal_error(clean, zero))
     << normal_error(clean, zero) << " -> " << normal_error(clean, tangential);
   EXPECT_TRUE(all_finite(tangential));
+}
+
+// Noise in random directions turns triangles over; the fold untangling of the default
+// call (0.25) turns most back and lowers the error.
+TEST(FeaturePreservingSmoothing, FoldUntanglingHelpsAgainstNoiseInRandomDirections)
+{
+  const fpsmooth::Mesh clean = fpsmooth::make_grid_cube(16);
+  fpsmooth::Mesh noisy = clean;
+  fpsmooth::add_gaussian_noise(noisy, 0.6, fpsmooth::median_edge_length(clean), 3, fpsmooth::Noise_direction::RANDOM);
+  fpsmooth::Mesh plain = noisy, none = noisy;
+  PMP::feature_preserving_smoothing(plain);
+  PMP::feature_preserving_smoothing(none, dp::fold_untangling(0.0));
+  auto folded = [&](const fpsmooth::Mesh& m) {
+    std::size_t count = 0;
+    for(auto f : faces(clean))
+      count += PMP::compute_face_normal(f, clean) * PMP::compute_face_normal(f, m) < 0;
+    return count;
+  };
+  EXPECT_GT(folded(noisy), 0u);
+  EXPECT_LT(folded(plain), folded(none)) << folded(none) << " -> " << folded(plain);
+  EXPECT_LT(normal_error(clean, plain), normal_error(clean, none))
+    << normal_error(clean, none) << " -> " << normal_error(clean, plain);
+  EXPECT_TRUE(all_finite(plain));
 }
 
 TEST(FeaturePreservingSmoothing, ConstrainedVerticesStayPut)
@@ -612,6 +637,7 @@ TEST(PaperMethodPin, LibraryMatchesTheTranscribedEquations)
   const auto paper_method = dp::normal_filter(PMP::Normal_filter::FEATURE_WEIGHTED)
                               .normal_filter_iterations(1)
                               .tangential_smoothing(0.0)
+                              .fold_untangling(0.0)
                               .displacement_bound(std::numeric_limits<double>::infinity());
   const Noisy_cube cube(4, 0.3, 5);
   const Soup soup = soup_of(cube.noisy);

@@ -20,14 +20,15 @@ __all__ = ["smooth", "feature_measure", "add_noise", "compare"]
 
 def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None, tangential=None,
            vertex_steps=None, tolerance=None, constrained=None, sharp_angle=None, faces=None, threads=1,
-           spatial_sigma=None, range_sigma=None, displacement_bound=None, rms_displacement_bound=None):
+           spatial_sigma=None, range_sigma=None, displacement_bound=None, rms_displacement_bound=None,
+           untangle=None):
     """Smooth a triangle mesh, keeping its sharp edges and corners.
 
     Filters the face normals over 1-ring face neighbourhoods and moves the vertices to fit
     them, ``iterations`` times. With every argument left out this is the library's default
     call, ``PMP::feature_preserving_smoothing(mesh)``: 30 iterations of two feature-weighted
-    filter passes and one vertex update with tangential relaxation 0.02, the automatic
-    sigma, no vertex moving farther than
+    filter passes and one vertex update with tangential relaxation 0.02 (0.25 at folded
+    faces), the automatic sigma, no vertex moving farther than
     4 times the noise level estimated from the input, and a stop once the vertices have
     moved 1.5 times that level in root mean square (so a clean mesh comes back unchanged).
     An argument left out (None) takes the library's default.
@@ -43,6 +44,9 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
         1 for the others; the paper's method is 1)
     tangential : float in [0, 1], tangential relaxation after each vertex update (default
         0.02; 0 is the paper's update)
+    untangle : float in [0, 1], tangential relaxation at faces folded against their
+        neighbours, whose targets become their neighbours' (default 0.25; 0: none, as in
+        the paper)
     vertex_steps : int, vertex-update steps per normal pass (default 10 for "guided",
         1 for the others)
     tolerance : float >= 0, stop when no vertex moved more than this many mean edge
@@ -71,7 +75,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
                    tangential=tangential, vertex_steps=vertex_steps, tolerance=tolerance, constrained=constrained,
                    sharp_angle=sharp_angle, faces=faces, threads=threads, spatial_sigma=spatial_sigma,
                    range_sigma=range_sigma, displacement_bound=displacement_bound,
-                   rms_displacement_bound=rms_displacement_bound)
+                   rms_displacement_bound=rms_displacement_bound, untangle=untangle)
 
 
 def feature_measure(V, F):

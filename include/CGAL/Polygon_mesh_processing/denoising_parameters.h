@@ -62,6 +62,7 @@ struct Feature_preserving_smoothing_result
   double noise_level = 0;      ///< the estimated noise level of the input, a length (0 when `displacement_bound` was given)
   double displacement_bound = 0; ///< the largest distance a vertex was allowed to move (given or automatic)
   double rms_displacement_bound = 0; ///< the largest root mean square distance of the vertices from their input positions (given or automatic)
+  std::size_t folded_faces = 0; ///< faces of the input folded against their neighbours (counted when `fold_untangling` > 0)
 };
 
 /// Tags of the package's own named parameters. They live here, not in
@@ -83,6 +84,8 @@ enum spatial_sigma_t { spatial_sigma /**< the tag's only value */ };
 enum range_sigma_t { range_sigma /**< the tag's only value */ };
 /// tag of the named parameter `tangential_smoothing`
 enum tangential_smoothing_t { tangential_smoothing /**< the tag's only value */ };
+/// tag of the named parameter `fold_untangling`
+enum fold_untangling_t { fold_untangling /**< the tag's only value */ };
 /// tag of the named parameter `displacement_bound`
 enum displacement_bound_t { displacement_bound /**< the tag's only value */ };
 /// tag of the named parameter `rms_displacement_bound`
@@ -105,6 +108,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
   X(CGAL::Polygon_mesh_processing::denoising_np::spatial_sigma_t, spatial_sigma)         \
   X(CGAL::Polygon_mesh_processing::denoising_np::range_sigma_t, range_sigma)             \
   X(CGAL::Polygon_mesh_processing::denoising_np::tangential_smoothing_t, tangential_smoothing) \
+  X(CGAL::Polygon_mesh_processing::denoising_np::fold_untangling_t, fold_untangling)     \
   X(CGAL::Polygon_mesh_processing::denoising_np::displacement_bound_t, displacement_bound) \
   X(CGAL::Polygon_mesh_processing::denoising_np::rms_displacement_bound_t, rms_displacement_bound) \
   X(CGAL::Polygon_mesh_processing::denoising_np::face_feature_measure_map_t,             \
@@ -130,7 +134,8 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 /// Its members, each taking the parameter's value and returning the longer chain, are
 /// the package's `sigma()`, `normal_filter()`, `vertex_update_iterations()`,
 /// `convergence_tolerance()`, `normal_filter_iterations()`, `spatial_sigma()`,
-/// `range_sigma()`, `tangential_smoothing()`, `displacement_bound()`, `rms_displacement_bound()` and
+/// `range_sigma()`, `tangential_smoothing()`, `fold_untangling()`, `displacement_bound()`,
+/// `rms_displacement_bound()` and
 /// `face_feature_measure_map()`, and CGAL's
 /// `number_of_iterations()`, `vertex_point_map()`, `geom_traits()`,
 /// `vertex_is_constrained_map()`, `edge_is_constrained_map()`, `face_index_map()`,

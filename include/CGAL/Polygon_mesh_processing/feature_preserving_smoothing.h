@@ -49,7 +49,9 @@ namespace Polygon_mesh_processing {
 /// mean square distance of the vertices from their input positions reaches
 /// `rms_displacement_bound`, by default 1.5 times that level: a mesh without noise comes
 /// back as it went in (with `iterations` 0), a noisy one is smoothed only as far as its
-/// noise explains. The paper's method lets vertices move freely (`displacement_bound(infinity)`).
+/// noise explains. Faces folded over by the noise are turned back (`fold_untangling`). The
+/// paper's method lets vertices move freely (`displacement_bound(infinity)`) and has
+/// neither `tangential_smoothing` nor `fold_untangling`.
 /// Only vertices move whose faces all belong to `faces` and that are not constrained;
 /// border vertices move too (along face normals only, so a border never shrinks inward).
 ///
@@ -115,6 +117,17 @@ namespace Polygon_mesh_processing {
 ///     \cgalParamDefault{`0.02` (measured in doc/results.md: 6% less error than 0 over the benchmark, and
 ///                       far fewer faces folded over); `0` is the paper's vertex update}
 ///     \cgalParamExtra{larger values round sharp edges}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{fold_untangling}
+///     \cgalParamDescription{the tangential relaxation weight, instead of `tangential_smoothing` when larger,
+///                           of the vertices of faces folded against their neighbours (whose normal points
+///                           away from the area-weighted sum of their neighbourhood's normals); such a
+///                           face's target becomes the area-weighted mean of its unfolded neighbours'
+///                           targets. Noise in random directions turns triangles over in the tangent
+///                           plane, and moving vertices along normals can never turn them back}
+///     \cgalParamType{double}
+///     \cgalParamDefault{`0.25` (measured in doc/results.md); `0`: none, as in the paper}
+///     \cgalParamExtra{the per-iteration cost is one more pass over the neighbourhoods}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{displacement_bound}
 ///     \cgalParamDescription{no vertex ends farther than this distance from where it was: the

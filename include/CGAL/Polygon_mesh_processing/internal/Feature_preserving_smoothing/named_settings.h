@@ -22,6 +22,10 @@ namespace Feature_preserving_smoothing {
 // (doc/results.md, "Tangential relaxation by default").
 constexpr double default_tangential_smoothing = 0.02;
 
+// The tangential relaxation of the default call at folded faces (doc/results.md, "Fold
+// untangling").
+constexpr double default_fold_untangling = 0.25;
+
 // The settings of the smoothing loop that the named parameters `np` of a call of
 // feature_preserving_smoothing() ask for (the property maps aside).
 template <typename NamedParameters>
@@ -40,6 +44,8 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
   settings.spatial_sigma = optional_parameter(get_parameter(np, denoising_np::spatial_sigma));
   settings.tangential =
     parameter_or(get_parameter(np, denoising_np::tangential_smoothing), default_tangential_smoothing);
+  settings.fold_untangling =
+    parameter_or(get_parameter(np, denoising_np::fold_untangling), default_fold_untangling);
   settings.range_sigma = optional_parameter(get_parameter(np, denoising_np::range_sigma));
   settings.displacement_bound = optional_parameter(get_parameter(np, denoising_np::displacement_bound));
   settings.rms_displacement_bound = optional_parameter(get_parameter(np, denoising_np::rms_displacement_bound));

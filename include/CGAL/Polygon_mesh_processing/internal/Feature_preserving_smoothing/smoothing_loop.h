@@ -7,6 +7,7 @@
 #include <CGAL/Polygon_mesh_processing/denoising_parameters.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/face_geometry.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/filter_pass.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/fold_untangling.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/guided_filter.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/noise_estimate.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vertex_update.h>
@@ -33,6 +34,7 @@ struct Smoothing_settings
   unsigned int normal_passes = 1; // filter passes per vertex update (Sun et al. 2007 run several; the paper 1)
   unsigned int vertex_steps = 1;
   double tangential = 0;                    // tangential relaxation per vertex update (0: the paper's update)
+  double fold_untangling = 0;               // tangential relaxation at folded faces (0: no fold untangling)
   std::optional<double> spatial_sigma;      // bilateral filter: centroid-distance sigma
   std::optional<double> range_sigma;        // bilateral filter: normal-difference sigma
   std::optional<double> displacement_bound; // largest distance a vertex may move from its input position
@@ -70,6 +72,7 @@ struct Iteration_buffers
   std::vector<double> squared_moves;  // per vertex, for the largest move
   std::vector<Vec3> input_positions;  // where the vertices were, when their moves are bounded
   Guidance_buffers guidance;          // the guided filter's patches and guidance normals
+  std::vector<unsigned char> folded;  // per face, whether it is folded (fold untangling)
 };
 
 // The displacement bounds of the call, each the one given or the automatic one from the
@@ -196,7 +199,18 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
       outcome.sigma = automatic_sigma(measures, geometry.normals);
     if(it == 0 && (settings.filter == Normal_filter::BILATERAL || settings.filter == Normal_filter::GUIDED))
       choose_bilateral_sigmas(settings, neighbors, geometry, outcome);
+    const bool untangle = settings.fold_untangling > 0.0;
+    if(untangle)
+    {
+      const std::size_t folded = flag_folded_faces<ConcurrencyTag>(neighbors, geometry, buffers.folded);
+      if(it == 0)
+        outcome.folded_faces = folded;
+    }
     filter_normals<ConcurrencyTag>(settings, wm.triangles, neighbors, outcome, buffers, measures);
+    if(untangle)
+      give_folded_faces_their_neighbors_target<ConcurrencyTag>(neighbors, geometry, buffers.folded, buffers.targets);
+    const Tangential_weights weights{settings.tangential, settings.fold_untangling,
+                                     untangle ? &buffers.folded : nullptr};
     double largest_move = 0;
     for(unsigned int step = 0; step < settings.vertex_steps; ++step)
     {
@@ -204,7 +218,7 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
         compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry);
       largest_move = fit_vertices_to_targets<ConcurrencyTag>(wm.positions, wm.is_fixed, wm.vertex_faces, geometry,
                                                              buffers.targets, buffers.new_positions,
-                                                             buffers.squared_moves, settings.tangential, limit);
+                                                             buffers.squared_moves, weights, limit);
       wm.positions.swap(buffers.new_positions);
     }
     outcome.iterations = it + 1;

@@ -31,17 +31,29 @@ inline Vec3 tangential_relaxation(const Vec3& p, const Vec3& weighted_centroids,
   return lambda * (d - dot(d, n) * n);
 }
 
+// The weights of the tangential relaxation in a vertex update: `everywhere` for every
+// vertex, and `at_folds` instead when it is larger for the vertices of the faces flagged
+// in `folded` (fold untangling, step 3; no flags: none).
+struct Tangential_weights
+{
+  double everywhere = 0;
+  double at_folds = 0;
+  const std::vector<unsigned char>* folded = nullptr;
+};
+
 // eqs. 4-5 for one vertex P: P' = P + (1 / sum A(T)) sum_T A(T) [PC . m(T)] m(T) over
 // the faces T around P that are not degenerate and have a target normal m(T); P stays
-// where it is when there is none. With `tangential` > 0, the tangential relaxation
-// above is added, its sums taken in the same walk over the faces.
+// where it is when there is none. With a tangential weight > 0, the tangential
+// relaxation above is added, its sums taken in the same walk over the faces.
 inline Vec3 fitted_position(const Vec3& p, Index_span incident_faces, const Face_geometry& geometry,
-                            const std::vector<Vec3>& targets, double tangential = 0.0)
+                            const std::vector<Vec3>& targets, const Tangential_weights& weights = {})
 {
   Vec3 displacement, weighted_centroids, weighted_normals;
   double total_area = 0.0;
+  bool at_fold = false;
   for(Index t : incident_faces)
   {
+    at_fold = at_fold || (weights.folded && (*weights.folded)[t]);
     const Vec3& m = targets[t];
     const double area = geometry.areas[t];
     if(area == 0.0 || is_zero(m))
@@ -55,9 +67,9 @@ inline Vec3 fitted_position(const Vec3& p, Index_span incident_faces, const Face
   if(!(total_area > 0.0))
     return p;
   const Vec3 fitted = p + (1.0 / total_area) * displacement; // eq. 4
-  return tangential > 0.0
-           ? fitted + tangential_relaxation(p, weighted_centroids, weighted_normals, total_area, tangential)
-           : fitted;
+  const double lambda = at_fold ? (std::max)(weights.everywhere, weights.at_folds) : weights.everywhere;
+  return lambda > 0.0 ? fitted + tangential_relaxation(p, weighted_centroids, weighted_normals, total_area, lambda)
+                      : fitted;
 }
 
 // How far vertices may end from where they started (the displacement bound): no
@@ -78,7 +90,7 @@ inline Vec3 within_bound(const Vec3& p, const Vec3& anchor, double bound)
 }
 
 // One Jacobi step of the vertex update: every new position from the old ones, with the
-// tangential relaxation when `tangential` > 0, held within `limit`. Fixed vertices keep
+// tangential relaxation of `weights`, held within `limit`. Fixed vertices keep
 // their position. Returns the largest distance a vertex moved; `move` is scratch for
 // the squared moves.
 template <typename ConcurrencyTag>
@@ -86,7 +98,7 @@ double fit_vertices_to_targets(const std::vector<Vec3>& positions,
                                const std::vector<unsigned char>& is_fixed,
                                const Compressed_rows& vertex_faces, const Face_geometry& geometry,
                                const std::vector<Vec3>& targets, std::vector<Vec3>& new_positions,
-                               std::vector<double>& move, double tangential = 0.0,
+                               std::vector<double>& move, const Tangential_weights& weights = {},
                                const Displacement_limit& limit = {})
 {
   new_positions.resize(positions.size());
@@ -96,7 +108,7 @@ double fit_vertices_to_targets(const std::vector<Vec3>& positions,
     {
       new_positions[v] = is_fixed[v] ? positions[v]
                                      : fitted_position(positions[v], vertex_faces.row(v), geometry, targets,
-                                                       tangential);
+                                                       weights);
       if(limit.anchors)
         new_positions[v] = within_bound(new_positions[v], (*limit.anchors)[v], limit.bound);
       move[v] = squared_length(new_positions[v] - positions[v]);

@@ -1,0 +1,86 @@
+// Copyright (c) 2026 The fpsmooth developers.
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_FOLD_UNTANGLING_H
+#define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_FOLD_UNTANGLING_H
+
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compressed_rows.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/face_geometry.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/parallel_for.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
+
+#include <algorithm>
+#include <vector>
+
+namespace CGAL {
+namespace Polygon_mesh_processing {
+namespace internal {
+namespace Feature_preserving_smoothing {
+
+// Fold untangling (doc/algorithm.md, "Fold untangling"). Noise in random directions
+// turns triangles over: a vertex pushed sideways past the opposite edge of one of its
+// triangles flips that triangle in the tangent plane. The feature-aware filters keep
+// such a normal (it looks like a feature), and moving vertices along normals (eqs. 4-5)
+// can flatten the triangle but never turn it back. So the loop
+//   1. flags the folded faces,
+//   2. gives each its neighbours' consensus as its target, and
+//   3. relaxes the vertices of folded faces tangentially with a larger weight, which
+//      moves them back inside their 1-ring.
+
+// Step 1: face T is folded when its normal points away from the area-weighted sum of
+// the normals of its neighbourhood N(T): n(T) . sum_{U in N(T)} A(U) n(U) < 0. A
+// degenerate face (zero normal) is not folded. Returns the number of folded faces.
+// (Also asking that T point away from two of the faces it shares an edge with, to
+// spare the faces of thin blades, did worse overall: doc/results.md.)
+template <typename ConcurrencyTag>
+std::size_t flag_folded_faces(const Compressed_rows& neighbors, const Face_geometry& geometry,
+                              std::vector<unsigned char>& folded)
+{
+  folded.resize(neighbors.number_of_rows());
+  parallel_for<ConcurrencyTag>(neighbors.number_of_rows(), [&](std::size_t first, std::size_t last) {
+    for(std::size_t t = first; t < last; ++t)
+    {
+      Vec3 around;
+      for(Index u : neighbors.row(t))
+        around += geometry.areas[u] * geometry.normals[u];
+      folded[t] = dot(geometry.normals[t], around) < 0.0;
+    }
+  });
+  return std::size_t(std::count(folded.begin(), folded.end(), 1));
+}
+
+// Step 2: the target of every folded face becomes the unit area-weighted mean of the
+// targets of its neighbours that are not folded (it stays when there is none, or when
+// they cancel). Only folded targets change and only unfolded ones are read, so the
+// result does not depend on the order or the threads.
+template <typename ConcurrencyTag>
+void give_folded_faces_their_neighbors_target(const Compressed_rows& neighbors, const Face_geometry& geometry,
+                                              const std::vector<unsigned char>& folded, std::vector<Vec3>& targets)
+{
+  parallel_for<ConcurrencyTag>(neighbors.number_of_rows(), [&](std::size_t first, std::size_t last) {
+    for(std::size_t t = first; t < last; ++t)
+    {
+      if(!folded[t])
+        continue;
+      Vec3 consensus;
+      double total_area = 0.0;
+      for(Index u : neighbors.row(t))
+      {
+        if(folded[u] || is_zero(targets[u]))
+          continue;
+        consensus += geometry.areas[u] * targets[u];
+        total_area += geometry.areas[u];
+      }
+      const Vec3 unit = normalized_or_zero(consensus, min_normal_length * total_area);
+      if(!is_zero(unit))
+        targets[t] = unit;
+    }
+  });
+}
+
+} // namespace Feature_preserving_smoothing
+} // namespace internal
+} // namespace Polygon_mesh_processing
+} // namespace CGAL
+
+#endif
