@@ -100,10 +100,10 @@ METHODS = {
     "default_rms_unbounded": ("the default without its root mean square displacement bound",
                               fpsmooth_args("--rms-unbounded"), None),
     "feature_3": ("feature-weighted, 3 passes", fpsmooth_args("--filter", "feature", "--normal-passes", "3"), None),
-    "tangential": ("default + tangential smoothing 0.02 (the default's own value now)", fpsmooth_args("--tangential", "0.02"),
-                   None),
     "default_no_tangential": ("the default without its tangential relaxation", fpsmooth_args("--tangential", "0"), None),
     "default_no_untangling": ("the default without its fold untangling", fpsmooth_args("--untangle", "0"), None),
+    "default_no_noise_correction": ("the default without its residual-noise correction",
+                                    fpsmooth_args("--noise-corrections", "0"), None),
     "bilateral": ("bilateral filter (Zheng et al. 2011), automatic sigmas", fpsmooth_args("--filter", "bilateral"),
                   None),
     "bilateral_fixed": ("bilateral filter, range sigma 0.35", fpsmooth_args("--filter", "bilateral", "--range-sigma",
@@ -302,6 +302,7 @@ def markdown(data):
             lines.append("")
     lines += wins(data, methods)
     lines += volume_and_folds(data, methods)
+    lines += ablations(data, methods)
     return "\n".join(lines)
 
 
@@ -314,8 +315,11 @@ def wins(data, methods):
     if not peers or not own or "default" not in methods:
         return []
     lines = ["### The default call against the package's other methods and the peers", "",
-             "| model | case | default | best other method here | best peer | default / best peer |",
-             "|---|---|---:|---|---|---:|"]
+             "Folded: faces more than 90 degrees from the clean normal, mean over the seeds, for the default "
+             "call and the peer that folds fewest.", "",
+             "| model | case | default | best other method here | best peer | default / best peer "
+             "| folded: default / fewest of a peer |",
+             "|---|---|---:|---|---|---:|---:|"]
     for model in data["models"]:
         for c in data["cases"]:
             rows = group(records, model, c)
@@ -324,7 +328,9 @@ def wins(data, methods):
             d = mean_over(rows, "default", "angle")
             o, o_who = min((mean_over(rows, m, "angle"), m) for m in own)
             p, p_who = min((mean_over(rows, m, "angle"), m) for m in peers)
-            lines.append(f"| {model} | {c} | {d:.2f} | {o:.2f} ({o_who}) | {p:.2f} ({p_who}) | {d / p:.2f} |")
+            folded = min(mean_over(rows, m, "flipped") for m in peers)
+            lines.append(f"| {model} | {c} | {d:.2f} | {o:.2f} ({o_who}) | {p:.2f} ({p_who}) | {d / p:.2f} "
+                         f"| {mean_over(rows, 'default', 'flipped'):.1f} / {folded:.1f} |")
     return lines + [""]
 
 
@@ -352,6 +358,36 @@ def volume_and_folds(data, methods):
             folded = mean_over(rows, "default", "flipped")
             p, p_who = min((mean_over(rows, m, "flipped"), m) for m in peers)
             lines.append(f"| {model} | {c} | {volume} | {folded:.1f} | {p:.1f} ({p_who}) |")
+    return lines + [""]
+
+
+ABLATION_GROUPS = [("all cases", CAD_MODELS + ORGANIC_MODELS),
+                   ("regular CAD (fandisk, anchor_dense, mech-holes-shark)", ["fandisk", "anchor_dense", "mech-holes-shark"]),
+                   ("turbine", ["turbine"]), ("thin-triangle CAD (joint, part)", ["joint", "part"]),
+                   ("organic (bunny00, armadillo, elephant)", ORGANIC_MODELS)]
+
+
+def ablations(data, methods):
+    """Per method, the geometric mean over the cases of a group of (its mean error / the
+    paper's method's mean error): below 1 is better than the paper's method."""
+    import math
+    records = data["records"]
+    if "paper" not in methods:
+        return []
+    groups = [(title, [m for m in models if m in data["models"]]) for title, models in ABLATION_GROUPS]
+    groups = [(title, models) for title, models in groups if models]
+    lines = ["### Against the paper's method", "",
+             "Geometric mean over the noise cases of the group of (the method's mean error / the paper's method's), "
+             "the means over the seeds.", "",
+             "| method | " + " | ".join(title for title, _ in groups) + " |", "|---|" + "---:|" * len(groups)]
+    for m in [m for m in methods if m != "noisy"]:
+        cells = []
+        for _, models in groups:
+            logs = [math.log(mean_over(rows, m, "angle") / mean_over(rows, "paper", "angle"))
+                    for model in models for c in data["cases"]
+                    for rows in [group(records, model, c)] if rows and any(m in r["results"] for r in rows)]
+            cells.append(f"{math.exp(sum(logs) / len(logs)):.3f}" if logs else "-")
+        lines.append(f"| `{m}` | " + " | ".join(cells) + " |")
     return lines + [""]
 
 

@@ -11,8 +11,8 @@
 # doc/results/clean_meshes.{json,md}, doc/figures/error_vs_noise.svg and the figures of
 # scripts/figures.sh; a partial run (any other option, e.g. `--seeds 1 --models fandisk`,
 # a quick look) writes its tables into build/quality/ and leaves doc/ alone, unless
-# --update-doc is given. The whole run (9 models, 5 noise cases, 5 seeds, 16 methods)
-# took 40 minutes on 2 cores.
+# --update-doc is given. The whole run (9 models, 5 noise cases, 5 seeds, 23 methods)
+# took 56 minutes on 2 cores (MeshSDFilter included; its runs are the slowest).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build"

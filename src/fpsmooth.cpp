@@ -190,7 +190,12 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
     if(result.folded_faces > 0)
       std::cerr << ", " << result.folded_faces << " folded faces untangled";
     if(result.noise_level > 0 || (result.iterations == 0 && o.iterations > 0))
-      std::cerr << " (estimated noise level " << std::setprecision(6) << result.noise_level << ")";
+    {
+      std::cerr << " (estimated noise level " << std::setprecision(6) << result.noise_level;
+      if(result.residual_noise_level > 0)
+        std::cerr << ", " << result.residual_noise_level << " read on the result";
+      std::cerr << ")";
+    }
     std::cerr << " -> " << out << "\n";
   }
   return 0;
@@ -351,6 +356,10 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
   smooth->add_option("--tangential", sr.tangential,
                      "tangential smoothing after each vertex update (default 0.02; 0 is the paper's update)")
     ->check(finite_number(0, 1));
+  smooth->add_option("--noise-corrections", sr.noise_corrections,
+                     "rounds of the residual-noise correction of the automatic bounds: the noise level read on the "
+                     "result is taken for the clean surface's and subtracted in quadrature (default 2; 0: none)")
+    ->check(CLI::Range(0u, 10u));
   smooth->add_option("--untangle", sr.fold_untangling,
                      "tangential smoothing at faces folded against their neighbours, whose targets become their "
                      "neighbours' (default 0.25; 0: none, the paper's update)")

@@ -47,6 +47,7 @@ auto named_parameters(const Smoothing_request& r)
     .convergence_tolerance(r.tolerance)
     .displacement_bound(r.displacement_bound)
     .rms_displacement_bound(r.rms_displacement_bound)
+    .residual_noise_correction(r.noise_corrections)
     .callback(r.callback);
 }
 

@@ -21,7 +21,7 @@ namespace fpsmooth {
 // (it reaches the library as an empty optional, never as a stand-in value).
 struct Smoothing_request
 {
-  std::optional<unsigned int> iterations, normal_passes, vertex_steps;
+  std::optional<unsigned int> iterations, normal_passes, vertex_steps, noise_corrections;
   std::optional<CGAL::Polygon_mesh_processing::Normal_filter> filter;
   std::optional<double> sigma, spatial_sigma, range_sigma, tangential, fold_untangling, tolerance,
     displacement_bound, rms_displacement_bound;

@@ -79,7 +79,9 @@ TEST(DoNoHarm, TheEstimateReadsTheLevelOfGaussianNoise)
     {
       fpsmooth::Mesh mesh = noisy_grid_cube(level, seed);
       const double edge = fpsmooth::median_edge_length(mesh);
-      const auto result = PMP::feature_preserving_smoothing(mesh, CGAL::parameters::number_of_iterations(1));
+      // the bounds as they follow from the input's estimate, before the residual-noise correction
+      const auto result =
+        PMP::feature_preserving_smoothing(mesh, dp::number_of_iterations(1).residual_noise_correction(0u));
       EXPECT_GT(result.noise_level, 0.7 * level * edge) << level << " " << seed;
       EXPECT_LT(result.noise_level, 1.3 * level * edge) << level << " " << seed;
       EXPECT_DOUBLE_EQ(result.displacement_bound, 4.0 * result.noise_level);
@@ -165,9 +167,40 @@ TEST(DoNoHarm, TheRmsBoundChangesACleanCurvedMeshLess)
   // (measured: 9.2 degrees of normal change without it, 6.7 with it)
   const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");
   fpsmooth::Mesh with_bound = clean, without = clean;
-  const auto result = PMP::feature_preserving_smoothing(with_bound);
+  const auto result = PMP::feature_preserving_smoothing(with_bound, dp::residual_noise_correction(0u));
   PMP::feature_preserving_smoothing(without, dp::rms_displacement_bound(std::numeric_limits<double>::infinity()));
   EXPECT_LE(rms_move(clean, with_bound), result.rms_displacement_bound * (1 + 1e-12));
   EXPECT_LT(fpsmooth::compare_meshes(clean, with_bound).mean_normal_angle_degrees,
             0.85 * fpsmooth::compare_meshes(clean, without).mean_normal_angle_degrees);
+}
+
+// The input's noise estimate also reads the clean surface (the elephant's coarse
+// curvature); the result's estimate, once the noise is gone, reads only that. The bound
+// then follows the difference in quadrature, and a clean curved mesh changes far less
+// (measured: 6.5 degrees of normal change without the correction, 3.3 with it).
+TEST(DoNoHarm, TheResidualNoiseCorrectionTakesTheResultsReadingForTheCleanSurface)
+{
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");
+  fpsmooth::Mesh corrected = clean, uncorrected = clean;
+  const auto result = PMP::feature_preserving_smoothing(corrected);
+  const auto plain = PMP::feature_preserving_smoothing(uncorrected, dp::residual_noise_correction(0u));
+  EXPECT_EQ(plain.residual_noise_level, 0.0);
+  EXPECT_EQ(result.noise_level, plain.noise_level);
+  const double e0 = result.noise_level, e1 = result.residual_noise_level;
+  EXPECT_GT(e1, 0.0);
+  EXPECT_LE(result.rms_displacement_bound, 1.5 * std::sqrt(std::max(0.0, e0 * e0 - e1 * e1)) * (1 + 1e-12));
+  EXPECT_LT(result.rms_displacement_bound, plain.rms_displacement_bound);
+  EXPECT_LE(rms_move(clean, corrected), result.rms_displacement_bound * (1 + 1e-12));
+  EXPECT_LT(fpsmooth::compare_meshes(clean, corrected).mean_normal_angle_degrees,
+            0.6 * fpsmooth::compare_meshes(clean, uncorrected).mean_normal_angle_degrees);
+
+  // on a noisy CAD mesh the result reads little: the smoothing is nearly the same
+  const fpsmooth::Mesh cube = fpsmooth::make_grid_cube(16), noisy = noisy_grid_cube(0.3);
+  fpsmooth::Mesh cube_corrected = noisy, cube_uncorrected = noisy;
+  const auto cube_result = PMP::feature_preserving_smoothing(cube_corrected);
+  PMP::feature_preserving_smoothing(cube_uncorrected, dp::residual_noise_correction(0u));
+  EXPECT_LT(cube_result.residual_noise_level, 0.2 * cube_result.noise_level);
+  EXPECT_NEAR(fpsmooth::compare_meshes(cube, cube_corrected).mean_normal_angle_degrees,
+              fpsmooth::compare_meshes(cube, cube_uncorrected).mean_normal_angle_degrees,
+              0.02 * fpsmooth::compare_meshes(cube, cube_uncorrected).mean_normal_angle_degrees);
 }

@@ -21,7 +21,7 @@ __all__ = ["smooth", "feature_measure", "add_noise", "compare"]
 def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None, tangential=None,
            vertex_steps=None, tolerance=None, constrained=None, sharp_angle=None, faces=None, threads=1,
            spatial_sigma=None, range_sigma=None, displacement_bound=None, rms_displacement_bound=None,
-           untangle=None):
+           untangle=None, noise_corrections=None):
     """Smooth a triangle mesh, keeping its sharp edges and corners.
 
     Filters the face normals over 1-ring face neighbourhoods and moves the vertices to fit
@@ -30,7 +30,8 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
     filter passes and one vertex update with tangential relaxation 0.02 (0.25 at folded
     faces), the automatic sigma, no vertex moving farther than
     4 times the noise level estimated from the input, and a stop once the vertices have
-    moved 1.5 times that level in root mean square (so a clean mesh comes back unchanged).
+    moved 1.5 times that level in root mean square (so a clean mesh comes back unchanged),
+    that level corrected twice by what the estimate still reads on the result.
     An argument left out (None) takes the library's default.
 
     Parameters
@@ -66,6 +67,9 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
         vertices from their input positions reaches this (default: automatic, 1.5 times
         the estimated noise level; none when ``displacement_bound`` is given alone;
         ``float("inf")``: none)
+    noise_corrections : int in [0, 10], rounds of the residual-noise correction of the
+        automatic bounds: the noise level estimated on the result is taken for the clean
+        surface's own and subtracted in quadrature (default 2; 0: none)
 
     Returns
     -------
@@ -75,7 +79,8 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
                    tangential=tangential, vertex_steps=vertex_steps, tolerance=tolerance, constrained=constrained,
                    sharp_angle=sharp_angle, faces=faces, threads=threads, spatial_sigma=spatial_sigma,
                    range_sigma=range_sigma, displacement_bound=displacement_bound,
-                   rms_displacement_bound=rms_displacement_bound, untangle=untangle)
+                   rms_displacement_bound=rms_displacement_bound, untangle=untangle,
+                   noise_corrections=noise_corrections)
 
 
 def feature_measure(V, F):

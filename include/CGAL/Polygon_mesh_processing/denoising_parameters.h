@@ -63,6 +63,7 @@ struct Feature_preserving_smoothing_result
   double displacement_bound = 0; ///< the largest distance a vertex was allowed to move (given or automatic)
   double rms_displacement_bound = 0; ///< the largest root mean square distance of the vertices from their input positions (given or automatic)
   std::size_t folded_faces = 0; ///< faces of the input folded against their neighbours (counted when `fold_untangling` > 0)
+  double residual_noise_level = 0; ///< the noise level estimated on the result, which the residual-noise correction took for the clean surface's own reading (0 when it did not run)
 };
 
 /// Tags of the package's own named parameters. They live here, not in
@@ -86,6 +87,8 @@ enum range_sigma_t { range_sigma /**< the tag's only value */ };
 enum tangential_smoothing_t { tangential_smoothing /**< the tag's only value */ };
 /// tag of the named parameter `fold_untangling`
 enum fold_untangling_t { fold_untangling /**< the tag's only value */ };
+/// tag of the named parameter `residual_noise_correction`
+enum residual_noise_correction_t { residual_noise_correction /**< the tag's only value */ };
 /// tag of the named parameter `displacement_bound`
 enum displacement_bound_t { displacement_bound /**< the tag's only value */ };
 /// tag of the named parameter `rms_displacement_bound`
@@ -111,6 +114,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
   X(CGAL::Polygon_mesh_processing::denoising_np::fold_untangling_t, fold_untangling)     \
   X(CGAL::Polygon_mesh_processing::denoising_np::displacement_bound_t, displacement_bound) \
   X(CGAL::Polygon_mesh_processing::denoising_np::rms_displacement_bound_t, rms_displacement_bound) \
+  X(CGAL::Polygon_mesh_processing::denoising_np::residual_noise_correction_t, residual_noise_correction) \
   X(CGAL::Polygon_mesh_processing::denoising_np::face_feature_measure_map_t,             \
     face_feature_measure_map)
 
@@ -135,7 +139,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 /// the package's `sigma()`, `normal_filter()`, `vertex_update_iterations()`,
 /// `convergence_tolerance()`, `normal_filter_iterations()`, `spatial_sigma()`,
 /// `range_sigma()`, `tangential_smoothing()`, `fold_untangling()`, `displacement_bound()`,
-/// `rms_displacement_bound()` and
+/// `rms_displacement_bound()`, `residual_noise_correction()` and
 /// `face_feature_measure_map()`, and CGAL's
 /// `number_of_iterations()`, `vertex_point_map()`, `geom_traits()`,
 /// `vertex_is_constrained_map()`, `edge_is_constrained_map()`, `face_index_map()`,

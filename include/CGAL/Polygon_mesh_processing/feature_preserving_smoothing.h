@@ -49,7 +49,8 @@ namespace Polygon_mesh_processing {
 /// mean square distance of the vertices from their input positions reaches
 /// `rms_displacement_bound`, by default 1.5 times that level: a mesh without noise comes
 /// back as it went in (with `iterations` 0), a noisy one is smoothed only as far as its
-/// noise explains. Faces folded over by the noise are turned back (`fold_untangling`). The
+/// noise explains, that level corrected afterwards by what the estimate still reads on
+/// the result (`residual_noise_correction`). Faces folded over by the noise are turned back (`fold_untangling`). The
 /// paper's method lets vertices move freely (`displacement_bound(infinity)`) and has
 /// neither `tangential_smoothing` nor `fold_untangling`.
 /// Only vertices move whose faces all belong to `faces` and that are not constrained;
@@ -148,6 +149,18 @@ namespace Polygon_mesh_processing {
 ///                       automatic too; none when `displacement_bound` is given and this is not;
 ///                       `std::numeric_limits<double>::infinity()`: none}
 ///     \cgalParamExtra{the per-iteration cost is one pass over the vertices}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{residual_noise_correction}
+///     \cgalParamDescription{rounds of the residual-noise correction of the automatic root mean square
+///                           bound: after the loop, the noise level estimated on the result (which the
+///                           estimator reads on a clean but coarse, curved surface too) is taken for the
+///                           clean surface's own reading and subtracted in quadrature from the input's
+///                           estimate; the bound becomes 1.5 times the difference and the result's
+///                           displacements are scaled onto it when farther. Each round reads the result
+///                           the one before left}
+///     \cgalParamType{unsigned int}
+///     \cgalParamDefault{`2` (measured in doc/results.md); `0`: none. Only with both bounds automatic}
+///     \cgalParamExtra{each round costs about one iteration (a noise estimate)}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_update_iterations}
 ///     \cgalParamDescription{Jacobi vertex-update steps per normal-filter pass, with the same target normals}

@@ -26,6 +26,10 @@ constexpr double default_tangential_smoothing = 0.02;
 // untangling").
 constexpr double default_fold_untangling = 0.25;
 
+// Rounds of the residual-noise correction of the default call (doc/results.md, "The
+// residual-noise correction").
+constexpr unsigned int default_residual_noise_corrections = 2;
+
 // The settings of the smoothing loop that the named parameters `np` of a call of
 // feature_preserving_smoothing() ask for (the property maps aside).
 template <typename NamedParameters>
@@ -49,6 +53,8 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
   settings.range_sigma = optional_parameter(get_parameter(np, denoising_np::range_sigma));
   settings.displacement_bound = optional_parameter(get_parameter(np, denoising_np::displacement_bound));
   settings.rms_displacement_bound = optional_parameter(get_parameter(np, denoising_np::rms_displacement_bound));
+  settings.noise_corrections = parameter_or(get_parameter(np, denoising_np::residual_noise_correction),
+                                           default_residual_noise_corrections);
   settings.tolerance = parameter_or(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
   settings.want_measures =
     !parameters::is_default_parameter<NamedParameters, denoising_np::face_feature_measure_map_t>::value;

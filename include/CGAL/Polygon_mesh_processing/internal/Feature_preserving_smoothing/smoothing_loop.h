@@ -39,6 +39,7 @@ struct Smoothing_settings
   std::optional<double> range_sigma;        // bilateral filter: normal-difference sigma
   std::optional<double> displacement_bound; // largest distance a vertex may move from its input position
   std::optional<double> rms_displacement_bound; // largest root mean square distance from the input positions
+  unsigned int noise_corrections = 0;       // rounds of the residual-noise correction of the automatic bound
   double tolerance = 0;                     // relative to the mean edge length; 0: run every iteration
   bool want_measures = false;
   std::function<bool(double)> callback; // told the fraction done after each iteration; false stops
@@ -154,6 +155,35 @@ void filter_normals(const Smoothing_settings& settings, const std::vector<Triang
   }
 }
 
+// The residual-noise correction of the automatic root mean square bound (doc/algorithm.md,
+// "The residual-noise correction"). The input's estimate e0 also reads what the
+// estimator reads on the clean surface (the curvature of a coarse mesh); on the result,
+// whose noise is gone, the estimate e1 reads only that. The two add in quadrature, so the
+// noise is sqrt(e0^2 - e1^2): the bound becomes the factor times that, and the result's
+// displacements from `anchors` are scaled onto it when farther. `rounds` times, each
+// reading the result the one before left. Records e1 of the last round and the bound.
+template <typename ConcurrencyTag>
+void correct_for_residual_noise(unsigned int rounds, Working_arrays& wm, const Compressed_rows& neighbors,
+                                const std::vector<Vec3>& anchors, Iteration_buffers& buffers,
+                                Feature_preserving_smoothing_result& outcome)
+{
+  const double e0 = outcome.noise_level;
+  for(unsigned int round = 0; round < rounds; ++round)
+  {
+    compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, buffers.geometry);
+    const double e1 =
+      estimate_noise_level<ConcurrencyTag>(wm.triangles, wm.positions, neighbors, wm.vertex_faces, buffers.geometry);
+    outcome.residual_noise_level = e1;
+    outcome.rms_displacement_bound =
+      (std::min)(outcome.rms_displacement_bound,
+                 automatic_rms_displacement_bound_factor * std::sqrt((std::max)(0.0, e0 * e0 - e1 * e1)));
+    const double rms = rms_displacement<ConcurrencyTag>(wm.positions, anchors, wm.is_fixed, buffers.squared_moves);
+    if(!(rms > outcome.rms_displacement_bound))
+      break;
+    scale_displacements<ConcurrencyTag>(wm.positions, anchors, outcome.rms_displacement_bound / rms);
+  }
+}
+
 // The iteration of section 3: filter the face normals (steps 1-4), fit the vertices
 // to them (step 5, `vertex_steps` Jacobi steps with the same targets), until
 // `iterations` passes ran or the largest move fell below the tolerance (step 6).
@@ -238,6 +268,10 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
     if(settings.callback && !settings.callback(double(it + 1) / settings.iterations))
       break;
   }
+  const bool automatic_bound = !settings.displacement_bound && !settings.rms_displacement_bound;
+  if(automatic_bound && outcome.iterations > 0 && outcome.noise_level > 0.0)
+    correct_for_residual_noise<ConcurrencyTag>(settings.noise_corrections, wm, neighbors, buffers.input_positions,
+                                               buffers, outcome);
   return outcome;
 }
 
