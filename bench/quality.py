@@ -19,6 +19,7 @@ MeshDenoiser given as --meshsdfilter) are skipped with a note. Run with Debian's
 import argparse
 import hashlib
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -301,16 +302,21 @@ def markdown(data):
                 lines.append(f"| {r['label']} | " + " | ".join(cells) + " |")
             lines.append("")
     lines += wins(data, methods)
-    lines += volume_and_folds(data, methods)
+    lines += volume_changes(data, methods)
     lines += ablations(data, methods)
     return "\n".join(lines)
+
+
+def peers_of(methods):
+    """The peers among `methods` (the methods that need a program of another project)."""
+    return [m for m in methods if m in METHODS and METHODS[m][2]]
 
 
 def wins(data, methods):
     """Per model and case: the default call's error against the best of the package's
     other methods and against the best peer (CGAL, MeshLab, Open3D, MeshSDFilter)."""
     records = data["records"]
-    peers = [m for m in methods if m in METHODS and METHODS[m][2]]
+    peers = peers_of(methods)
     own = [m for m in methods if m in METHODS and not METHODS[m][2] and m != "default"]
     if not peers or not own or "default" not in methods:
         return []
@@ -328,26 +334,21 @@ def wins(data, methods):
             d = mean_over(rows, "default", "angle")
             o, o_who = min((mean_over(rows, m, "angle"), m) for m in own)
             p, p_who = min((mean_over(rows, m, "angle"), m) for m in peers)
-            folded = min(mean_over(rows, m, "flipped") for m in peers)
+            f, f_who = min((mean_over(rows, m, "flipped"), m) for m in peers)
             lines.append(f"| {model} | {c} | {d:.2f} | {o:.2f} ({o_who}) | {p:.2f} ({p_who}) | {d / p:.2f} "
-                         f"| {mean_over(rows, 'default', 'flipped'):.1f} / {folded:.1f} |")
+                         f"| {mean_over(rows, 'default', 'flipped'):.1f} / {f:.1f} ({f_who}) |")
     return lines + [""]
 
 
-def volume_and_folds(data, methods):
-    """Per model and case: the default call's relative volume change (closed models only;
-    the largest magnitude over the seeds) and its faces folded over (more than 90 degrees
-    from the clean normal; mean over the seeds) against the fewest any peer folds."""
+def volume_changes(data, methods):
+    """Per closed model and case: the default call's relative volume change, the largest
+    magnitude over the seeds."""
     records = data["records"]
-    peers = [m for m in methods if m in METHODS and METHODS[m][2]]
-    if "default" not in methods or not peers:
+    if "default" not in methods:
         return []
-    lines = ["### Volume change and faces folded over", "",
-             "Volume: the default call's relative volume change, the largest magnitude over the seeds "
-             "(closed models only, '-' for open ones). Folded: faces whose normal ends more than 90 degrees "
-             "from the clean mesh's, mean over the seeds, for the default call and the peer that folds fewest.",
-             "", "| model | case | default: volume change | default: folded | fewest folded by a peer |",
-             "|---|---|---:|---:|---|"]
+    lines = ["### Volume change", "",
+             "The default call's relative volume change, the largest magnitude over the seeds (closed models "
+             "only, '-' for open ones).", "", "| model | case | default: volume change |", "|---|---|---:|"]
     for model in data["models"]:
         for c in data["cases"]:
             rows = [r for r in group(records, model, c) if "default" in r["results"]]
@@ -355,9 +356,7 @@ def volume_and_folds(data, methods):
                 continue
             volumes = [r["results"]["default"].get("volume") for r in rows]
             volume = "-" if any(v is None for v in volumes) else f"{max(volumes, key=abs):+.4f}"
-            folded = mean_over(rows, "default", "flipped")
-            p, p_who = min((mean_over(rows, m, "flipped"), m) for m in peers)
-            lines.append(f"| {model} | {c} | {volume} | {folded:.1f} | {p:.1f} ({p_who}) |")
+            lines.append(f"| {model} | {c} | {volume} |")
     return lines + [""]
 
 
@@ -370,7 +369,6 @@ ABLATION_GROUPS = [("all cases", CAD_MODELS + ORGANIC_MODELS),
 def ablations(data, methods):
     """Per method, the geometric mean over the cases of a group of (its mean error / the
     paper's method's mean error): below 1 is better than the paper's method."""
-    import math
     records = data["records"]
     if "paper" not in methods:
         return []

@@ -62,8 +62,11 @@ struct Feature_preserving_smoothing_result
   double noise_level = 0;      ///< the estimated noise level of the input, a length (0 when `displacement_bound` was given)
   double displacement_bound = 0; ///< the largest distance a vertex was allowed to move (given or automatic)
   double rms_displacement_bound = 0; ///< the largest root mean square distance of the vertices from their input positions (given or automatic)
-  std::size_t folded_faces = 0; ///< faces of the input folded against their neighbours (counted when `fold_untangling` > 0)
-  double residual_noise_level = 0; ///< the noise level estimated on the result, which the residual-noise correction took for the clean surface's own reading (0 when it did not run)
+  /// faces of the input folded against their neighbours (counted when `fold_untangling` > 0)
+  std::size_t folded_faces = 0;
+  /// the noise level estimated on the result, which the residual-noise correction took for
+  /// the clean surface's own reading (0 when the correction did not run)
+  double residual_noise_level = 0;
 };
 
 /// Tags of the package's own named parameters. They live here, not in

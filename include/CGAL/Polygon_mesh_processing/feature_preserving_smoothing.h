@@ -50,9 +50,10 @@ namespace Polygon_mesh_processing {
 /// `rms_displacement_bound`, by default 1.5 times that level: a mesh without noise comes
 /// back as it went in (with `iterations` 0), a noisy one is smoothed only as far as its
 /// noise explains, that level corrected afterwards by what the estimate still reads on
-/// the result (`residual_noise_correction`). Faces folded over by the noise are turned back (`fold_untangling`). The
-/// paper's method lets vertices move freely (`displacement_bound(infinity)`) and has
-/// neither `tangential_smoothing` nor `fold_untangling`.
+/// the result (`residual_noise_correction`). Faces folded over by the noise are turned
+/// back (`fold_untangling`). The paper's method lets vertices move freely
+/// (`displacement_bound(infinity)`) and has neither `tangential_smoothing` nor
+/// `fold_untangling`.
 /// Only vertices move whose faces all belong to `faces` and that are not constrained;
 /// border vertices move too (along face normals only, so a border never shrinks inward).
 ///

@@ -30,8 +30,7 @@ namespace Feature_preserving_smoothing {
 // Step 1: face T is folded when its normal points away from the area-weighted sum of
 // the normals of its neighbourhood N(T): n(T) . sum_{U in N(T)} A(U) n(U) < 0. A
 // degenerate face (zero normal) is not folded. Returns the number of folded faces.
-// (Also asking that T point away from two of the faces it shares an edge with, to
-// spare the faces of thin blades, did worse overall: doc/results.md.)
+// (The variants tried and not kept are in doc/algorithm.md.)
 template <typename ConcurrencyTag>
 std::size_t flag_folded_faces(const Compressed_rows& neighbors, const Face_geometry& geometry,
                               std::vector<unsigned char>& folded)
