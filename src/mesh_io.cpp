@@ -135,11 +135,13 @@ Mesh_file read_mesh_file(const std::string& path)
   {
     file.obj = read_obj_file(path);
     take_points(file.obj->positions);
+    std::vector<std::size_t> polygon;
     for(const auto& face : file.obj->faces)
     {
-      file.polygons.emplace_back();
+      polygon.clear();
       for(const Obj_corner& corner : face)
-        file.polygons.back().push_back(corner.vertex);
+        polygon.push_back(corner.vertex);
+      file.polygons.push_back(polygon);
     }
   }
   else if(extension == ".stl")
@@ -250,12 +252,13 @@ std::vector<Output_face> triangulated_output(const Polygons& polygons, const Wor
 Polygons vertices_of(const std::vector<Output_face>& faces, const Polygons& polygons)
 {
   Polygons result;
-  result.reserve(faces.size());
+  std::vector<std::size_t> polygon;
   for(const Output_face& face : faces)
   {
-    result.emplace_back();
+    polygon.clear();
     for(std::size_t k : face.corners)
-      result.back().push_back(polygons[face.source][k]);
+      polygon.push_back(polygons[face.source][k]);
+    result.push_back(polygon);
   }
   return result;
 }
@@ -413,11 +416,13 @@ void write_mesh_atomically(const Mesh& mesh, const std::string& path)
   for(const Point& p : mesh.points())
     positions.push_back({{p.x(), p.y(), p.z()}});
   Polygons faces;
+  std::vector<std::size_t> face;
   for(auto f : mesh.faces())
   {
-    faces.emplace_back();
+    face.clear();
     for(auto v : vertices_around_face(mesh.halfedge(f), mesh))
-      faces.back().push_back(std::size_t(v));
+      face.push_back(std::size_t(v));
+    faces.push_back(face);
   }
   write_file_atomically(path, [&](const std::string& temporary) {
     if(ext == ".ply")

@@ -103,7 +103,7 @@ Obj_file read_obj_file(const std::string& path)
 }
 
 Obj_file make_obj_file(const std::vector<std::array<double, 3>>& positions,
-                       const std::vector<std::vector<std::size_t>>& faces)
+                       const Face_list& faces)
 {
   Obj_file file;
   file.positions = positions;

@@ -7,6 +7,7 @@
 #ifndef FPSMOOTH_OBJ_FILE_H
 #define FPSMOOTH_OBJ_FILE_H
 
+#include "face_list.h"
 #include "text_lines.h"
 
 #include <array>
@@ -50,7 +51,7 @@ bool write_obj_file(const Obj_file& file, const std::vector<std::array<double, 3
 // An OBJ file of `positions` and `faces` only, as the tool writes a mesh that was not
 // read from an OBJ file.
 Obj_file make_obj_file(const std::vector<std::array<double, 3>>& positions,
-                       const std::vector<std::vector<std::size_t>>& faces);
+                       const Face_list& faces);
 
 // The unit normal of every normal of `file` that face corners use: the area-weighted mean
 // of the normals of the faces whose corners use it, at `positions`; others zero.

@@ -428,7 +428,7 @@ Off_file read_off_file(const std::string& path)
 }
 
 Off_file make_off_file(const std::vector<std::array<double, 3>>& positions,
-                       const std::vector<std::vector<std::size_t>>& faces)
+                       const Face_list& faces)
 {
   Off_file file;
   file.positions = positions;

@@ -8,6 +8,8 @@
 #ifndef FPSMOOTH_OFF_FILE_H
 #define FPSMOOTH_OFF_FILE_H
 
+#include "face_list.h"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -25,7 +27,7 @@ struct Off_file
   bool textures = false;     // ST: texture coordinates last
   std::vector<std::array<double, 3>> positions;
   std::vector<double> weights; // 4OFF: each vertex's w, else empty
-  std::vector<std::vector<std::size_t>> faces;
+  Face_list faces;
 
   // ASCII: every line as written, and where the counts, vertices and faces are
   std::vector<std::string> lines;
@@ -53,7 +55,7 @@ Off_file read_off_file(const std::string& path);
 // An ASCII OFF file of `positions` and `faces` only, as the tool writes a mesh that was
 // not read from an OFF file.
 Off_file make_off_file(const std::vector<std::array<double, 3>>& positions,
-                       const std::vector<std::vector<std::size_t>>& faces);
+                       const Face_list& faces);
 
 // The triangles that take the place of face `face` in an output, each with its colour.
 struct Off_face_triangles

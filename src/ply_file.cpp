@@ -627,27 +627,30 @@ std::vector<std::array<double, 3>> ply_positions(const Ply_file& file)
   return positions;
 }
 
-std::vector<std::vector<std::size_t>> ply_faces(const Ply_file& file)
+Face_list ply_faces(const Ply_file& file)
 {
   const Ply_element& faces = file.elements[file.face_element];
   const Ply_property& list = faces.properties[file.face_list];
-  std::vector<std::vector<std::size_t>> polygons(faces.count);
+  Face_list polygons;
+  polygons.reserve_corners(faces.data.size() / size_of(list.type)); // at least the corners, at most the file's bytes
+  std::vector<std::size_t> polygon;
   for(std::size_t f = 0; f < faces.count; ++f)
   {
     const unsigned char* p = faces.data.data() + faces.offset(f, file.face_list);
-    polygons[f].resize(std::size_t(load(p, list.count_type)));
+    polygon.resize(std::size_t(load(p, list.count_type)));
     p += size_of(list.count_type);
-    for(std::size_t& v : polygons[f])
+    for(std::size_t& v : polygon)
     {
       v = std::size_t(load(p, list.type));
       p += size_of(list.type);
     }
+    polygons.push_back(polygon);
   }
   return polygons;
 }
 
 Ply_file make_ply_file(const std::vector<std::array<double, 3>>& positions,
-                       const std::vector<std::vector<std::size_t>>& faces)
+                       const Face_list& faces)
 {
   Ply_file file;
   file.encoding = Ply_encoding::binary_little_endian;
@@ -724,7 +727,7 @@ void set_ply_vertices(Ply_file& file, const std::vector<std::array<double, 3>>& 
       vertices.set_value(v, n[k], normals[v][k]);
 }
 
-void set_ply_faces(Ply_file& file, const std::vector<std::vector<std::size_t>>& faces,
+void set_ply_faces(Ply_file& file, const Face_list& faces,
                    const std::vector<std::size_t>& source_face)
 {
   const Ply_element& old = file.elements[file.face_element];

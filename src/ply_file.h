@@ -6,6 +6,8 @@
 #ifndef FPSMOOTH_PLY_FILE_H
 #define FPSMOOTH_PLY_FILE_H
 
+#include "face_list.h"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -79,12 +81,12 @@ bool write_ply_file(const Ply_file& file, Ply_encoding encoding, const std::stri
 std::vector<std::array<double, 3>> ply_positions(const Ply_file& file);
 
 // The faces of the face element's items, each its list of vertex indices.
-std::vector<std::vector<std::size_t>> ply_faces(const Ply_file& file);
+Face_list ply_faces(const Ply_file& file);
 
 // A PLY file of `positions` and `faces` only, as the tool writes a mesh that was not read
 // from a PLY file: double x, y, z and a list of int vertex indices.
 Ply_file make_ply_file(const std::vector<std::array<double, 3>>& positions,
-                       const std::vector<std::vector<std::size_t>>& faces);
+                       const Face_list& faces);
 
 // Whether the vertex element has normals: real scalar properties nx, ny and nz.
 bool has_ply_vertex_normals(const Ply_file& file);
@@ -96,7 +98,7 @@ void set_ply_vertices(Ply_file& file, const std::vector<std::array<double, 3>>& 
 
 // Replaces the faces with `faces`, face k taking every other property (colour, ...) of
 // the file's face `source_face[k]`; the header's face count follows.
-void set_ply_faces(Ply_file& file, const std::vector<std::vector<std::size_t>>& faces,
+void set_ply_faces(Ply_file& file, const Face_list& faces,
                    const std::vector<std::size_t>& source_face);
 
 // Whether the file holds anything but x, y, z and the faces' vertex indices.

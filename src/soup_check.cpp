@@ -11,13 +11,12 @@
 namespace fpsmooth {
 namespace {
 
-using Polygons = std::vector<std::vector<std::size_t>>;
-
-bool has_repeated_vertex(const std::vector<std::size_t>& polygon)
+template <typename Polygon>
+bool has_repeated_vertex(const Polygon& polygon)
 {
   if(polygon.size() == 3)
     return polygon[0] == polygon[1] || polygon[1] == polygon[2] || polygon[0] == polygon[2];
-  std::vector<std::size_t> sorted = polygon;
+  std::vector<std::size_t> sorted(polygon.begin(), polygon.end());
   std::sort(sorted.begin(), sorted.end());
   return std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
 }
@@ -79,6 +78,7 @@ bool corners_form_one_fan(const Corner* corners, std::size_t count)
   return visited == count;
 }
 
+template <typename Polygons>
 bool every_vertex_has_one_fan(const Polygons& polygons, std::size_t number_of_points)
 {
   std::vector<std::size_t> offsets(number_of_points + 1, 0);
@@ -101,16 +101,29 @@ bool every_vertex_has_one_fan(const Polygons& polygons, std::size_t number_of_po
   return true;
 }
 
-} // namespace
-
-bool is_polygon_soup_a_polygon_mesh(const Polygons& polygons, std::size_t number_of_points)
+template <typename Polygons>
+bool is_a_polygon_mesh(const Polygons& polygons, std::size_t number_of_points)
 {
-  if(number_of_points >= (std::numeric_limits<std::uint32_t>::max)())
-    return CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons); // packed edges need 32-bit indices
   for(const auto& polygon : polygons)
     if(polygon.size() < 3 || has_repeated_vertex(polygon))
       return false;
   return every_vertex_has_one_fan(polygons, number_of_points);
+}
+
+} // namespace
+
+bool is_polygon_soup_a_polygon_mesh(const std::vector<std::vector<std::size_t>>& polygons, std::size_t number_of_points)
+{
+  if(number_of_points >= (std::numeric_limits<std::uint32_t>::max)())
+    return CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons); // packed edges need 32-bit indices
+  return is_a_polygon_mesh(polygons, number_of_points);
+}
+
+bool is_polygon_soup_a_polygon_mesh(const Face_list& polygons, std::size_t number_of_points)
+{
+  if(number_of_points >= (std::numeric_limits<std::uint32_t>::max)())
+    return CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons.to_vectors());
+  return is_a_polygon_mesh(polygons, number_of_points);
 }
 
 } // namespace fpsmooth

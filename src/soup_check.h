@@ -3,6 +3,8 @@
 #ifndef FPSMOOTH_SOUP_CHECK_H
 #define FPSMOOTH_SOUP_CHECK_H
 
+#include "face_list.h"
+
 #include <cstddef>
 #include <vector>
 
@@ -18,6 +20,7 @@ namespace fpsmooth {
 // same vertex (doc/performance.md, "Measurements behind the code").
 bool is_polygon_soup_a_polygon_mesh(const std::vector<std::vector<std::size_t>>& polygons,
                                     std::size_t number_of_points);
+bool is_polygon_soup_a_polygon_mesh(const Face_list& polygons, std::size_t number_of_points);
 
 } // namespace fpsmooth
 

@@ -278,7 +278,7 @@ void set_stl_encoding(Stl_file& file, bool binary)
 }
 
 Stl_file make_stl_file(const std::vector<std::array<double, 3>>& positions,
-                       const std::vector<std::vector<std::size_t>>& faces)
+                       const Face_list& faces)
 {
   Stl_file file;
   file.points = positions;

@@ -7,6 +7,8 @@
 #ifndef FPSMOOTH_STL_FILE_H
 #define FPSMOOTH_STL_FILE_H
 
+#include "face_list.h"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -42,7 +44,7 @@ void set_stl_encoding(Stl_file& file, bool binary);
 // An ASCII STL file of `faces` (triangles) on `positions`, as the tool writes a mesh
 // that was not read from an STL file.
 Stl_file make_stl_file(const std::vector<std::array<double, 3>>& positions,
-                       const std::vector<std::vector<std::size_t>>& faces);
+                       const Face_list& faces);
 
 } // namespace fpsmooth
 

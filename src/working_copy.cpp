@@ -22,6 +22,8 @@ namespace fpsmooth {
 
 namespace {
 
+using Soup = std::vector<std::vector<std::size_t>>;
+
 // "3 points welded, ": `n` with the singular or plural noun, or nothing when n = 0.
 std::string count_of(std::size_t n, const std::string& one, const std::string& many, const std::string& verb)
 {
@@ -53,10 +55,10 @@ struct Split_recorder : public PMP::Default_orientation_visitor
 
 // The faces of `polygons` through `representative`, those with a repeated vertex left
 // out; `face` gets the file face of each face kept.
-Polygons faces_with_distinct_vertices(const Polygons& polygons, const std::vector<std::size_t>& representative,
-                                      std::vector<std::size_t>& face)
+Soup faces_with_distinct_vertices(const Polygons& polygons, const std::vector<std::size_t>& representative,
+                                  std::vector<std::size_t>& face)
 {
-  Polygons kept;
+  Soup kept;
   face.clear();
   for(std::size_t f = 0; f < polygons.size(); ++f)
   {
@@ -75,7 +77,7 @@ Polygons faces_with_distinct_vertices(const Polygons& polygons, const std::vecto
 
 // `polygons` without the faces that use the same vertices as an earlier one, whatever
 // their order; `face` follows.
-Polygons faces_without_duplicates(Polygons polygons, std::vector<std::size_t>& face)
+Soup faces_without_duplicates(Soup polygons, std::vector<std::size_t>& face)
 {
   std::vector<std::vector<std::size_t>> sorted(polygons);
   for(auto& s : sorted)
@@ -86,7 +88,7 @@ Polygons faces_without_duplicates(Polygons polygons, std::vector<std::size_t>& f
   std::vector<bool> duplicate(polygons.size(), false);
   for(std::size_t k = 1; k < order.size(); ++k)
     duplicate[order[k]] = sorted[order[k]] == sorted[order[k - 1]];
-  Polygons kept;
+  Soup kept;
   std::vector<std::size_t> kept_face;
   for(std::size_t k = 0; k < polygons.size(); ++k)
     if(!duplicate[k])
@@ -99,16 +101,16 @@ Polygons faces_without_duplicates(Polygons polygons, std::vector<std::size_t>& f
 }
 
 // Welds, leaves out faces with a repeated vertex and duplicate faces, orients and
-// splits non-manifold vertices: on the copy's `points` and `polygons`.
-void repair(const std::string& path, std::vector<Point>& points, Polygons& polygons, Working_copy& copy,
+// splits non-manifold vertices, on a copy of `points`; returns the copy's polygons.
+Soup repair(const std::string& path, std::vector<Point>& points, const Polygons& file_polygons, Working_copy& copy,
             const std::function<void(const std::string&)>& report_repair)
 {
   copy.representative = weld_coincident_points(points);
   std::size_t welded = 0;
   for(std::size_t v = 0; v < points.size(); ++v)
     welded += copy.representative[v] != v;
-  const std::size_t faces_before = polygons.size();
-  polygons = faces_with_distinct_vertices(polygons, copy.representative, copy.file_face);
+  const std::size_t faces_before = file_polygons.size();
+  Soup polygons = faces_with_distinct_vertices(file_polygons, copy.representative, copy.file_face);
   const std::size_t degenerate = faces_before - polygons.size();
   polygons = faces_without_duplicates(std::move(polygons), copy.file_face);
   const std::size_t duplicates = faces_before - degenerate - polygons.size();
@@ -122,7 +124,7 @@ void repair(const std::string& path, std::vector<Point>& points, Polygons& polyg
     throw File_error(path, "is not a manifold surface and could not be repaired into one");
   copy.repaired = true;
   if(!report_repair)
-    return;
+    return polygons;
   std::string what = "not a clean oriented manifold mesh, repaired on a working copy (the output keeps the file's "
                      "vertices and faces): ";
   what += count_of(welded, "coincident point", "coincident points", "welded");
@@ -132,6 +134,7 @@ void repair(const std::string& path, std::vector<Point>& points, Polygons& polyg
                    "made (they move together)");
   what += "faces oriented consistently";
   report_repair(what);
+  return polygons;
 }
 
 // Whether face `f` is a simple polygon as CGAL's triangulate_faces sees it: projected
@@ -223,14 +226,14 @@ Triangle_input triangle_input(const std::vector<Point>& points, const Polygons& 
   for(const Point& p : points)
     input.points.push_back(fps::to_vec3(p));
   input.triangles.reserve(polygons.size());
-  for(const auto& polygon : polygons)
+  for(const Face_span polygon : polygons)
     input.triangles.push_back({{fps::Index(polygon[0]), fps::Index(polygon[1]), fps::Index(polygon[2])}});
   return input;
 }
 
 bool all_triangles(const Polygons& polygons)
 {
-  return std::all_of(polygons.begin(), polygons.end(), [](const auto& polygon) { return polygon.size() == 3; });
+  return polygons.uniform_degree() == 3;
 }
 
 } // namespace
@@ -241,11 +244,6 @@ Working_copy make_working_copy(const std::string& path, const std::vector<Point>
   if(polygons.empty())
     throw File_error(path, "contains no faces");
   Working_copy copy;
-  copy.file_vertex.resize(points.size());
-  std::iota(copy.file_vertex.begin(), copy.file_vertex.end(), std::size_t(0));
-  copy.representative = copy.file_vertex;
-  copy.file_face.resize(polygons.size());
-  std::iota(copy.file_face.begin(), copy.file_face.end(), std::size_t(0));
   const bool clean = is_polygon_soup_a_polygon_mesh(polygons, points.size());
   if(clean && form == Working_form::triangles_if_clean && all_triangles(polygons) &&
      points.size() < std::size_t((std::numeric_limits<std::uint32_t>::max)()))
@@ -253,13 +251,17 @@ Working_copy make_working_copy(const std::string& path, const std::vector<Point>
     copy.triangles = triangle_input(points, polygons);
     return copy;
   }
+  copy.file_vertex.resize(points.size());
+  std::iota(copy.file_vertex.begin(), copy.file_vertex.end(), std::size_t(0));
+  copy.representative = copy.file_vertex;
+  copy.file_face.resize(polygons.size());
+  std::iota(copy.file_face.begin(), copy.file_face.end(), std::size_t(0));
   if(clean)
-    PMP::polygon_soup_to_polygon_mesh(points, polygons, copy.mesh);
+    PMP::polygon_soup_to_polygon_mesh(points, polygons.to_vectors(), copy.mesh);
   else
   {
     std::vector<Point> working_points = points;
-    Polygons working_polygons = polygons;
-    repair(path, working_points, working_polygons, copy, report_repair);
+    const Soup working_polygons = repair(path, working_points, polygons, copy, report_repair);
     PMP::polygon_soup_to_polygon_mesh(working_points, working_polygons, copy.mesh);
   }
   if(!CGAL::is_triangle_mesh(copy.mesh))
@@ -330,7 +332,7 @@ std::vector<std::array<double, 3>> file_vertex_normals(const Working_copy& copy,
   std::vector<std::array<double, 3>> normals(number_of_file_vertices, {{0, 0, 0}});
   for(std::size_t v = 0; v < number_of_file_vertices; ++v)
   {
-    const Vector& n = sum[copy.representative[v]];
+    const Vector& n = sum[copy.triangles ? v : copy.representative[v]];
     const double length = std::sqrt(n.squared_length());
     if(length > 0)
       normals[v] = {{n.x() / length, n.y() / length, n.z() / length}};
@@ -340,6 +342,8 @@ std::vector<std::array<double, 3>> file_vertex_normals(const Working_copy& copy,
 
 std::vector<bool> working_vertex_selection(const Working_copy& copy, const std::vector<bool>& selected)
 {
+  if(copy.triangles)
+    return selected;
   std::vector<bool> representative_selected(selected.size(), false);
   for(std::size_t v = 0; v < selected.size(); ++v)
     if(selected[v])
@@ -352,6 +356,8 @@ std::vector<bool> working_vertex_selection(const Working_copy& copy, const std::
 
 std::vector<bool> working_face_selection(const Working_copy& copy, const std::vector<bool>& selected)
 {
+  if(copy.triangles)
+    return selected;
   std::vector<bool> working(copy.file_face.size());
   for(std::size_t t = 0; t < working.size(); ++t)
     working[t] = selected[copy.file_face[t]];
@@ -364,7 +370,7 @@ std::vector<std::array<std::size_t, 3>> triangle_corners(const Working_copy& cop
   corners.reserve(copy.mesh.num_faces());
   for(auto f : copy.mesh.faces())
   {
-    const std::vector<std::size_t>& polygon = polygons[copy.file_face[std::size_t(f)]];
+    const Face_span polygon = polygons[copy.file_face[std::size_t(f)]];
     std::array<std::size_t, 3> triangle{{0, 0, 0}};
     int k = 0;
     for(auto v : vertices_around_face(copy.mesh.halfedge(f), copy.mesh))
@@ -378,16 +384,6 @@ std::vector<std::array<std::size_t, 3>> triangle_corners(const Working_copy& cop
     corners.push_back(triangle);
   }
   return corners;
-}
-
-Polygons file_triangles(const Working_copy& copy, const Polygons& polygons)
-{
-  const auto corners = triangle_corners(copy, polygons);
-  Polygons triangles(corners.size());
-  for(std::size_t t = 0; t < corners.size(); ++t)
-    for(std::size_t k : corners[t])
-      triangles[t].push_back(polygons[copy.file_face[t]][k]);
-  return triangles;
 }
 
 } // namespace fpsmooth

@@ -7,6 +7,7 @@
 #ifndef FPSMOOTH_WORKING_COPY_H
 #define FPSMOOTH_WORKING_COPY_H
 
+#include "face_list.h"
 #include "mesh_types.h"
 
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/triangle_arrays.h>
@@ -19,7 +20,7 @@
 
 namespace fpsmooth {
 
-using Polygons = std::vector<std::vector<std::size_t>>;
+using Polygons = Face_list;
 using Triangle_input = CGAL::Polygon_mesh_processing::internal::Feature_preserving_smoothing::Triangle_input;
 
 // What the copy of a clean triangle mesh is made of: a CGAL mesh, or the file's own
@@ -35,6 +36,8 @@ struct Working_copy
 {
   Mesh mesh;                              // a valid triangle mesh, empty when `triangles` holds the copy
   std::optional<Triangle_input> triangles;// a clean triangle file's vertices and faces, as they are
+  // the way back to the file from `mesh` (with `triangles` all three are empty: the
+  // working vertices and faces are the file's, one for one)
   std::vector<std::size_t> file_vertex;   // working vertex -> the file vertex it stands for
   std::vector<std::size_t> representative;// file vertex -> the file vertex its copies stand for
   std::vector<std::size_t> file_face;     // working face -> the file face it is (part of)
@@ -77,9 +80,6 @@ std::vector<bool> working_face_selection(const Working_copy& copy, const std::ve
 // For each working triangle, in working-face order, the positions in its file face
 // (`polygons[copy.file_face[t]]`) of its three corners.
 std::vector<std::array<std::size_t, 3>> triangle_corners(const Working_copy& copy, const Polygons& polygons);
-
-// The working mesh's triangles as the file vertices of their corners, in working-face order.
-Polygons file_triangles(const Working_copy& copy, const Polygons& polygons);
 
 } // namespace fpsmooth
 

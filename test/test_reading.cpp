@@ -328,6 +328,36 @@ TEST_F(Reading, HugeIndexIsRefused)
   expect_refused("index.obj", "index.obj: ");
 }
 
+TEST(FaceList, HoldsTrianglesWithoutOffsetsAndFacesOfMixedDegreesWithThem)
+{
+  fpsmooth::Face_list faces{{0, 1, 2}, {2, 1, 3}};
+  EXPECT_EQ(faces.uniform_degree(), 3u);
+  faces.push_back({3, 1, 4, 5});
+  EXPECT_EQ(faces.uniform_degree(), 0u);
+  const std::vector<std::vector<std::size_t>> expected = {{0, 1, 2}, {2, 1, 3}, {3, 1, 4, 5}};
+  ASSERT_EQ(faces.size(), expected.size());
+  for(std::size_t f = 0; f < expected.size(); ++f)
+  {
+    EXPECT_EQ(faces[f].size(), expected[f].size());
+    EXPECT_EQ(faces[f].to_vector(), expected[f]);
+  }
+  EXPECT_EQ(faces.to_vectors(), expected);
+  EXPECT_EQ(fpsmooth::Face_list(expected), faces);
+  EXPECT_NE(fpsmooth::Face_list({{0, 1, 2}, {2, 1, 3}}), faces);
+  std::size_t corners = 0;
+  for(const fpsmooth::Face_span face : faces)
+    corners += face.size();
+  EXPECT_EQ(corners, 10u);
+}
+
+TEST(FaceList, RefusesVertexNumbersPast32Bits)
+{
+  fpsmooth::Face_list faces;
+  EXPECT_THROW(faces.push_back({0, 1, std::size_t(1) << 32}), std::length_error);
+  faces.push_back({0, 1, (std::size_t(1) << 32) - 1});
+  EXPECT_EQ(faces[0][2], (std::size_t(1) << 32) - 1);
+}
+
 TEST(SoupCheck, AgreesWithCgalOnRandomAndStructuredSoups)
 {
   // the flat check must answer as PMP::is_polygon_soup_a_polygon_mesh() does, or
@@ -338,6 +368,7 @@ TEST(SoupCheck, AgreesWithCgalOnRandomAndStructuredSoups)
   const auto expect_agreement = [&](const Polygons& polygons, std::size_t points) {
     const bool cgal = CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons);
     EXPECT_EQ(fpsmooth::is_polygon_soup_a_polygon_mesh(polygons, points), cgal);
+    EXPECT_EQ(fpsmooth::is_polygon_soup_a_polygon_mesh(fpsmooth::Face_list(polygons), points), cgal);
     meshes += cgal ? 1 : 0;
   };
   // pieces of an octahedron (a closed manifold), possibly flipped, doubled or glued at a vertex

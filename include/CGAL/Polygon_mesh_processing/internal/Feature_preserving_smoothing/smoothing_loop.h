@@ -69,7 +69,6 @@ struct Iteration_buffers
 {
   Face_geometry geometry;
   std::vector<Vec3> targets, new_positions;
-  std::vector<double> later_measures; // the measures of the later passes (not returned)
   std::vector<double> squared_moves;  // per vertex, for the largest move
   std::vector<Vec3> input_positions;  // where the vertices were, when their moves are bounded
   Guidance_buffers guidance;          // the guided filter's patches and guidance normals
@@ -129,17 +128,17 @@ void scale_displacements(std::vector<Vec3>& positions, const std::vector<Vec3>& 
 // Steps 1-4 of section 3, `normal_passes` times: each pass filters the normals the one
 // before it left (areas and centroids stay those of the current positions), as Sun et
 // al. 2007 iterate their normal filter before each vertex update. Leaves the filtered
-// normals in `buffers.targets` and in `measures` (for the feature-weighted filter) the
-// feature measures of the current normals. After more than one pass the normals of
+// normals in `buffers.targets` and in `measures` (for the feature-weighted filter, when
+// not null) the feature measures of the current normals. After more than one pass the normals of
 // `buffers.geometry` are those the last pass filtered: the vertex update reads only
 // areas, centroids and targets, and the next iteration recomputes the geometry.
 template <typename ConcurrencyTag>
 void filter_normals(const Smoothing_settings& settings, const std::vector<Triangle>& triangles,
                     const Compressed_rows& neighbors, const Feature_preserving_smoothing_result& sigmas,
-                    Iteration_buffers& buffers, std::vector<double>& measures)
+                    Iteration_buffers& buffers, std::vector<double>* measures)
 {
   Face_geometry& geometry = buffers.geometry;
-  auto pass = [&](std::vector<double>& pass_measures) {
+  auto pass = [&](std::vector<double>* pass_measures) {
     if(settings.filter == Normal_filter::GUIDED)
       guided_filter_pass<ConcurrencyTag>(triangles, neighbors, geometry, sigmas.spatial_sigma, sigmas.range_sigma,
                                          buffers.guidance, buffers.targets);
@@ -151,7 +150,7 @@ void filter_normals(const Smoothing_settings& settings, const std::vector<Triang
   for(unsigned int p = 1; p < settings.normal_passes; ++p)
   {
     geometry.normals.swap(buffers.targets);
-    pass(buffers.later_measures);
+    pass(nullptr);
   }
 }
 
@@ -227,6 +226,8 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
       compute_feature_measures<ConcurrencyTag>(neighbors, geometry.normals, measures);
     if(choose_sigma)
       outcome.sigma = automatic_sigma(measures, geometry.normals);
+    if(!settings.want_measures) // only the caller reads them after the sigma
+      std::vector<double>().swap(measures);
     if(it == 0 && (settings.filter == Normal_filter::BILATERAL || settings.filter == Normal_filter::GUIDED))
       choose_bilateral_sigmas(settings, neighbors, geometry, outcome);
     const bool untangle = settings.fold_untangling > 0.0;
@@ -236,7 +237,8 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
       if(it == 0)
         outcome.folded_faces = folded;
     }
-    filter_normals<ConcurrencyTag>(settings, wm.triangles, neighbors, outcome, buffers, measures);
+    filter_normals<ConcurrencyTag>(settings, wm.triangles, neighbors, outcome, buffers,
+                                   settings.want_measures ? &measures : nullptr);
     if(untangle)
       give_folded_faces_their_neighbors_target<ConcurrencyTag>(neighbors, geometry, buffers.folded, buffers.targets);
     const Tangential_weights weights{settings.tangential, settings.fold_untangling,
