@@ -125,7 +125,7 @@ void BM_vertex_update(benchmark::State& state)
 {
   Iteration_state s(int(state.range(0)));
   for(auto _ : state)
-    benchmark::DoNotOptimize(fps::fit_vertices_to_targets<Tag>(s.wm.positions, s.wm.is_fixed, s.wm.vertex_faces,
+    benchmark::DoNotOptimize(fps::fit_vertices_to_targets<Tag>(s.wm.triangles, s.wm.positions, s.wm.is_fixed, s.wm.vertex_faces,
                                                                 s.geometry, s.targets, s.new_positions, s.squared_moves));
   set_counters(state, s.wm.triangles.size());
 }

@@ -288,6 +288,42 @@ void lay_out(Ply_element& e)
   }
 }
 
+// Gives an element with lists a stride and fixed property offsets, in place of its item
+// offsets, when every item has lists of the same lengths (the faces of a triangle mesh):
+// 8 bytes less per item.
+void lay_out_uniform_items(Ply_element& e)
+{
+  if(e.stride > 0 || e.count == 0)
+    return;
+  std::vector<std::size_t> lengths, offsets; // of item 0
+  std::size_t at = 0;
+  for(const Ply_property& property : e.properties)
+  {
+    offsets.push_back(at);
+    std::size_t items = 1;
+    if(property.is_list)
+    {
+      items = std::size_t(load(e.data.data() + at, property.count_type));
+      at += size_of(property.count_type);
+    }
+    lengths.push_back(items);
+    at += items * size_of(property.type);
+  }
+  const std::size_t size = at;
+  for(std::size_t i = 0; i < e.count; ++i)
+  {
+    if(e.item_offsets[i + 1] - e.item_offsets[i] != size)
+      return;
+    for(std::size_t p = 0; p < e.properties.size(); ++p)
+      if(e.properties[p].is_list &&
+         std::size_t(load(e.data.data() + e.item_offsets[i] + offsets[p], e.properties[p].count_type)) != lengths[p])
+        return;
+  }
+  e.stride = size;
+  e.scalar_offsets = std::move(offsets);
+  std::vector<std::size_t>().swap(e.item_offsets);
+}
+
 [[noreturn]] void throw_truncated(const std::string& path, const Ply_element& e, std::size_t item)
 {
   throw File_error(path, "is malformed or truncated: its PLY body ends in " + e.name + " item " +
@@ -579,6 +615,7 @@ Ply_file read_ply_file(const std::string& path)
       read_ascii_element(path, tokens, e);
     else
       read_binary_element(path, bytes, position, e, is_swapped(file.encoding));
+    lay_out_uniform_items(e);
   }
   locate_mesh(path, file);
   check_face_indices(path, file);
@@ -742,7 +779,7 @@ void set_ply_faces(Ply_file& file, const Face_list& faces,
       if(p != file.face_list)
       {
         const std::size_t first = old.offset(source, p);
-        const std::size_t last = p + 1 < old.properties.size() ? old.offset(source, p + 1) : old.item_offsets[source + 1];
+        const std::size_t last = p + 1 < old.properties.size() ? old.offset(source, p + 1) : old.offset(source + 1, 0);
         e.data.insert(e.data.end(), old.data.begin() + std::ptrdiff_t(first), old.data.begin() + std::ptrdiff_t(last));
         continue;
       }

@@ -38,11 +38,14 @@ struct Ply_element
   std::size_t count = 0;
   std::vector<Ply_property> properties;
   std::vector<unsigned char> data;
-  std::size_t stride = 0;                  // bytes per item when no property is a list, else 0
+  // bytes per item when all items have one size and their lists one length each (always
+  // without lists; the faces of a triangle mesh), else 0
+  std::size_t stride = 0;
   std::vector<std::size_t> scalar_offsets; // with a stride: each property's offset in an item
   std::vector<std::size_t> item_offsets;   // without: count + 1 offsets of the items in data
 
-  // The byte offset in `data` of property `p` of item `i`.
+  // The byte offset in `data` of property `p` of item `i` (of the end of the data for
+  // item `count`, property 0).
   std::size_t offset(std::size_t i, std::size_t p) const;
   // The value of scalar property `p` of item `i`, as a double.
   double value(std::size_t i, std::size_t p) const;

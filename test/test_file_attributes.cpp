@@ -126,9 +126,9 @@ void expect_same_except_vertices(const fpsmooth::Ply_file& a, const fpsmooth::Pl
       for(std::size_t i = 0; i < x.count; ++i)
         if(x.properties[p].is_list)
           EXPECT_EQ(std::vector<unsigned char>(x.data.begin() + std::ptrdiff_t(x.offset(i, p)),
-                                               x.data.begin() + std::ptrdiff_t(x.item_offsets[i + 1])),
+                                               x.data.begin() + std::ptrdiff_t(x.offset(i + 1, 0))),
                     std::vector<unsigned char>(y.data.begin() + std::ptrdiff_t(y.offset(i, p)),
-                                               y.data.begin() + std::ptrdiff_t(y.item_offsets[i + 1])))
+                                               y.data.begin() + std::ptrdiff_t(y.offset(i + 1, 0))))
             << x.name << " " << i << " " << name;
         else
           EXPECT_EQ(x.value(i, p), y.value(i, p)) << x.name << " " << i << " " << name;

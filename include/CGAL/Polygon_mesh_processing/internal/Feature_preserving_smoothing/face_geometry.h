@@ -27,23 +27,30 @@ constexpr double degenerate_area_ratio = 1e-14;
 
 // The current geometry of every triangle: unit normal n(T), area A(T) and centroid C
 // (eq. 6). A degenerate triangle has a zero normal and a zero area, so it takes part
-// in no sum and no comparison.
+// in no sum and no comparison. The centroids may be left out (empty) where nothing
+// reads them: the vertex update computes them from the positions (triangle_centroid()).
 struct Face_geometry
 {
   std::vector<Vec3> normals;
   std::vector<double> areas;
   std::vector<Vec3> centroids;
 
-  void resize(std::size_t n)
+  void resize(std::size_t n, bool with_centroids = true)
   {
     normals.resize(n);
     areas.resize(n);
-    centroids.resize(n);
+    if(with_centroids)
+      centroids.resize(n);
+    else
+      std::vector<Vec3>().swap(centroids);
   }
 };
 
-inline void triangle_geometry(const Vec3& a, const Vec3& b, const Vec3& c,
-                              Vec3& normal, double& area, Vec3& centroid)
+// eq. 6: the centroid of the triangle abc.
+inline Vec3 triangle_centroid(const Vec3& a, const Vec3& b, const Vec3& c) { return (1.0 / 3.0) * (a + b + c); }
+
+// The normal and the area of the triangle abc.
+inline void triangle_normal_and_area(const Vec3& a, const Vec3& b, const Vec3& c, Vec3& normal, double& area)
 {
   const Vec3 twice_area_vector = cross(b - a, c - a);
   const double twice_area = length(twice_area_vector);
@@ -52,21 +59,30 @@ inline void triangle_geometry(const Vec3& a, const Vec3& b, const Vec3& c,
   const bool degenerate = !(twice_area > degenerate_area_ratio * longest_squared_edge);
   normal = degenerate ? Vec3{} : (1.0 / twice_area) * twice_area_vector;
   area = degenerate ? 0.0 : 0.5 * twice_area;
-  centroid = (1.0 / 3.0) * (a + b + c); // eq. 6
 }
 
-// Recomputes the normals, areas and centroids of all triangles from `positions`.
-template <typename ConcurrencyTag>
-void compute_face_geometry(const std::vector<Triangle>& triangles,
-                           const std::vector<Vec3>& positions, Face_geometry& geometry)
+inline void triangle_geometry(const Vec3& a, const Vec3& b, const Vec3& c,
+                              Vec3& normal, double& area, Vec3& centroid)
 {
-  geometry.resize(triangles.size());
+  triangle_normal_and_area(a, b, c, normal, area);
+  centroid = triangle_centroid(a, b, c);
+}
+
+// Recomputes the normals, areas and (`with_centroids`) centroids of all triangles from
+// `positions`.
+template <typename ConcurrencyTag>
+void compute_face_geometry(const std::vector<Triangle>& triangles, const std::vector<Vec3>& positions,
+                           Face_geometry& geometry, bool with_centroids = true)
+{
+  geometry.resize(triangles.size(), with_centroids);
   parallel_for<ConcurrencyTag>(triangles.size(), [&](std::size_t first, std::size_t last) {
     for(std::size_t t = first; t < last; ++t)
     {
       const Triangle& tri = triangles[t];
-      triangle_geometry(positions[tri[0]], positions[tri[1]], positions[tri[2]],
-                        geometry.normals[t], geometry.areas[t], geometry.centroids[t]);
+      const Vec3 &a = positions[tri[0]], &b = positions[tri[1]], &c = positions[tri[2]];
+      triangle_normal_and_area(a, b, c, geometry.normals[t], geometry.areas[t]);
+      if(with_centroids)
+        geometry.centroids[t] = triangle_centroid(a, b, c);
     }
   });
 }

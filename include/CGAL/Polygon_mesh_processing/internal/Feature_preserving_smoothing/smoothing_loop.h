@@ -169,7 +169,7 @@ void correct_for_residual_noise(unsigned int rounds, Working_arrays& wm, const C
   const double e0 = outcome.noise_level;
   for(unsigned int round = 0; round < rounds; ++round)
   {
-    compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, buffers.geometry);
+    compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, buffers.geometry, false);
     const double e1 =
       estimate_noise_level<ConcurrencyTag>(wm.triangles, wm.positions, neighbors, wm.vertex_faces, buffers.geometry);
     outcome.residual_noise_level = e1;
@@ -197,6 +197,9 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
   outcome.spatial_sigma = settings.spatial_sigma.value_or(0.0);
   outcome.range_sigma = settings.range_sigma.value_or(0.0);
   const bool feature_weighted = settings.filter == Normal_filter::FEATURE_WEIGHTED;
+  // the vertex update computes the centroids it reads; only these filters read them too
+  const bool filter_reads_centroids =
+    settings.filter == Normal_filter::BILATERAL || settings.filter == Normal_filter::GUIDED;
   const double move_tolerance = settings.tolerance * wm.mean_edge_length;
 
   Iteration_buffers buffers;
@@ -204,7 +207,7 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
   Face_geometry& geometry = buffers.geometry;
   for(unsigned int it = 0; it < settings.iterations; ++it)
   {
-    compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry);
+    compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry, filter_reads_centroids);
     if(it == 0)
     {
       choose_displacement_bounds<ConcurrencyTag>(settings, wm, neighbors, geometry, outcome);
@@ -247,8 +250,9 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
     for(unsigned int step = 0; step < settings.vertex_steps; ++step)
     {
       if(step > 0)
-        compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry);
-      largest_move = fit_vertices_to_targets<ConcurrencyTag>(wm.positions, wm.is_fixed, wm.vertex_faces, geometry,
+        compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry, false);
+      largest_move = fit_vertices_to_targets<ConcurrencyTag>(wm.triangles, wm.positions, wm.is_fixed, wm.vertex_faces,
+                                                             geometry,
                                                              buffers.targets, buffers.new_positions,
                                                              buffers.squared_moves, weights, limit);
       wm.positions.swap(buffers.new_positions);

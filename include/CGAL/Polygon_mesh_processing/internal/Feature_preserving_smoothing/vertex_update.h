@@ -43,9 +43,11 @@ struct Tangential_weights
 
 // eqs. 4-5 for one vertex P: P' = P + (1 / sum A(T)) sum_T A(T) [PC . m(T)] m(T) over
 // the faces T around P that are not degenerate and have a target normal m(T); P stays
-// where it is when there is none. With a tangential weight > 0, the tangential
-// relaxation above is added, its sums taken in the same walk over the faces.
-inline Vec3 fitted_position(const Vec3& p, Index_span incident_faces, const Face_geometry& geometry,
+// where it is when there is none. The centroids C come from `triangles` and
+// `positions` (eq. 6), the areas from `geometry`. With a tangential weight > 0, the
+// tangential relaxation above is added, its sums taken in the same walk over the faces.
+inline Vec3 fitted_position(const Vec3& p, Index_span incident_faces, const std::vector<Triangle>& triangles,
+                            const std::vector<Vec3>& positions, const Face_geometry& geometry,
                             const std::vector<Vec3>& targets, const Tangential_weights& weights = {})
 {
   Vec3 displacement, weighted_centroids, weighted_normals;
@@ -58,7 +60,8 @@ inline Vec3 fitted_position(const Vec3& p, Index_span incident_faces, const Face
     const double area = geometry.areas[t];
     if(area == 0.0 || is_zero(m))
       continue;
-    const Vec3& c = geometry.centroids[t];
+    const Triangle& tri = triangles[t];
+    const Vec3 c = triangle_centroid(positions[tri[0]], positions[tri[1]], positions[tri[2]]);
     displacement += (area * dot(c - p, m)) * m; // eq. 5
     weighted_centroids += area * c;
     weighted_normals += area * m;
@@ -91,10 +94,10 @@ inline Vec3 within_bound(const Vec3& p, const Vec3& anchor, double bound)
 
 // One Jacobi step of the vertex update: every new position from the old ones, with the
 // tangential relaxation of `weights`, held within `limit`. Fixed vertices keep
-// their position. Returns the largest distance a vertex moved; `move` is scratch for
-// the squared moves.
+// their position. The areas of `geometry` are those of `positions`. Returns the largest
+// distance a vertex moved; `move` is scratch for the squared moves.
 template <typename ConcurrencyTag>
-double fit_vertices_to_targets(const std::vector<Vec3>& positions,
+double fit_vertices_to_targets(const std::vector<Triangle>& triangles, const std::vector<Vec3>& positions,
                                const std::vector<unsigned char>& is_fixed,
                                const Compressed_rows& vertex_faces, const Face_geometry& geometry,
                                const std::vector<Vec3>& targets, std::vector<Vec3>& new_positions,
@@ -107,8 +110,8 @@ double fit_vertices_to_targets(const std::vector<Vec3>& positions,
     for(std::size_t v = first; v < last; ++v)
     {
       new_positions[v] = is_fixed[v] ? positions[v]
-                                     : fitted_position(positions[v], vertex_faces.row(v), geometry, targets,
-                                                       weights);
+                                     : fitted_position(positions[v], vertex_faces.row(v), triangles, positions,
+                                                       geometry, targets, weights);
       if(limit.anchors)
         new_positions[v] = within_bound(new_positions[v], (*limit.anchors)[v], limit.bound);
       move[v] = squared_length(new_positions[v] - positions[v]);
