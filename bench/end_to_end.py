@@ -17,6 +17,11 @@ PLY of doubles). For each size, each run in its own process, the least wall time
   * fpsmooth smooth --iterations 1, 1 thread: what the set-up costs besides;
   * meshlabserver with TwoStep Smooth 30 x 1 x 1 at 60 degrees, PLY in and out.
 
+With several levels, each row also gives the whole run's time per face and its peak
+bytes per face (issue 12's goal 3: time per face constant within 20% across sizes, about
+200 bytes per face at peak), and --plot FILE draws both against the number of faces.
+--meshlab-max FACES skips MeshLab above that size (its 30 iterations take minutes there).
+
 Ratios are of one run on one machine; rerun rather than compare figures of two runs.
 """
 import argparse
@@ -66,6 +71,8 @@ def main():
     p.add_argument("--levels", default="3", help="Loop subdivision levels of fandisk_large (3: 2,027,648 faces)")
     p.add_argument("--repeats", type=int, default=3, help="runs per timing (the least is kept)")
     p.add_argument("--json", help="write every figure to this file")
+    p.add_argument("--plot", help="write an SVG of time and peak memory per face against size")
+    p.add_argument("--meshlab-max", type=int, default=None, help="run MeshLab only up to this many faces")
     args = p.parse_args()
     tool = os.path.join(args.build, "fpsmooth")
     have_meshlab = bool(shutil.which("meshlabserver") and shutil.which("xvfb-run"))
@@ -87,7 +94,7 @@ def main():
             row["one_iteration"], _ = best_of(smooth + ["--threads", "1", "--iterations", "1"], args.repeats)
             row["output_same_encoding"] = open(out, "rb").read(64).split(b"\n")[1] == \
                 open(scan, "rb").read(64).split(b"\n")[1]
-            if have_meshlab:
+            if have_meshlab and (args.meshlab_max is None or row["faces"] <= args.meshlab_max):
                 script = os.path.join(workdir, "twostep.mlx")
                 with open(script, "w") as f:
                     f.write(twostep_script(30))
@@ -98,18 +105,50 @@ def main():
     if args.json:
         with open(args.json, "w") as f:
             json.dump(rows, f, indent=1)
+    if args.plot:
+        plot(rows, args.plot)
+
+
+def plot(rows, path):
+    """Time per face of the whole run and peak bytes per face, against the number of faces."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    faces = [r["faces"] for r in rows]
+    fig, (time_axes, memory_axes) = plt.subplots(1, 2, figsize=(10, 4))
+    series = [("fps_1", "fpsmooth, 1 thread"), ("fps_2", "fpsmooth, 2 threads"), ("meshlab", "MeshLab TwoStep 30 x 1 x 1")]
+    for key, label in series:
+        points = [(r["faces"], 1e6 * r[key] / r["faces"]) for r in rows if key in r]
+        if points:
+            time_axes.plot(*zip(*points), marker="o", label=label)
+        mb = key + "_mb"
+        points = [(r["faces"], r[mb] * 2 ** 20 / r["faces"]) for r in rows if mb in r]
+        if points and key != "fps_2":
+            memory_axes.plot(*zip(*points), marker="o", label=label)
+    memory_axes.axhline(200, color="grey", linestyle="--", label="issue 12's 200 bytes per face")
+    for axes, title in ((time_axes, "whole run, microseconds per face"), (memory_axes, "peak memory, bytes per face")):
+        axes.set_xscale("log")
+        axes.set_xlabel("faces")
+        axes.set_title(title)
+        axes.set_ylim(bottom=0)
+        axes.grid(True, alpha=0.3)
+        axes.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path)
 
 
 def print_row(row, header):
     if header:
-        print(f"{'faces':>9} {'MB in':>6} {'fps 1t s':>8} {'fps 2t s':>8} {'2t gain':>7} {'read s':>6} {'copy s':>6} {'write s':>7} {'ASCII MB/s':>10} "
-              f"{'1 it s':>6} {'MeshLab s':>9} {'ML/fps':>6} {'fps MB':>7} {'ML MB':>6} {'same enc':>8}")
+        print(f"{'faces':>9} {'MB in':>6} {'fps 1t s':>8} {'ns/face':>7} {'fps 2t s':>8} {'2t gain':>7} {'read s':>6} {'copy s':>6} {'write s':>7} {'ASCII MB/s':>10} "
+              f"{'1 it s':>6} {'MeshLab s':>9} {'ML/fps':>6} {'fps MB':>7} {'B/face':>6} {'ML MB':>6} {'same enc':>8}")
     ml = row.get("meshlab")
-    print(f"{row['faces']:>9} {row['input_mb']:>6.1f} {row['fps_1']:>8.2f} {row['fps_2']:>8.2f} "
+    print(f"{row['faces']:>9} {row['input_mb']:>6.1f} {row['fps_1']:>8.2f} {1e9 * row['fps_1'] / row['faces']:>7.0f} "
+          f"{row['fps_2']:>8.2f} "
           f"{row['fps_1'] / row['fps_2']:>7.2f} {row['read']:>6.2f} {row['copy']:>6.2f} {row['write']:>7.2f} "
           f"{row['ascii_mb_per_s']:>10.0f} {row['one_iteration']:>6.2f} "
           f"{'-' if ml is None else round(ml, 2)!s:>9} {'-' if ml is None else round(ml / row['fps_1'], 2)!s:>6} "
-          f"{row['fps_1_mb']:>7.0f} {row.get('meshlab_mb', float('nan')):>6.0f} {row['output_same_encoding']!s:>8}",
+          f"{row['fps_1_mb']:>7.0f} {row['fps_1_mb'] * 2 ** 20 / row['faces']:>6.0f} "
+          f"{row.get('meshlab_mb', float('nan')):>6.0f} {row['output_same_encoding']!s:>8}",
           flush=True)
 
 

@@ -176,7 +176,7 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
     write_face_values(opened.copy.mesh, measure_features(opened.copy.mesh).values, o.feature_out);
   if(!o.quiet)
   {
-    std::cerr << "smoothed " << number_of_triangles(opened.copy) << " faces in " << result.iterations << " iterations";
+    std::cerr << "smoothed " << number_of_triangles(opened.copy, opened.file.polygons) << " faces in " << result.iterations << " iterations";
     const auto filter = o.request.filter.value_or(PMP::Normal_filter::FEATURE_WEIGHTED);
     if(filter == PMP::Normal_filter::FEATURE_WEIGHTED)
       std::cerr << ", sigma " << std::setprecision(17) << result.sigma;

@@ -269,9 +269,9 @@ Working_copy make_working_copy(const std::string& path, const std::vector<Point>
   return copy;
 }
 
-std::size_t number_of_triangles(const Working_copy& copy)
+std::size_t number_of_triangles(const Working_copy& copy, const Polygons& polygons)
 {
-  return copy.triangles ? copy.triangles->triangles.size() : std::size_t(copy.mesh.num_faces());
+  return copy.triangles ? polygons.size() : std::size_t(copy.mesh.num_faces());
 }
 
 std::vector<std::array<double, 3>> file_positions(const Working_copy& copy, const std::vector<Point>& original)
@@ -305,11 +305,12 @@ std::vector<std::array<double, 3>> file_positions(const Working_copy& copy, cons
   return positions;
 }
 
-std::vector<std::array<double, 3>> file_vertex_normals(const Working_copy& copy, std::size_t number_of_file_vertices)
+std::vector<std::array<double, 3>> file_vertex_normals(const Working_copy& copy, const Polygons& polygons,
+                                                       std::size_t number_of_file_vertices)
 {
   std::vector<Vector> sum(number_of_file_vertices, CGAL::NULL_VECTOR);
   if(copy.triangles)
-    for(const auto& t : copy.triangles->triangles)
+    for(const Face_span t : polygons)
     {
       // the corners in the order a mesh made from the file turns around the face from its halfedge
       const auto& p = copy.triangles->points;

@@ -35,7 +35,9 @@ enum class Working_form
 struct Working_copy
 {
   Mesh mesh;                              // a valid triangle mesh, empty when `triangles` holds the copy
-  std::optional<Triangle_input> triangles;// a clean triangle file's vertices and faces, as they are
+  // a clean triangle file's vertices and faces, as they are (the smoothing releases the
+  // faces: they are the file's)
+  std::optional<Triangle_input> triangles;
   // the way back to the file from `mesh` (with `triangles` all three are empty: the
   // working vertices and faces are the file's, one for one)
   std::vector<std::size_t> file_vertex;   // working vertex -> the file vertex it stands for
@@ -58,8 +60,8 @@ Working_copy make_working_copy(const std::string& path, const std::vector<Point>
                                const std::function<void(const std::string&)>& report_repair = {},
                                Working_form form = Working_form::mesh);
 
-// The number of working triangles.
-std::size_t number_of_triangles(const Working_copy& copy);
+// The number of working triangles of the copy of a file with faces `polygons`.
+std::size_t number_of_triangles(const Working_copy& copy, const Polygons& polygons);
 
 // The position of every file vertex after smoothing the copy: the mean of the working
 // vertices that stand for it (the split copies of a vertex move together); a vertex no
@@ -68,7 +70,8 @@ std::vector<std::array<double, 3>> file_positions(const Working_copy& copy, cons
 
 // The unit normal of every file vertex on the working mesh (the area-weighted mean of
 // the normals of its faces, over all its copies); zero where it has none.
-std::vector<std::array<double, 3>> file_vertex_normals(const Working_copy& copy, std::size_t number_of_file_vertices);
+std::vector<std::array<double, 3>> file_vertex_normals(const Working_copy& copy, const Polygons& polygons,
+                                                       std::size_t number_of_file_vertices);
 
 // The working vertices that stand for a selected file vertex (`selected`, one per file
 // vertex): a vertex welded with a selected one, or split from one, is selected too.

@@ -363,6 +363,39 @@ TEST(FoldUntangling, FlagsTheFacesTurnedOverInTheTangentPlane)
   EXPECT_GT(faces_facing_down(to_mesh<Mesh>(grid_with_a_fold(8))), 0u);
 }
 
+// The rows keep narrow offsets while the items fit them and switch to std::size_t
+// ones past that (here 8-bit offsets, past 255 items), the rows the same either way.
+TEST(CompressedRows, RowsAreTheSameWithNarrowAndWideOffsets)
+{
+  std::vector<std::vector<fps::Index>> rows_in;
+  for(fps::Index r = 0; r < 80; ++r)
+    rows_in.push_back(std::vector<fps::Index>(r % 9, r)); // 316 items
+  fps::Basic_compressed_rows<std::uint8_t> pushed;
+  std::vector<std::size_t> offsets{0};
+  std::vector<fps::Index> items;
+  for(const auto& row : rows_in)
+  {
+    pushed.push_row(row.begin(), row.end());
+    items.insert(items.end(), row.begin(), row.end());
+    offsets.push_back(items.size());
+    EXPECT_EQ(pushed.has_wide_offsets(), items.size() > 255);
+  }
+  ASSERT_GT(items.size(), 255u);
+  const fps::Basic_compressed_rows<std::uint8_t> built(offsets, items);
+  const fps::Basic_compressed_rows<std::uint8_t> small({0, 2, 3}, {7, 8, 9});
+  EXPECT_TRUE(built.has_wide_offsets());
+  EXPECT_FALSE(small.has_wide_offsets());
+  ASSERT_EQ(pushed.number_of_rows(), rows_in.size());
+  ASSERT_EQ(built.number_of_rows(), rows_in.size());
+  for(std::size_t r = 0; r < rows_in.size(); ++r)
+  {
+    EXPECT_EQ(std::vector<fps::Index>(pushed.row(r).begin(), pushed.row(r).end()), rows_in[r]) << r;
+    EXPECT_EQ(std::vector<fps::Index>(built.row(r).begin(), built.row(r).end()), rows_in[r]) << r;
+  }
+  EXPECT_EQ(std::vector<fps::Index>(small.row(0).begin(), small.row(0).end()), (std::vector<fps::Index>{7, 8}));
+  EXPECT_EQ(small.row(1).size(), 1u);
+}
+
 // Step 2: a folded face takes the unit area-weighted mean of its unfolded neighbours'
 // targets; a folded face with no unfolded neighbour and the unfolded faces keep theirs.
 TEST(FoldUntangling, FoldedFacesTakeTheAreaWeightedTargetOfTheirUnfoldedNeighbours)

@@ -193,12 +193,16 @@ Triangle_arrays make_triangle_arrays(const Triangle_input& input)
 
 // The smoothing of `input` as feature_preserving_smoothing() runs it: moves the points
 // of the vertices that are not constrained (those no triangle uses stay) and, when
-// `measures` is not null, gives the feature measure of every input face.
+// `measures` is not null, gives the feature measure of every input face. Releases
+// `input.triangles` once the working arrays hold them (in their own order), before the
+// iterations: the caller keeps what it needs of them.
 template <typename ConcurrencyTag>
 Feature_preserving_smoothing_result smooth_triangles(Triangle_input& input, const Smoothing_settings& settings,
                                                      std::vector<double>* measures = nullptr)
 {
   Triangle_arrays arrays = make_triangle_arrays<ConcurrencyTag>(input);
+  const std::size_t number_of_input_faces = input.triangles.size();
+  std::vector<Triangle>().swap(input.triangles);
   std::vector<double> local_measures;
   const Feature_preserving_smoothing_result outcome =
     run_smoothing<ConcurrencyTag>(arrays.working, arrays.neighbors, settings, local_measures);
@@ -209,7 +213,7 @@ Feature_preserving_smoothing_result smooth_triangles(Triangle_input& input, cons
         input.points[arrays.input_vertex[v]] = wm.positions[v] + wm.origin;
   if(measures)
   {
-    measures->assign(input.triangles.size(), 0.0);
+    measures->assign(number_of_input_faces, 0.0);
     for(std::size_t t = 0; t < local_measures.size(); ++t)
       (*measures)[arrays.input_face[t]] = local_measures[t];
   }
