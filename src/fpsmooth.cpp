@@ -92,7 +92,9 @@ Read_options reading(const std::string& path)
   return options;
 }
 
-// The file `in` and the working copy the smoother changes.
+// The file `in` and the working copy the smoother changes. When the copy holds the
+// file's points as they are (`copy.triangles`), `file.points` is released: the writer
+// takes them, smoothed or not, from the copy.
 struct Opened_mesh
 {
   Mesh_file file;
@@ -103,6 +105,8 @@ Opened_mesh open_mesh(const std::string& in, Working_form form = Working_form::m
 {
   Opened_mesh opened{read_mesh_file(in), {}};
   opened.copy = make_working_copy(in, opened.file.points, opened.file.polygons, reporter(in), form);
+  if(opened.copy.triangles)
+    std::vector<Point>().swap(opened.file.points);
   return opened;
 }
 

@@ -279,7 +279,7 @@ void write_ply(const Mesh_file& file, const Working_copy& copy, const std::vecto
 {
   Ply_file out = file.ply ? *file.ply : make_ply_file(positions, file.polygons);
   set_ply_vertices(out, positions,
-                   has_ply_vertex_normals(out) ? file_vertex_normals(copy, file.polygons, file.points.size())
+                   has_ply_vertex_normals(out) ? file_vertex_normals(copy, file.polygons, positions.size())
                                                : std::vector<std::array<double, 3>>());
   if(triangulated)
   {
@@ -395,7 +395,7 @@ void write_mesh_file_atomically(const Mesh_file& file, const Working_copy& copy,
   if(ext == ".obj" && file.obj)
     return write_obj(*file.obj, file.polygons, positions, triangulated, path);
   if(ext == ".off" && file.off)
-    return write_off(*file.off, file.polygons, positions, file_vertex_normals(copy, file.polygons, file.points.size()),
+    return write_off(*file.off, file.polygons, positions, file_vertex_normals(copy, file.polygons, positions.size()),
                      triangulated, path);
   const Polygons faces = triangles ? vertices_of(triangulated, file.polygons) : file.polygons;
   if(ext == ".obj")

@@ -278,7 +278,7 @@ std::vector<std::array<double, 3>> file_positions(const Working_copy& copy, cons
 {
   if(copy.triangles)
   {
-    std::vector<std::array<double, 3>> positions(original.size());
+    std::vector<std::array<double, 3>> positions(copy.triangles->points.size());
     for(std::size_t v = 0; v < positions.size(); ++v)
       positions[v] = {{copy.triangles->points[v].x, copy.triangles->points[v].y, copy.triangles->points[v].z}};
     return positions;

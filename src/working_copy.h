@@ -65,7 +65,8 @@ std::size_t number_of_triangles(const Working_copy& copy, const Polygons& polygo
 
 // The position of every file vertex after smoothing the copy: the mean of the working
 // vertices that stand for it (the split copies of a vertex move together); a vertex no
-// face uses keeps its position `original`.
+// face uses keeps its position `original` (not read when `copy.triangles` holds the
+// file's points: a vertex the smoothing does not move keeps its own there).
 std::vector<std::array<double, 3>> file_positions(const Working_copy& copy, const std::vector<Point>& original);
 
 // The unit normal of every file vertex on the working mesh (the area-weighted mean of

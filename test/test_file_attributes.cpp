@@ -14,12 +14,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -31,6 +33,22 @@ protected:
     const std::string command = std::string(FPSMOOTH_BINARY) + " smooth " + path(in) + " " + path(out) + " --quiet " +
                                 options + " 2>" + path("stderr.txt");
     return std::system(command.c_str());
+  }
+
+  // Smooths the file `in` (written into the folder) into `out` and reads both: the
+  // output keeps the input's faces as written and its last vertex, which no face uses,
+  // where it was.
+  std::pair<fpsmooth::Mesh_file, fpsmooth::Mesh_file> smooth_keeping_faces_and_unused_vertex(const std::string& in,
+                                                                                            const std::string& out) const
+  {
+    EXPECT_EQ(smooth(in, out), 0) << slurp(path("stderr.txt"));
+    std::pair<fpsmooth::Mesh_file, fpsmooth::Mesh_file> files{fpsmooth::read_mesh_file(path(in)),
+                                                              fpsmooth::read_mesh_file(path(out))};
+    EXPECT_EQ(files.second.polygons, files.first.polygons);
+    EXPECT_EQ(files.second.points.size(), files.first.points.size());
+    if(files.second.points.size() == files.first.points.size())
+      EXPECT_EQ(files.second.points.back(), files.first.points.back());
+    return files;
   }
 
   // A grid cube of `n` x `n` squares per side, each split in two, with noise: its points
@@ -175,6 +193,42 @@ TEST_F(File_attributes, PlyKeepsEveryElementAndPropertyInEachEncoding)
   EXPECT_EQ(results[1], results[2]);
 }
 
+// A clean triangle file goes through the flat path, where the working copy holds the
+// file's points and the smoothing releases its triangles: an unused vertex keeps its
+// position bit for bit, the faces come back as written and the vertex normals are those
+// of the smoothed faces.
+TEST_F(File_attributes, CleanTriangleFileKeepsAnUnusedVertexAndGetsNormalsOfTheSmoothedFaces)
+{
+  std::vector<std::array<double, 3>> points;
+  fpsmooth::Polygons faces;
+  noisy_cube(5, points, faces);
+  points.push_back({{0.123456789012345, 9.87654321, -3.5}});
+  std::ostringstream ply;
+  ply.precision(17);
+  ply << "ply\nformat ascii 1.0\nelement vertex " << points.size()
+      << "\nproperty double x\nproperty double y\nproperty double z\nproperty double nx\nproperty double ny\n"
+      << "property double nz\nelement face " << faces.size() << "\nproperty list uchar int vertex_indices\nend_header\n";
+  for(const auto& p : points)
+    ply << p[0] << " " << p[1] << " " << p[2] << " 0 0 1\n";
+  for(const auto f : faces)
+    ply << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
+  write("in.ply", ply.str());
+  const auto [in, out] = smooth_keeping_faces_and_unused_vertex("in.ply", "out.ply");
+  ASSERT_EQ(out.points.size(), in.points.size());
+  EXPECT_NE(out.points[0], in.points[0]);
+  // the normal written at vertex 0: the unit area-weighted normal of its smoothed faces
+  const fpsmooth::Ply_element& vertices = out.ply->elements[out.ply->vertex_element];
+  fpsmooth::Vector expected = CGAL::NULL_VECTOR;
+  for(const fpsmooth::Face_span f : out.polygons)
+    if(std::find(f.begin(), f.end(), 0u) != f.end())
+      expected = expected + CGAL::cross_product(out.points[f[1]] - out.points[f[0]], out.points[f[2]] - out.points[f[0]]);
+  expected = expected / std::sqrt(expected.squared_length());
+  const fpsmooth::Vector written(vertices.value(0, vertices.find("nx")), vertices.value(0, vertices.find("ny")),
+                                 vertices.value(0, vertices.find("nz")));
+  EXPECT_NEAR(std::sqrt((written - expected).squared_length()), 0.0, 1e-12);
+  EXPECT_EQ(vertices.value(points.size() - 1, vertices.find("nz")), 0.0); // no face: no normal
+}
+
 TEST_F(File_attributes, NonManifoldInputKeepsItsVerticesAndFaces)
 {
   // the noisy cube with a fin on an edge (a non-manifold edge), a triangle touching one
@@ -199,13 +253,9 @@ TEST_F(File_attributes, NonManifoldInputKeepsItsVerticesAndFaces)
   for(const auto& f : faces)
     off << "3 " << f[0] << " " << f[1] << " " << f[2] << "\n";
   write("in.off", off.str());
-  ASSERT_EQ(smooth("in.off", "out.off"), 0) << slurp(path("stderr.txt"));
-  const fpsmooth::Mesh_file in = fpsmooth::read_mesh_file(path("in.off"));
-  const fpsmooth::Mesh_file out = fpsmooth::read_mesh_file(path("out.off"));
+  const auto [in, out] = smooth_keeping_faces_and_unused_vertex("in.off", "out.off");
   ASSERT_EQ(out.points.size(), in.points.size());
-  EXPECT_EQ(out.polygons, in.polygons);
-  EXPECT_EQ(out.points.back(), in.points.back()); // the unused point stays where it was
-  EXPECT_EQ(out.points[0], out.points[n + 3]);    // the coincident points move together
+  EXPECT_EQ(out.points[0], out.points[n + 3]); // the coincident points move together
   EXPECT_NE(out.points[0], in.points[0]);
   EXPECT_NE(slurp(path("stderr.txt")).find("the output keeps the file's vertices and faces"), std::string::npos);
 }
