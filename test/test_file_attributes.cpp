@@ -47,7 +47,9 @@ protected:
     EXPECT_EQ(files.second.polygons, files.first.polygons);
     EXPECT_EQ(files.second.points.size(), files.first.points.size());
     if(files.second.points.size() == files.first.points.size())
+    {
       EXPECT_EQ(files.second.points.back(), files.first.points.back());
+    }
     return files;
   }
 
