@@ -105,6 +105,9 @@ METHODS = {
     "default_no_untangling": ("the default without its fold untangling", fpsmooth_args("--untangle", "0"), None),
     "default_no_noise_correction": ("the default without its residual-noise correction",
                                     fpsmooth_args("--noise-corrections", "0"), None),
+    "default_surface_reading_1": ("the default with its residual-noise correction as before: 2 rounds, the "
+                                  "result's reading taken as it is",
+                                  fpsmooth_args("--noise-corrections", "2", "--surface-reading", "1"), None),
     "bilateral": ("bilateral filter (Zheng et al. 2011), automatic sigmas", fpsmooth_args("--filter", "bilateral"),
                   None),
     "bilateral_fixed": ("bilateral filter, range sigma 0.35", fpsmooth_args("--filter", "bilateral", "--range-sigma",

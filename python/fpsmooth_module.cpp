@@ -156,7 +156,7 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
                            std::optional<py::array> faces, int threads, std::optional<double> spatial_sigma,
                            std::optional<double> range_sigma, std::optional<double> displacement_bound,
                            std::optional<double> rms_displacement_bound, std::optional<double> untangle,
-                           std::optional<double> noise_corrections)
+                           std::optional<double> noise_corrections, std::optional<double> surface_reading)
 {
   Mesh mesh = checked_mesh(v, f);
   fpsmooth::Smoothing_request a;
@@ -173,6 +173,7 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
   a.noise_corrections = checked_number<unsigned int>(noise_corrections, "noise_corrections", 0, 10);
   if(noise_corrections && *noise_corrections != std::floor(*noise_corrections))
     throw py::value_error("noise_corrections must be a whole number");
+  a.clean_surface_reading = checked_number<double>(surface_reading, "surface_reading", 0, 10);
   a.tolerance = checked_number<double>(tolerance, "tolerance", 0, 1e300);
   a.sharp_angle = checked_number<double>(sharp_angle, "sharp_angle", 0, 180);
   if(displacement_bound && !(*displacement_bound >= 0)) // infinity allowed: unbounded
@@ -264,7 +265,8 @@ PYBIND11_MODULE(_fpsmooth, m)
         py::arg("sharp_angle") = py::none(), py::arg("faces") = py::none(), py::arg("threads") = 1,
         py::arg("spatial_sigma") = py::none(), py::arg("range_sigma") = py::none(),
         py::arg("displacement_bound") = py::none(), py::arg("rms_displacement_bound") = py::none(),
-        py::arg("untangle") = py::none(), py::arg("noise_corrections") = py::none());
+        py::arg("untangle") = py::none(), py::arg("noise_corrections") = py::none(),
+        py::arg("surface_reading") = py::none());
   m.def("feature_measure", &feature_measure, py::arg("V"), py::arg("F"));
   m.def("add_noise", &add_noise, py::arg("V"), py::arg("F"), py::arg("level"), py::arg("seed") = 1,
         py::arg("direction") = "normal");

@@ -193,6 +193,8 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
       std::cerr << ", rms displacement bound " << std::setprecision(6) << result.rms_displacement_bound;
     if(result.folded_faces > 0)
       std::cerr << ", " << result.folded_faces << " folded faces untangled";
+    if(result.iterations > 0 && result.rms_displacement_bound == 0)
+      std::cerr << ", every move taken back (what the estimate read is the surface's own shape)";
     if(result.noise_level > 0 || (result.iterations == 0 && o.iterations > 0))
     {
       std::cerr << " (estimated noise level " << std::setprecision(6) << result.noise_level;
@@ -362,8 +364,13 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     ->check(finite_number(0, 1));
   smooth->add_option("--noise-corrections", sr.noise_corrections,
                      "rounds of the residual-noise correction of the automatic bounds: the noise level read on the "
-                     "result is taken for the clean surface's and subtracted in quadrature (default 2; 0: none)")
+                     "result, times --surface-reading, is taken for the clean surface's and subtracted in quadrature "
+                     "(default 4; 0: none)")
     ->check(CLI::Range(0u, 10u));
+  smooth->add_option("--surface-reading", sr.clean_surface_reading,
+                     "how many times the noise level read on the result the residual-noise correction takes for "
+                     "the clean surface's (default 1.5; larger values leave more of a coarse, curved mesh as it is)")
+    ->check(finite_number(0, 10));
   smooth->add_option("--untangle", sr.fold_untangling,
                      "tangential smoothing at faces folded against their neighbours, whose targets become their "
                      "neighbours' (default 0.25; 0: none, the paper's update)")

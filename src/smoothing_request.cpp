@@ -48,6 +48,7 @@ auto named_parameters(const Smoothing_request& r)
     .displacement_bound(r.displacement_bound)
     .rms_displacement_bound(r.rms_displacement_bound)
     .residual_noise_correction(r.noise_corrections)
+    .clean_surface_reading_factor(r.clean_surface_reading)
     .callback(r.callback);
 }
 

@@ -175,24 +175,32 @@ TEST(DoNoHarm, TheRmsBoundChangesACleanCurvedMeshLess)
 }
 
 // The input's noise estimate also reads the clean surface (the elephant's coarse
-// curvature); the result's estimate, once the noise is gone, reads only that. The bound
-// then follows the difference in quadrature, and a clean curved mesh changes far less
-// (measured: 6.5 degrees of normal change without the correction, 3.3 with it).
+// curvature); the result's estimate, once the noise is gone, reads only that, and less
+// of it than the clean surface, as the loop flattens it too: the correction takes 1.5
+// times the result's reading for the clean surface's. The bound then follows the
+// difference in quadrature, and the clean elephant comes back almost as it went in
+// (measured: 6.5 degrees of normal change without the correction, 3.3 with the result's
+// reading taken as it is in 2 rounds, 0.000 with the default).
 TEST(DoNoHarm, TheResidualNoiseCorrectionTakesTheResultsReadingForTheCleanSurface)
 {
   const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");
-  fpsmooth::Mesh corrected = clean, uncorrected = clean;
+  fpsmooth::Mesh corrected = clean, uncorrected = clean, read_as_it_is = clean;
   const auto result = PMP::feature_preserving_smoothing(corrected);
   const auto plain = PMP::feature_preserving_smoothing(uncorrected, dp::residual_noise_correction(0u));
+  const auto factor_1 =
+    PMP::feature_preserving_smoothing(read_as_it_is, dp::residual_noise_correction(2u).clean_surface_reading_factor(1.0));
   EXPECT_EQ(plain.residual_noise_level, 0.0);
   EXPECT_EQ(result.noise_level, plain.noise_level);
   const double e0 = result.noise_level, e1 = result.residual_noise_level;
   EXPECT_GT(e1, 0.0);
-  EXPECT_LE(result.rms_displacement_bound, 1.5 * std::sqrt(std::max(0.0, e0 * e0 - e1 * e1)) * (1 + 1e-12));
-  EXPECT_LT(result.rms_displacement_bound, plain.rms_displacement_bound);
+  EXPECT_LE(result.rms_displacement_bound,
+            1.5 * std::sqrt(std::max(0.0, e0 * e0 - 2.25 * e1 * e1)) * (1 + 1e-12) + 1e-300);
+  EXPECT_LT(result.rms_displacement_bound, factor_1.rms_displacement_bound);
+  EXPECT_LT(factor_1.rms_displacement_bound, plain.rms_displacement_bound);
   EXPECT_LE(rms_move(clean, corrected), result.rms_displacement_bound * (1 + 1e-12));
-  EXPECT_LT(fpsmooth::compare_meshes(clean, corrected).mean_normal_angle_degrees,
-            0.6 * fpsmooth::compare_meshes(clean, uncorrected).mean_normal_angle_degrees);
+  const double change_1 = fpsmooth::compare_meshes(clean, read_as_it_is).mean_normal_angle_degrees;
+  EXPECT_LT(change_1, 0.6 * fpsmooth::compare_meshes(clean, uncorrected).mean_normal_angle_degrees);
+  EXPECT_LT(fpsmooth::compare_meshes(clean, corrected).mean_normal_angle_degrees, std::min(0.5, 0.2 * change_1));
 
   // on a noisy CAD mesh the result reads little: the smoothing is nearly the same
   const fpsmooth::Mesh cube = fpsmooth::make_grid_cube(16), noisy = noisy_grid_cube(0.3);
@@ -203,4 +211,17 @@ TEST(DoNoHarm, TheResidualNoiseCorrectionTakesTheResultsReadingForTheCleanSurfac
   EXPECT_NEAR(fpsmooth::compare_meshes(cube, cube_corrected).mean_normal_angle_degrees,
               fpsmooth::compare_meshes(cube, cube_uncorrected).mean_normal_angle_degrees,
               0.02 * fpsmooth::compare_meshes(cube, cube_uncorrected).mean_normal_angle_degrees);
+}
+
+// Fewer than 64 quadric fits cannot tell noise from shape: a 7 x 7 grid (64 vertices,
+// the corners' 2-rings too small to fit) under noise reads no noise and is left as it
+// is, where a 12 x 12 grid under the same noise reads it.
+TEST(DoNoHarm, TooFewVerticesToTellNoiseFromShapeAreLeftAsTheyAre)
+{
+  Soup small = grid(7), large = grid(12);
+  perturb(small, 0.1 / 7, 1, true);
+  perturb(large, 0.1 / 12, 1, true);
+  expect_returned_unchanged(to_mesh<fpsmooth::Mesh>(small), "noisy 7 x 7 grid");
+  fpsmooth::Mesh mesh = to_mesh<fpsmooth::Mesh>(large);
+  EXPECT_GT(PMP::feature_preserving_smoothing(mesh).noise_level, 0.0);
 }

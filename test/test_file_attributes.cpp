@@ -53,12 +53,13 @@ protected:
     return files;
   }
 
-  // A grid cube of `n` x `n` squares per side, each split in two, with noise: its points
-  // and its triangles.
+  // A grid cube of `n` x `n` squares per side, each split in two, with noise of a quarter
+  // of an edge in random directions (on so coarse a cube less reads as its own shape, and
+  // the default call leaves it as it is): its points and its triangles.
   void noisy_cube(int n, std::vector<std::array<double, 3>>& points, fpsmooth::Polygons& triangles) const
   {
     std::mt19937 random(7);
-    std::normal_distribution<double> noise(0.0, 0.01);
+    std::normal_distribution<double> noise(0.0, 0.25 / n);
     const fpsmooth::Mesh cube = fpsmooth::make_grid_cube(n);
     for(auto v : cube.vertices())
     {

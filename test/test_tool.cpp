@@ -178,7 +178,8 @@ TEST_F(Tool, BadOptionValuesAreUsageErrors)
   for(const std::string options :
       {"--iterations 0", "--filter bogus", "--sigma -1", "--sigma abc", "--sigma nan", "--sigma inf", "--sigma 1e999",
        "--vertex-steps 0", "--tolerance -1", "--tolerance nan", "--sharp-angle 200", "--sharp-angle nan",
-       "--threads -2", "--range-sigma nan", "--spatial-sigma -inf", "--tangential nan", "--untangle 2", "--noise-corrections 11", "--displacement-bound -1",
+       "--threads -2", "--range-sigma nan", "--spatial-sigma -inf", "--tangential nan", "--untangle 2",
+       "--noise-corrections 11", "--surface-reading -1", "--surface-reading nan", "--displacement-bound -1",
        "--displacement-bound nan", "--unbounded --displacement-bound 1"})
   {
     const Tool_run r = run("smooth " + path("cube.off") + " " + path("out.off") + " " + options);

@@ -21,7 +21,7 @@ __all__ = ["smooth", "feature_measure", "add_noise", "compare"]
 def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None, tangential=None,
            vertex_steps=None, tolerance=None, constrained=None, sharp_angle=None, faces=None, threads=1,
            spatial_sigma=None, range_sigma=None, displacement_bound=None, rms_displacement_bound=None,
-           untangle=None, noise_corrections=None):
+           untangle=None, noise_corrections=None, surface_reading=None):
     """Smooth a triangle mesh, keeping its sharp edges and corners.
 
     Filters the face normals over 1-ring face neighbourhoods and moves the vertices to fit
@@ -31,7 +31,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
     faces), the automatic sigma, no vertex moving farther than
     4 times the noise level estimated from the input, and a stop once the vertices have
     moved 1.5 times that level in root mean square (so a clean mesh comes back unchanged),
-    that level corrected twice by what the estimate still reads on the result.
+    that level corrected by what the estimate still reads on the result (up to 4 rounds).
     An argument left out (None) takes the library's default.
 
     Parameters
@@ -69,7 +69,10 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
         ``float("inf")``: none)
     noise_corrections : int in [0, 10], rounds of the residual-noise correction of the
         automatic bounds: the noise level estimated on the result is taken for the clean
-        surface's own and subtracted in quadrature (default 2; 0: none)
+        surface's own and subtracted in quadrature (default 4; 0: none)
+    surface_reading : float in [0, 10], how many times the result's noise reading the
+        correction takes for the clean surface's (default 1.5; larger values leave more of a
+        coarse, curved mesh as it is)
 
     Returns
     -------
@@ -80,7 +83,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
                    sharp_angle=sharp_angle, faces=faces, threads=threads, spatial_sigma=spatial_sigma,
                    range_sigma=range_sigma, displacement_bound=displacement_bound,
                    rms_displacement_bound=rms_displacement_bound, untangle=untangle,
-                   noise_corrections=noise_corrections)
+                   noise_corrections=noise_corrections, surface_reading=surface_reading)
 
 
 def feature_measure(V, F):

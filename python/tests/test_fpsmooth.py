@@ -94,6 +94,7 @@ def test_default_call_matches_the_tool_on_a_noisy_fandisk(noisy_fandisk):
     ({"rms_displacement_bound": 0.001}, ["--rms-displacement-bound", 0.001]),
     ({"untangle": 0.5, "iterations": 3}, ["--untangle", 0.5, "--iterations", 3]),
     ({"noise_corrections": 0}, ["--noise-corrections", 0]),
+    ({"surface_reading": 1.0}, ["--surface-reading", 1.0]),
     ({"rms_displacement_bound": float("inf"), "iterations": 3}, ["--rms-unbounded", "--iterations", 3]),
     ({"filter": "bilateral", "spatial_sigma": 0.03, "range_sigma": 0.3, "iterations": 2},
      ["--filter", "bilateral", "--spatial-sigma", 0.03, "--range-sigma", 0.3, "--iterations", 2]),
@@ -166,7 +167,7 @@ def test_a_clean_mesh_comes_back_unchanged():
 
 
 def test_constrained_vertices_never_move():
-    v, f = grid(8, noise=0.02)
+    v, f = grid(16, noise=0.01)
     constrained = np.zeros(len(v), dtype=bool)
     constrained[::3] = True
     result = fpsmooth.smooth(v, f, constrained=constrained)
@@ -278,6 +279,8 @@ def test_a_non_manifold_edge_raises():
     ({"untangle": 1.5}, ValueError),
     ({"noise_corrections": 1.5}, ValueError),
     ({"noise_corrections": -1}, ValueError),
+    ({"surface_reading": -0.5}, ValueError),
+    ({"surface_reading": float("nan")}, ValueError),
     ({"rms_displacement_bound": float("nan")}, ValueError),
     ({"threads": -1}, ValueError),
     ({"constrained": np.zeros(3, dtype=bool)}, ValueError),

@@ -92,6 +92,8 @@ enum tangential_smoothing_t { tangential_smoothing /**< the tag's only value */ 
 enum fold_untangling_t { fold_untangling /**< the tag's only value */ };
 /// tag of the named parameter `residual_noise_correction`
 enum residual_noise_correction_t { residual_noise_correction /**< the tag's only value */ };
+/// tag of the named parameter `clean_surface_reading_factor`
+enum clean_surface_reading_factor_t { clean_surface_reading_factor /**< the tag's only value */ };
 /// tag of the named parameter `displacement_bound`
 enum displacement_bound_t { displacement_bound /**< the tag's only value */ };
 /// tag of the named parameter `rms_displacement_bound`
@@ -118,6 +120,8 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
   X(CGAL::Polygon_mesh_processing::denoising_np::displacement_bound_t, displacement_bound) \
   X(CGAL::Polygon_mesh_processing::denoising_np::rms_displacement_bound_t, rms_displacement_bound) \
   X(CGAL::Polygon_mesh_processing::denoising_np::residual_noise_correction_t, residual_noise_correction) \
+  X(CGAL::Polygon_mesh_processing::denoising_np::clean_surface_reading_factor_t,         \
+    clean_surface_reading_factor)                                                        \
   X(CGAL::Polygon_mesh_processing::denoising_np::face_feature_measure_map_t,             \
     face_feature_measure_map)
 
@@ -142,7 +146,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 /// the package's `sigma()`, `normal_filter()`, `vertex_update_iterations()`,
 /// `convergence_tolerance()`, `normal_filter_iterations()`, `spatial_sigma()`,
 /// `range_sigma()`, `tangential_smoothing()`, `fold_untangling()`, `displacement_bound()`,
-/// `rms_displacement_bound()`, `residual_noise_correction()` and
+/// `rms_displacement_bound()`, `residual_noise_correction()`, `clean_surface_reading_factor()` and
 /// `face_feature_measure_map()`, and CGAL's
 /// `number_of_iterations()`, `vertex_point_map()`, `geom_traits()`,
 /// `vertex_is_constrained_map()`, `edge_is_constrained_map()`, `face_index_map()`,

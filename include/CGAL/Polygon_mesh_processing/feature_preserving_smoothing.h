@@ -155,13 +155,22 @@ namespace Polygon_mesh_processing {
 ///     \cgalParamDescription{rounds of the residual-noise correction of the automatic root mean square
 ///                           bound: after the loop, the noise level estimated on the result (which the
 ///                           estimator reads on a clean but coarse, curved surface too) is taken for the
-///                           clean surface's own reading and subtracted in quadrature from the input's
-///                           estimate; the bound becomes 1.5 times the difference and the result's
-///                           displacements are scaled onto it when farther. Each round reads the result
-///                           the one before left}
+///                           clean surface's own reading (times `clean_surface_reading_factor`) and
+///                           subtracted in quadrature from the input's estimate; the bound becomes 1.5
+///                           times the difference and the result's displacements are scaled onto it when
+///                           farther. Each round reads the result the one before left}
 ///     \cgalParamType{unsigned int}
-///     \cgalParamDefault{`2` (measured in doc/results.md); `0`: none. Only with both bounds automatic}
-///     \cgalParamExtra{each round costs about one iteration (a noise estimate)}
+///     \cgalParamDefault{`4` (measured in doc/results.md); `0`: none. Only with both bounds automatic}
+///     \cgalParamExtra{each round costs about one iteration (a noise estimate); the rounds stop once the
+///                     result lies within the bound, so a noisy mesh takes one}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{clean_surface_reading_factor}
+///     \cgalParamDescription{the residual-noise correction takes this many times the noise level read on
+///                           the result for the clean surface's own reading: the loop flattens a clean
+///                           but coarse surface too, so its result reads less than the clean surface
+///                           would. Larger values leave more of a coarse, curved mesh as it is}
+///     \cgalParamType{double, at least 0}
+///     \cgalParamDefault{`1.5` (measured in doc/results.md); `1`: the result's reading as it is}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_update_iterations}
 ///     \cgalParamDescription{Jacobi vertex-update steps per normal-filter pass, with the same target normals}
@@ -267,7 +276,7 @@ feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
     std::vector<double> measures;
     const Feature_preserving_smoothing_result outcome =
       fps::smooth_triangles<ConcurrencyTag>(*input, settings, want_measures ? &measures : nullptr);
-    if(outcome.iterations > 0)
+    if(fps::moved_vertices(outcome))
       for(auto v : vertices(tmesh))
         if(!input->is_constrained[get(vim, v)] && halfedge(v, tmesh) != boost::graph_traits<TriangleMesh>::null_halfedge())
         {
@@ -293,7 +302,7 @@ feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
   std::vector<double> measures;
   const Feature_preserving_smoothing_result outcome =
     fps::run_smoothing<ConcurrencyTag>(wm, neighborhoods.rows(), settings, measures);
-  if(outcome.iterations > 0) // else the positions stay bit for bit
+  if(fps::moved_vertices(outcome)) // else the positions stay bit for bit
     fps::write_positions<TriangleMesh, decltype(vpm), Point>(wm, vpm);
 
   if constexpr(want_measures)

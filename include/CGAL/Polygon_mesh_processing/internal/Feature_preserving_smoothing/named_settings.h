@@ -28,7 +28,13 @@ constexpr double default_fold_untangling = 0.25;
 
 // Rounds of the residual-noise correction of the default call (doc/results.md, "The
 // residual-noise correction").
-constexpr unsigned int default_residual_noise_corrections = 2;
+constexpr unsigned int default_residual_noise_corrections = 4;
+
+// The residual-noise correction takes this many times the noise level read on the
+// result for the clean surface's own reading: the loop flattens a clean coarse surface
+// too, so the result reads less of it than the clean surface would (doc/algorithm.md,
+// "The residual-noise correction").
+constexpr double default_clean_surface_reading_factor = 1.5;
 
 // The settings of the smoothing loop that the named parameters `np` of a call of
 // feature_preserving_smoothing() ask for (the property maps aside).
@@ -55,6 +61,8 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
   settings.rms_displacement_bound = optional_parameter(get_parameter(np, denoising_np::rms_displacement_bound));
   settings.noise_corrections = parameter_or(get_parameter(np, denoising_np::residual_noise_correction),
                                            default_residual_noise_corrections);
+  settings.clean_surface_reading = parameter_or(get_parameter(np, denoising_np::clean_surface_reading_factor),
+                                                default_clean_surface_reading_factor);
   settings.tolerance = parameter_or(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
   settings.want_measures =
     !parameters::is_default_parameter<NamedParameters, denoising_np::face_feature_measure_map_t>::value;

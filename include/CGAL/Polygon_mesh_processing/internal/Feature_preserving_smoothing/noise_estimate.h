@@ -171,10 +171,15 @@ inline double quadric_residual(const Vec3& p, const Vec3& normal, const std::vec
 // vertex term: a median of that many is as good as of all, at a bounded cost.
 constexpr std::size_t noise_sample_vertices = 1 << 16;
 
+// Fewer quadric fits than this are too few to tell noise from shape (a 14-vertex star,
+// a coarse polyhedron): the vertex term is then 0, and so is the estimate.
+constexpr std::size_t min_noise_fits = 64;
+
 // The vertex term of the estimate: the median over interior vertices (a sample of
 // them on large meshes) of the residual of the vertex against the quadric fitted to
 // its 2-ring. Small where a clean mesh is smooth, even coarse and curved; large at
-// sharp features, which the face term does not suffer. No fit anywhere gives 0.
+// sharp features, which the face term does not suffer. Fewer than `min_noise_fits`
+// fits give 0.
 template <typename ConcurrencyTag>
 double quadric_fit_noise(const std::vector<Triangle>& triangles, const std::vector<Vec3>& positions,
                          const Compressed_rows& vertex_faces, const Face_geometry& geometry)
@@ -206,7 +211,7 @@ double quadric_fit_noise(const std::vector<Triangle>& triangles, const std::vect
     }
   });
   values.erase(std::remove_if(values.begin(), values.end(), [](double x) { return x < 0; }), values.end());
-  return values.empty() ? 0.0 : lower_median(values);
+  return values.size() < min_noise_fits ? 0.0 : lower_median(values);
 }
 
 // The noise level of the mesh: an estimate of the standard deviation, in units of

@@ -40,6 +40,7 @@ struct Smoothing_settings
   std::optional<double> displacement_bound; // largest distance a vertex may move from its input position
   std::optional<double> rms_displacement_bound; // largest root mean square distance from the input positions
   unsigned int noise_corrections = 0;       // rounds of the residual-noise correction of the automatic bound
+  double clean_surface_reading = 1;         // the correction's factor on the result's noise reading
   double tolerance = 0;                     // relative to the mean edge length; 0: run every iteration
   bool want_measures = false;
   std::function<bool(double)> callback; // told the fraction done after each iteration; false stops
@@ -159,12 +160,14 @@ void filter_normals(const Smoothing_settings& settings, const std::vector<Triang
 // estimator reads on the clean surface (the curvature of a coarse mesh); on the result,
 // whose noise is gone, the estimate e1 reads only that. The two add in quadrature, so the
 // noise is sqrt(e0^2 - e1^2): the bound becomes the factor times that, and the result's
-// displacements from `anchors` are scaled onto it when farther. `rounds` times, each
+// displacements from `anchors` are scaled onto it when farther. The loop flattens the
+// clean surface too, so the result reads less of it than the clean surface would: the
+// clean surface's reading is taken as `reading_factor` x e1. `rounds` times, each
 // reading the result the one before left. Records e1 of the last round and the bound.
 template <typename ConcurrencyTag>
-void correct_for_residual_noise(unsigned int rounds, Working_arrays& wm, const Compressed_rows& neighbors,
-                                const std::vector<Vec3>& anchors, Iteration_buffers& buffers,
-                                Feature_preserving_smoothing_result& outcome)
+void correct_for_residual_noise(unsigned int rounds, double reading_factor, Working_arrays& wm,
+                                const Compressed_rows& neighbors, const std::vector<Vec3>& anchors,
+                                Iteration_buffers& buffers, Feature_preserving_smoothing_result& outcome)
 {
   const double e0 = outcome.noise_level;
   for(unsigned int round = 0; round < rounds; ++round)
@@ -173,14 +176,24 @@ void correct_for_residual_noise(unsigned int rounds, Working_arrays& wm, const C
     const double e1 =
       estimate_noise_level<ConcurrencyTag>(wm.triangles, wm.positions, neighbors, wm.vertex_faces, buffers.geometry);
     outcome.residual_noise_level = e1;
-    outcome.rms_displacement_bound =
-      (std::min)(outcome.rms_displacement_bound,
-                 automatic_rms_displacement_bound_factor * std::sqrt((std::max)(0.0, e0 * e0 - e1 * e1)));
+    const double surface_reading = reading_factor * e1;
+    outcome.rms_displacement_bound = (std::min)(
+      outcome.rms_displacement_bound,
+      automatic_rms_displacement_bound_factor * std::sqrt((std::max)(0.0, e0 * e0 - surface_reading * surface_reading)));
     const double rms = rms_displacement<ConcurrencyTag>(wm.positions, anchors, wm.is_fixed, buffers.squared_moves);
     if(!(rms > outcome.rms_displacement_bound))
       break;
     scale_displacements<ConcurrencyTag>(wm.positions, anchors, outcome.rms_displacement_bound / rms);
   }
+}
+
+// Whether a call with this outcome moved any vertex: it ran an iteration and its root
+// mean square bound let the vertices move (a bound of 0, which the residual-noise
+// correction leaves on a clean coarse mesh, scales every move back to nothing). Where
+// not, the caller leaves the positions as they were, bit for bit.
+inline bool moved_vertices(const Feature_preserving_smoothing_result& outcome)
+{
+  return outcome.iterations > 0 && outcome.rms_displacement_bound > 0;
 }
 
 // The iteration of section 3: filter the face normals (steps 1-4), fit the vertices
@@ -276,8 +289,8 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
   }
   const bool automatic_bound = !settings.displacement_bound && !settings.rms_displacement_bound;
   if(automatic_bound && outcome.iterations > 0 && outcome.noise_level > 0.0)
-    correct_for_residual_noise<ConcurrencyTag>(settings.noise_corrections, wm, neighbors, buffers.input_positions,
-                                               buffers, outcome);
+    correct_for_residual_noise<ConcurrencyTag>(settings.noise_corrections, settings.clean_surface_reading, wm,
+                                               neighbors, buffers.input_positions, buffers, outcome);
   return outcome;
 }
 
