@@ -71,8 +71,11 @@ double mean_normal_angle(const Mesh& reference, const Mesh& result, std::size_t&
     const auto n1 = unit_face_normal(result, *fr++);
     if(!n0 || !n1)
       continue;
-    const double c = std::max(-1.0, std::min(1.0, (*n0) * (*n1)));
-    sum += std::acos(c) * 180.0 / CGAL_PI;
+    // atan2 of the sine and cosine: exact 0 for equal normals, where acos of a rounded
+    // dot product reads 1e-7 degrees, and accurate for small angles
+    const double c = (*n0) * (*n1);
+    const double s = std::sqrt(CGAL::cross_product(*n0, *n1).squared_length());
+    sum += std::atan2(s, c) * 180.0 / CGAL_PI;
     ++compared;
     flipped += c < 0 ? 1 : 0;
   }
@@ -100,12 +103,14 @@ double area_weighted_rms_distance(const Mesh& mesh, const Tree& tree)
   return total > 0 ? std::sqrt(sum / total) : 0.0;
 }
 
-// The largest distance from the vertices and face centroids of `mesh` to `tree`.
+// The largest distance from the vertices and face centroids of `mesh` to `tree`; a
+// vertex no face uses is not on the surface and is left out.
 double one_sided_hausdorff(const Mesh& mesh, const Tree& tree)
 {
   double largest = 0;
   for(auto v : mesh.vertices())
-    largest = std::max(largest, tree.squared_distance(mesh.point(v)));
+    if(!mesh.is_isolated(v))
+      largest = std::max(largest, tree.squared_distance(mesh.point(v)));
   for(auto f : mesh.faces())
   {
     const auto h = mesh.halfedge(f);

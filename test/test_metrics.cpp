@@ -35,6 +35,15 @@ TEST(CompareMetrics, IdenticalMeshesHaveZeroError)
   EXPECT_EQ(c.faces_compared, cube.num_faces());
 }
 
+// A vertex no face uses (CGAL's cube-ouvert.off has one) is not on the surface: a mesh
+// with one is at Hausdorff distance 0 from itself.
+TEST(CompareMetrics, AnUnusedVertexIsNotPartOfTheHausdorffDistance)
+{
+  Mesh square = test_meshes::to_mesh<Mesh>({{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 3}, {1, 2, 3}}});
+  square.add_vertex(test_meshes::Point(0.5, 0.5, 3.0));
+  EXPECT_EQ(fpsmooth::compare_meshes(square, square).hausdorff_per_diagonal, 0.0);
+}
+
 TEST(CompareMetrics, RaisedCornerByHand)
 {
   const double h = 0.1;
