@@ -26,8 +26,8 @@ constexpr double default_tangential_smoothing = 0.02;
 // untangling").
 constexpr double default_fold_untangling = 0.25;
 
-// Rounds of the residual-noise correction of the default call (doc/results.md, "The
-// residual-noise correction").
+// Rounds of the residual-noise correction of the default call (doc/algorithm.md, "The
+// residual-noise correction"); they stop once the result lies within the bound.
 constexpr unsigned int default_residual_noise_corrections = 4;
 
 // The residual-noise correction takes this many times the noise level read on the
