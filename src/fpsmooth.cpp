@@ -193,7 +193,7 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
       std::cerr << ", rms displacement bound " << std::setprecision(6) << result.rms_displacement_bound;
     if(result.folded_faces > 0)
       std::cerr << ", " << result.folded_faces << " folded faces untangled";
-    if(result.iterations > 0 && result.rms_displacement_bound == 0)
+    if(result.iterations > 0 && !result.moved_vertices())
       std::cerr << ", every move taken back (what the estimate read is the surface's own shape)";
     if(result.noise_level > 0 || (result.iterations == 0 && o.iterations > 0))
     {

@@ -194,7 +194,7 @@ TEST(DoNoHarm, TheResidualNoiseCorrectionTakesTheResultsReadingForTheCleanSurfac
   const double e0 = result.noise_level, e1 = result.residual_noise_level;
   EXPECT_GT(e1, 0.0);
   EXPECT_LE(result.rms_displacement_bound,
-            1.5 * std::sqrt(std::max(0.0, e0 * e0 - 2.25 * e1 * e1)) * (1 + 1e-12) + 1e-300);
+            1.5 * std::sqrt(std::max(0.0, e0 * e0 - 2.25 * e1 * e1)) * (1 + 1e-12));
   EXPECT_LT(result.rms_displacement_bound, factor_1.rms_displacement_bound);
   EXPECT_LT(factor_1.rms_displacement_bound, plain.rms_displacement_bound);
   EXPECT_LE(rms_move(clean, corrected), result.rms_displacement_bound * (1 + 1e-12));
@@ -213,9 +213,9 @@ TEST(DoNoHarm, TheResidualNoiseCorrectionTakesTheResultsReadingForTheCleanSurfac
               0.02 * fpsmooth::compare_meshes(cube, cube_uncorrected).mean_normal_angle_degrees);
 }
 
-// Fewer than 64 quadric fits cannot tell noise from shape: a 7 x 7 grid (64 vertices,
-// the corners' 2-rings too small to fit) under noise reads no noise and is left as it
-// is, where a 12 x 12 grid under the same noise reads it.
+// Fewer than 64 quadric fits cannot tell noise from shape: a grid of 7 x 7 squares (64
+// vertices, the corners' 2-rings too small to fit) under noise reads no noise and is
+// left as it is, where one of 12 x 12 squares under the same noise reads it.
 TEST(DoNoHarm, TooFewVerticesToTellNoiseFromShapeAreLeftAsTheyAre)
 {
   Soup small = grid(7), large = grid(12);

@@ -67,6 +67,11 @@ struct Feature_preserving_smoothing_result
   /// the noise level estimated on the result, which the residual-noise correction took for
   /// the clean surface's own reading (0 when the correction did not run)
   double residual_noise_level = 0;
+
+  /// whether the call moved any vertex: an iteration ran and the root mean square bound let
+  /// the vertices move (a bound of 0, which the residual-noise correction leaves on a clean
+  /// coarse mesh, takes every move back). Where not, the positions stay bit for bit.
+  bool moved_vertices() const { return iterations > 0 && rms_displacement_bound > 0; }
 };
 
 /// Tags of the package's own named parameters. They live here, not in

@@ -276,7 +276,7 @@ feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
     std::vector<double> measures;
     const Feature_preserving_smoothing_result outcome =
       fps::smooth_triangles<ConcurrencyTag>(*input, settings, want_measures ? &measures : nullptr);
-    if(fps::moved_vertices(outcome))
+    if(outcome.moved_vertices())
       for(auto v : vertices(tmesh))
         if(!input->is_constrained[get(vim, v)] && halfedge(v, tmesh) != boost::graph_traits<TriangleMesh>::null_halfedge())
         {
@@ -302,7 +302,7 @@ feature_preserving_smoothing(const FaceRange& faces, TriangleMesh& tmesh,
   std::vector<double> measures;
   const Feature_preserving_smoothing_result outcome =
     fps::run_smoothing<ConcurrencyTag>(wm, neighborhoods.rows(), settings, measures);
-  if(fps::moved_vertices(outcome)) // else the positions stay bit for bit
+  if(outcome.moved_vertices()) // else the positions stay bit for bit
     fps::write_positions<TriangleMesh, decltype(vpm), Point>(wm, vpm);
 
   if constexpr(want_measures)

@@ -187,15 +187,6 @@ void correct_for_residual_noise(unsigned int rounds, double reading_factor, Work
   }
 }
 
-// Whether a call with this outcome moved any vertex: it ran an iteration and its root
-// mean square bound let the vertices move (a bound of 0, which the residual-noise
-// correction leaves on a clean coarse mesh, scales every move back to nothing). Where
-// not, the caller leaves the positions as they were, bit for bit.
-inline bool moved_vertices(const Feature_preserving_smoothing_result& outcome)
-{
-  return outcome.iterations > 0 && outcome.rms_displacement_bound > 0;
-}
-
 // The iteration of section 3: filter the face normals (steps 1-4), fit the vertices
 // to them (step 5, `vertex_steps` Jacobi steps with the same targets), until
 // `iterations` passes ran or the largest move fell below the tolerance (step 6).

@@ -207,7 +207,7 @@ Feature_preserving_smoothing_result smooth_triangles(Triangle_input& input, cons
   const Feature_preserving_smoothing_result outcome =
     run_smoothing<ConcurrencyTag>(arrays.working, arrays.neighbors, settings, local_measures);
   const Working_arrays& wm = arrays.working;
-  if(moved_vertices(outcome)) // else the points stay bit for bit
+  if(outcome.moved_vertices()) // else the points stay bit for bit
     for(std::size_t v = 0; v < wm.positions.size(); ++v)
       if(!wm.is_fixed[v])
         input.points[arrays.input_vertex[v]] = wm.positions[v] + wm.origin;
