@@ -68,9 +68,10 @@ struct Feature_preserving_smoothing_result
   /// the clean surface's own reading (0 when the correction did not run)
   double residual_noise_level = 0;
 
-  /// whether the call moved any vertex: an iteration ran and the root mean square bound let
-  /// the vertices move (a bound of 0, which the residual-noise correction leaves on a clean
-  /// coarse mesh, takes every move back). Where not, the positions stay bit for bit.
+  /// \brief whether the call moved any vertex.
+  /// \return `true` when an iteration ran and the root mean square bound let the vertices
+  /// move; `false` otherwise (a bound of 0, which the residual-noise correction leaves on a
+  /// clean coarse mesh, takes every move back), and then the positions stay bit for bit
   bool moved_vertices() const { return iterations > 0 && rms_displacement_bound > 0; }
 };
 
