@@ -168,8 +168,9 @@ inline double quadric_residual(const Vec3& p, const Vec3& normal, const std::vec
 }
 
 // At most this many vertices, evenly spread over the numbering, take part in the
-// vertex term: a median of that many is as good as of all, at a bounded cost.
-constexpr std::size_t noise_sample_vertices = 1 << 16;
+// vertex term: a median of that many is as good as of all (its relative standard error
+// is about 1%), at a cost that does not grow with the mesh (doc/performance.md).
+constexpr std::size_t noise_sample_vertices = 1 << 14;
 
 // Fewer quadric fits than this are too few to tell noise from shape (a 14-vertex star,
 // a coarse polyhedron): the vertex term is then 0, and so is the estimate.
@@ -185,7 +186,7 @@ double quadric_fit_noise(const std::vector<Triangle>& triangles, const std::vect
                          const Compressed_rows& vertex_faces, const Face_geometry& geometry)
 {
   const std::size_t n = positions.size();
-  const std::size_t stride = (std::max<std::size_t>)(1, n / noise_sample_vertices);
+  const std::size_t stride = (std::max<std::size_t>)(1, (n + noise_sample_vertices - 1) / noise_sample_vertices);
   const std::size_t samples = (n + stride - 1) / stride;
   std::vector<double> values(samples, -1.0);
   parallel_for<ConcurrencyTag>(samples, [&](std::size_t first, std::size_t last) {
