@@ -1,11 +1,12 @@
 #!/usr/bin/python3
-"""Renders rows of meshes side by side into one PNG with VTK: flat shading, one camera
-for every panel of the row (set from the first mesh), sharp edges (dihedral angle above
-FEATURE_ANGLE) drawn in black, a label under each panel. A mesh given as NAME.ply with
+"""Renders meshes side by side into one PNG with VTK: flat shading, one camera for every
+panel of a row (set from its first mesh), sharp edges (dihedral angle above
+FEATURE_ANGLE) drawn in black, a label under each panel. The panels make one row, or
+rows of --columns panels each (every row its own camera). A mesh given as NAME.ply with
 face colours (fpsmooth smooth --feature-out) is drawn in its colours.
 
 usage: xvfb-run -a /usr/bin/python3 bench/render.py OUT.png [--azimuth A] [--elevation E]
-           [--zoom Z] LABEL=MESH.ply [LABEL=MESH.ply ...]
+           [--zoom Z] [--columns N] [--grey] LABEL=MESH.ply [LABEL=MESH.ply ...]
 
 Debian's VTK needs an X server, hence xvfb-run. Meshes must be PLY or OBJ (VTK has no
 OFF reader): `fpsmooth smooth IN OUT.ply` and `fpsmooth noise` write PLY by extension.
@@ -86,16 +87,24 @@ def main():
     p.add_argument("--azimuth", type=float, default=30)
     p.add_argument("--elevation", type=float, default=25)
     p.add_argument("--zoom", type=float, default=1.3)
+    p.add_argument("--columns", type=int, default=0, help="panels per row, each row its own camera (0: one row)")
+    p.add_argument("--grey", action="store_true", help="write a grey-level PNG (a third of the size)")
     a = p.parse_args()
     panels = [x.split("=", 1) for x in a.panels]
+    columns = a.columns if a.columns > 0 else len(panels)
+    rows = (len(panels) + columns - 1) // columns
     window = vtk.vtkRenderWindow()
     window.SetOffScreenRendering(1)
-    window.SetSize(PANEL * len(panels), PANEL)
+    window.SetSize(PANEL * columns, PANEL * rows)
     camera = None
     for k, (label, path) in enumerate(panels):
         mesh = read(path)
+        row, column = divmod(k, columns)
+        if column == 0:
+            camera = None
         renderer = vtk.vtkRenderer()
-        renderer.SetViewport(k / len(panels), 0, (k + 1) / len(panels), 1)
+        top = 1 - row / rows
+        renderer.SetViewport(column / columns, top - 1 / rows, (column + 1) / columns, top)
         renderer.SetBackground(1, 1, 1)
         renderer.AddActor(mesh_actor(mesh))
         renderer.AddActor(edge_actor(mesh))
@@ -118,9 +127,13 @@ def main():
     grab = vtk.vtkWindowToImageFilter()
     grab.SetInput(window)
     grab.Update()
+    image = grab
+    if a.grey:
+        image = vtk.vtkImageLuminance()
+        image.SetInputConnection(grab.GetOutputPort())
     writer = vtk.vtkPNGWriter()
     writer.SetFileName(a.out)
-    writer.SetInputConnection(grab.GetOutputPort())
+    writer.SetInputConnection(image.GetOutputPort())
     writer.Write()
     print(f"wrote {a.out}", file=sys.stderr)
 

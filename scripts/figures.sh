@@ -2,7 +2,8 @@
 # figures.sh [BUILD]: makes the paper's figures again from this package's output, into
 # doc/figures/: Fig. 1 (the cube: mean, median, feature-preserving), Fig. 4 (the
 # histogram of s with the automatic sigma, and s as face colours), Fig. 5 (fandisk at
-# 0.2 noise), Figs. 6 and 7 (joint and turbine), and the README's before/after pair.
+# 0.2 noise), Figs. 6 and 7 (joint and turbine), the README's before/after pair, and the
+# clean meshes of CGAL's data folder the default call still changes (doc/results.md).
 # Needs a build with its data meshes (scripts/setup.sh demo) and, for the pictures,
 # python3-vtk9 and xvfb (installed here if missing); MeshLab's panel is drawn only when
 # meshlabserver is installed.
@@ -70,4 +71,16 @@ for model in joint turbine; do
     "noisy (0.1)=$work/${model}_noisy.ply" "CGAL smooth_shape=$work/${model}_smooth_shape.ply" \
     "paper=$work/${model}_paper.ply" "default=$work/${model}_default.ply" "bilateral=$work/${model}_bilateral.ply"
 done
+# The four clean meshes of CGAL's data folder (libcgal-dev's data.tar.gz) that the default
+# call changes by more than half of MeshLab's Taubin: scans and reconstructions
+archive=/usr/share/doc/libcgal-dev/data.tar.gz
+panels=()
+for model in femur b9_mesh polygon_mesh armadillo; do
+  tar -xzf "$archive" -C "$work" "data/meshes/$model.off"
+  "$tool" noise "$work/data/meshes/$model.off" "$work/${model}_input.ply" --level 0 > /dev/null # OFF to PLY
+  smooth "$work/data/meshes/$model.off" "$work/${model}_default.ply"
+  panels+=("$model, input=$work/${model}_input.ply" "$model, default call=$work/${model}_default.ply")
+done
+render "$out/clean_scans.png" --columns 2 --zoom 1.2 --grey "${panels[@]}"
+
 echo "== figures in $out"
