@@ -342,7 +342,9 @@ std::size_t faces_facing_down(const Mesh& mesh)
 } // namespace
 
 // Fold untangling, step 1: exactly the faces turned over (normal -z in a flat grid) are
-// flagged, and none of the grid before the push.
+// flagged, and none of the grid before the push; the feature-weighted pass, which
+// flags them as it walks the neighbourhoods (in blocks of SIMD lanes and one by one),
+// gives the same flags.
 TEST(FoldUntangling, FlagsTheFacesTurnedOverInTheTangentPlane)
 {
   for(const Soup& soup : {grid(8), grid_with_a_fold(8)})
@@ -350,8 +352,13 @@ TEST(FoldUntangling, FlagsTheFacesTurnedOverInTheTangentPlane)
     const Mesh mesh = to_mesh<Mesh>(soup);
     const auto n = PMP::compute_face_neighborhoods(mesh);
     const fps::Face_geometry geometry = geometry_of(soup);
-    std::vector<unsigned char> folded;
+    std::vector<unsigned char> folded, folded_by_the_pass;
     const std::size_t count = fps::flag_folded_faces<CGAL::Sequential_tag>(n.rows(), geometry, folded);
+    std::vector<fps::Vec3> targets;
+    fps::filter_face_normals_pass<CGAL::Sequential_tag>(PMP::Normal_filter::FEATURE_WEIGHTED, n.rows(), geometry,
+                                                        PMP::Feature_preserving_smoothing_result{0, 0.1}, nullptr,
+                                                        &folded_by_the_pass, targets);
+    EXPECT_EQ(folded_by_the_pass, folded);
     std::size_t down = 0;
     for(std::size_t t = 0; t < folded.size(); ++t)
     {

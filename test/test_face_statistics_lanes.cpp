@@ -46,6 +46,7 @@ TEST(FeatureMeasureEq7Eq8, FaceStatisticsBlockEqualsFaceStatisticsBitForBit)
   std::vector<double> overflow;
   fps::Face_statistics block[fps::statistics_lanes];
   auto same_bits = [](const auto& a, const auto& b) { return std::memcmp(&a, &b, sizeof(a)) == 0; };
+  std::size_t folded = 0;
   for(std::size_t first = 0; first < faces; first += fps::statistics_lanes)
   {
     fps::face_statistics_block(first, rows, normals, areas, overflow, block);
@@ -55,7 +56,12 @@ TEST(FeatureMeasureEq7Eq8, FaceStatisticsBlockEqualsFaceStatisticsBitForBit)
       EXPECT_TRUE(same_bits(block[l].mean, one.mean)) << first + l;
       EXPECT_TRUE(same_bits(block[l].nearest, one.nearest)) << first + l;
       EXPECT_TRUE(same_bits(block[l].measure, one.measure)) << first + l;
+      EXPECT_EQ(block[l].folded, one.folded) << first + l;
+      folded += one.folded;
     }
   }
+  // the random normals turn some faces against their neighbourhoods, not all
+  EXPECT_GT(folded, 0u);
+  EXPECT_LT(folded, faces / 2);
 }
 

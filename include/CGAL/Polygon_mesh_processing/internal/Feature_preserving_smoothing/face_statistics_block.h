@@ -228,7 +228,8 @@ Block median_deviations(Lane_sums<width>& sums, std::size_t longest)
   return deviation;
 }
 
-// Step 3, the write-out: m(T), e(T) and s(T) of every lane, as face_statistics() gives them.
+// Step 3, the write-out: m(T), e(T), s(T) and the fold flag of every lane, as
+// face_statistics() gives them.
 template <std::size_t width>
 void write_statistics(std::size_t first, const Block_faces& b, const Lane_sums<width>& sums, Block deviation,
                       const std::vector<Vec3>& normals, Face_statistics* out)
@@ -246,6 +247,7 @@ void write_statistics(std::size_t first, const Block_faces& b, const Lane_sums<w
     const double slot = sums.nearest_slot[l];
     out[l].nearest = slot < 0 ? ni : normals[b.rows[l].begin()[std::size_t(slot)]];
     out[l].measure = sums.count[l] == 0 ? 0.0 : deviation[l] / sums.count[l];
+    out[l].folded = is_folded_against(ni, b.area[l], Vec3{sums.sx[l], sums.sy[l], sums.sz[l]});
   }
 }
 

@@ -95,10 +95,11 @@ inline double median_nearest_normal_distance(const Compressed_rows& neighbors, c
 // face_statistics() a block at a time (face_statistics_block()), the last, partial block
 // face by face, then the blend face by face. Which faces go through a block depends on
 // their numbers only, never on how the range was split between threads. The measures
-// go into `measures` when it is not null.
+// go into `measures` and the fold flags into `folded` when they are not null.
 inline void feature_weighted_normals(std::size_t first_block, std::size_t last_block,
                                      const Compressed_rows& neighbors, const Face_geometry& geometry,
-                                     double sigma, std::vector<double>* measures, std::vector<Vec3>& targets)
+                                     double sigma, std::vector<double>* measures,
+                                     std::vector<unsigned char>* folded, std::vector<Vec3>& targets)
 {
   std::vector<double> overflow;
   Face_statistics statistics[statistics_lanes];
@@ -117,6 +118,8 @@ inline void feature_weighted_normals(std::size_t first_block, std::size_t last_b
     {
       if(measures)
         (*measures)[first + l] = statistics[l].measure;
+      if(folded)
+        (*folded)[first + l] = statistics[l].folded ? 1 : 0;
       targets[first + l] =
         feature_weighted_normal(statistics[l].mean, statistics[l].nearest, statistics[l].measure, sigma);
     }
@@ -126,12 +129,14 @@ inline void feature_weighted_normals(std::size_t first_block, std::size_t last_b
 // The filtered normal of every face by `filter`, with the sigmas of `sigmas` (eq. 11's
 // `sigma`, the bilateral filter's `spatial_sigma` and `range_sigma`). The feature-weighted filter reads
 // `sigmas.sigma`, and writes the feature measure of every face into `measures` (when not
-// null) as it goes: one walk over each neighbourhood gives m, e and s (face_statistics()).
-// Degenerate faces get a zero target.
+// null) as it goes: one walk over each neighbourhood gives m, e and s (face_statistics()),
+// and the flags of flag_folded_faces() into `folded` (when not null; the other filters
+// leave it alone). Degenerate faces get a zero target.
 template <typename ConcurrencyTag>
 void filter_face_normals_pass(Normal_filter filter, const Compressed_rows& neighbors,
                               const Face_geometry& geometry, const Feature_preserving_smoothing_result& sigmas,
-                              std::vector<double>* measures, std::vector<Vec3>& targets)
+                              std::vector<double>* measures, std::vector<unsigned char>* folded,
+                              std::vector<Vec3>& targets)
 {
   const std::vector<Vec3>& normals = geometry.normals;
   targets.resize(normals.size());
@@ -139,9 +144,11 @@ void filter_face_normals_pass(Normal_filter filter, const Compressed_rows& neigh
   {
     if(measures)
       measures->resize(normals.size());
+    if(folded)
+      folded->resize(normals.size());
     const std::size_t blocks = (normals.size() + statistics_lanes - 1) / statistics_lanes;
     parallel_for<ConcurrencyTag>(blocks, [&](std::size_t first, std::size_t last) {
-      feature_weighted_normals(first, last, neighbors, geometry, sigmas.sigma, measures, targets);
+      feature_weighted_normals(first, last, neighbors, geometry, sigmas.sigma, measures, folded, targets);
     });
     return;
   }

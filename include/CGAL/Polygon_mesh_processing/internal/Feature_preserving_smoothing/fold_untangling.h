@@ -4,13 +4,17 @@
 #ifndef CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_FOLD_UNTANGLING_H
 #define CGAL_POLYGON_MESH_PROCESSING_INTERNAL_FPS_FOLD_UNTANGLING_H
 
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compiler_pragmas.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/compressed_rows.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/face_geometry.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/normal_filters.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/parallel_for.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
 
 #include <algorithm>
 #include <vector>
+
+CGAL_FPS_BEGIN_UNFUSED_ARITHMETIC
 
 namespace CGAL {
 namespace Polygon_mesh_processing {
@@ -27,10 +31,16 @@ namespace Feature_preserving_smoothing {
 //   3. relaxes the vertices of folded faces tangentially with a larger weight, which
 //      moves them back inside their 1-ring.
 
-// Step 1: face T is folded when its normal points away from the area-weighted sum of
-// the normals of its neighbourhood N(T): n(T) . sum_{U in N(T)} A(U) n(U) < 0. A
-// degenerate face (zero normal) is not folded. Returns the number of folded faces.
-// (The variants tried and not kept are in doc/algorithm.md.)
+inline std::size_t count_folded_faces(const std::vector<unsigned char>& folded)
+{
+  return std::size_t(std::count(folded.begin(), folded.end(), 1));
+}
+
+// Step 1: flags every face is_folded_against() its neighbourhood (normal_filters.h),
+// summing as face_statistics() sums, so the flags are the ones the feature-weighted
+// pass gives along with its statistics (the loop takes them from there for that filter,
+// from here for the others). Returns the number of folded faces. (The variants tried
+// and not kept are in doc/algorithm.md.)
 template <typename ConcurrencyTag>
 std::size_t flag_folded_faces(const Compressed_rows& neighbors, const Face_geometry& geometry,
                               std::vector<unsigned char>& folded)
@@ -39,13 +49,15 @@ std::size_t flag_folded_faces(const Compressed_rows& neighbors, const Face_geome
   parallel_for<ConcurrencyTag>(neighbors.number_of_rows(), [&](std::size_t first, std::size_t last) {
     for(std::size_t t = first; t < last; ++t)
     {
-      Vec3 around;
+      const Vec3& n = geometry.normals[t];
+      Vec3 sum = geometry.areas[t] * n;
       for(Index u : neighbors.row(t))
-        around += geometry.areas[u] * geometry.normals[u];
-      folded[t] = dot(geometry.normals[t], around) < 0.0;
+        if(!is_zero(geometry.normals[u]))
+          sum += geometry.areas[u] * geometry.normals[u];
+      folded[t] = !is_zero(n) && is_folded_against(n, geometry.areas[t], sum);
     }
   });
-  return std::size_t(std::count(folded.begin(), folded.end(), 1));
+  return count_folded_faces(folded);
 }
 
 // Step 2: the target of every folded face becomes the unit area-weighted mean of the
@@ -81,5 +93,7 @@ void give_folded_faces_their_neighbors_target(const Compressed_rows& neighbors, 
 } // namespace internal
 } // namespace Polygon_mesh_processing
 } // namespace CGAL
+
+CGAL_FPS_END_UNFUSED_ARITHMETIC
 
 #endif

@@ -151,7 +151,18 @@ struct Face_statistics
 {
   Vec3 mean, nearest;
   double measure = 0;
+  bool folded = false; // is_folded_against(): fold untangling, step 1
 };
+
+// Fold untangling, step 1 (doc/algorithm.md, "Fold untangling"): face T, of normal `n`
+// and area `area`, is folded when its normal points away from the area-weighted sum of
+// the normals of its neighbourhood N(T): n . sum_{U in N(T)} A(U) n(U) < 0, tested on
+// `sum` = A(T) n + sum_{U in N(T)} A(U) n(U), the unnormalised mean of eqs. 2-3 that the
+// feature-weighted pass sums anyway, as n . sum < A(T) |n|^2. A zero normal is not folded.
+inline bool is_folded_against(const Vec3& n, double area, const Vec3& sum)
+{
+  return dot(n, sum) < area * dot(n, n);
+}
 
 inline Face_statistics face_statistics(std::size_t i, Index_span neighbors, const std::vector<Vec3>& normals,
                                        const std::vector<double>& areas, std::vector<double>& overflow)
@@ -185,6 +196,7 @@ inline Face_statistics face_statistics(std::size_t i, Index_span neighbors, cons
   result.mean = is_zero(m) ? ni : m;
   result.nearest = normals[nearest];
   result.measure = median_deviation(distances, n);
+  result.folded = is_folded_against(ni, areas[i], sum);
   return result;
 }
 

@@ -130,28 +130,30 @@ void scale_displacements(std::vector<Vec3>& positions, const std::vector<Vec3>& 
 // before it left (areas and centroids stay those of the current positions), as Sun et
 // al. 2007 iterate their normal filter before each vertex update. Leaves the filtered
 // normals in `buffers.targets` and in `measures` (for the feature-weighted filter, when
-// not null) the feature measures of the current normals. After more than one pass the normals of
+// not null) the feature measures of the current normals, and in `folded` (when not
+// null, for the feature-weighted filter) the fold flags of the current normals
+// (flag_folded_faces()). After more than one pass the normals of
 // `buffers.geometry` are those the last pass filtered: the vertex update reads only
 // areas, centroids and targets, and the next iteration recomputes the geometry.
 template <typename ConcurrencyTag>
 void filter_normals(const Smoothing_settings& settings, const std::vector<Triangle>& triangles,
                     const Compressed_rows& neighbors, const Feature_preserving_smoothing_result& sigmas,
-                    Iteration_buffers& buffers, std::vector<double>* measures)
+                    Iteration_buffers& buffers, std::vector<double>* measures, std::vector<unsigned char>* folded)
 {
   Face_geometry& geometry = buffers.geometry;
-  auto pass = [&](std::vector<double>* pass_measures) {
+  auto pass = [&](std::vector<double>* pass_measures, std::vector<unsigned char>* pass_folded) {
     if(settings.filter == Normal_filter::GUIDED)
       guided_filter_pass<ConcurrencyTag>(triangles, neighbors, geometry, sigmas.spatial_sigma, sigmas.range_sigma,
                                          buffers.guidance, buffers.targets);
     else
       filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, sigmas, pass_measures,
-                                               buffers.targets);
+                                               pass_folded, buffers.targets);
   };
-  pass(measures);
+  pass(measures, folded);
   for(unsigned int p = 1; p < settings.normal_passes; ++p)
   {
     geometry.normals.swap(buffers.targets);
-    pass(nullptr);
+    pass(nullptr, nullptr);
   }
 }
 
@@ -237,15 +239,16 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
       std::vector<double>().swap(measures);
     if(it == 0 && (settings.filter == Normal_filter::BILATERAL || settings.filter == Normal_filter::GUIDED))
       choose_bilateral_sigmas(settings, neighbors, geometry, outcome);
+    // the feature-weighted pass flags the folded faces as it walks the neighbourhoods;
+    // for the other filters flag_folded_faces() walks them once more
     const bool untangle = settings.fold_untangling > 0.0;
-    if(untangle)
-    {
-      const std::size_t folded = flag_folded_faces<ConcurrencyTag>(neighbors, geometry, buffers.folded);
-      if(it == 0)
-        outcome.folded_faces = folded;
-    }
+    if(untangle && !feature_weighted)
+      flag_folded_faces<ConcurrencyTag>(neighbors, geometry, buffers.folded);
     filter_normals<ConcurrencyTag>(settings, wm.triangles, neighbors, outcome, buffers,
-                                   settings.want_measures ? &measures : nullptr);
+                                   settings.want_measures ? &measures : nullptr,
+                                   untangle && feature_weighted ? &buffers.folded : nullptr);
+    if(untangle && it == 0)
+      outcome.folded_faces = count_folded_faces(buffers.folded);
     if(untangle)
       give_folded_faces_their_neighbors_target<ConcurrencyTag>(neighbors, geometry, buffers.folded, buffers.targets);
     const Tangential_weights weights{settings.tangential, settings.fold_untangling,
