@@ -54,7 +54,7 @@ std::size_t flag_folded_faces(const Compressed_rows& neighbors, const Face_geome
       for(Index u : neighbors.row(t))
         if(!is_zero(geometry.normals[u]))
           sum += geometry.areas[u] * geometry.normals[u];
-      folded[t] = !is_zero(n) && is_folded_against(n, geometry.areas[t], sum);
+      folded[t] = is_folded_against(n, geometry.areas[t], sum);
     }
   });
   return count_folded_faces(folded);
