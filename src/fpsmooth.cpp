@@ -174,13 +174,16 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
   Opened_mesh opened = open_mesh(in, needs_mesh ? Working_form::mesh : Working_form::triangles_if_clean);
   Smooth_options selected = o;
   select_from_file(opened, in, o, selected.request);
+  const std::size_t triangles = number_of_triangles(opened.copy, opened.file.polygons);
+  if(!writer_reads_file_faces(opened.file, opened.copy, out)) // the PLY keeps its own face element
+    opened.file.polygons = Polygons();
   const auto result = smooth_copy(opened.copy, selected);
   write_result(opened, out, triangulate, o.encoding);
   if(!o.feature_out.empty())
     write_face_values(opened.copy.mesh, measure_features(opened.copy.mesh).values, o.feature_out);
   if(!o.quiet)
   {
-    std::cerr << "smoothed " << number_of_triangles(opened.copy, opened.file.polygons) << " faces in " << result.iterations << " iterations";
+    std::cerr << "smoothed " << triangles << " faces in " << result.iterations << " iterations";
     const auto filter = o.request.filter.value_or(PMP::Normal_filter::FEATURE_WEIGHTED);
     if(filter == PMP::Normal_filter::FEATURE_WEIGHTED)
       std::cerr << ", sigma " << std::setprecision(17) << result.sigma;

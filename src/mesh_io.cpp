@@ -375,6 +375,11 @@ bool has_attributes(const Mesh_file& file)
 
 } // namespace
 
+bool writer_reads_file_faces(const Mesh_file& file, const Working_copy& copy, const std::string& path)
+{
+  return !(lower_extension(path) == ".ply" && file.ply && !copy.triangulated && !has_ply_vertex_normals(*file.ply));
+}
+
 void write_mesh_file_atomically(const Mesh_file& file, const Working_copy& copy, const std::string& path,
                                 const Write_options& options)
 {

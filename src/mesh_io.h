@@ -65,6 +65,12 @@ struct Write_options
   std::function<void(const std::string&)> report_loss;
 };
 
+// Whether write_mesh_file_atomically() of `file` and `copy` to `path` reads the file's
+// faces (`file.polygons`): not for a PLY written as PLY without vertex normals from a
+// copy that did not triangulate, which keeps the PLY's own face element. The tool frees
+// them before smoothing when it does not.
+bool writer_reads_file_faces(const Mesh_file& file, const Working_copy& copy, const std::string& path);
+
 // Writes `file` with the positions (and, where the file has them, vertex normals) of the
 // smoothed working copy `copy`, to `path` atomically (write_file_atomically()). A PLY
 // input written as PLY keeps every element, property, comment and its encoding, an OBJ

@@ -75,9 +75,10 @@ protected:
     }
   }
 
-  // An ASCII PLY of the noisy cube with colours, normals, quality, a custom double, face
-  // colours and labels, an extra element with a list, comments and obj_info.
-  std::string attributed_ply() const
+  // An ASCII PLY of the noisy cube with colours, normals (unless `with_normals` is
+  // false), quality, a custom double, face colours and labels, an extra element with a
+  // list, comments and obj_info.
+  std::string attributed_ply(bool with_normals = true) const
   {
     std::vector<std::array<double, 3>> points;
     fpsmooth::Polygons faces;
@@ -86,14 +87,16 @@ protected:
     s.precision(9);
     s << "ply\nformat ascii 1.0\ncomment written by a scanner\nobj_info calibration 7\n";
     s << "element vertex " << points.size() << "\nproperty float x\nproperty float y\nproperty float z\n"
-      << "property float nx\nproperty float ny\nproperty float nz\nproperty uchar red\nproperty uchar green\n"
+      << (with_normals ? "property float nx\nproperty float ny\nproperty float nz\n" : "")
+      << "property uchar red\nproperty uchar green\n"
       << "property uchar blue\nproperty uchar alpha\nproperty float quality\nproperty double u\n";
     s << "element face " << faces.size() << "\nproperty list uchar int vertex_indices\nproperty uchar red\n"
       << "property int label\n";
     s << "element material 2\nproperty short id\nproperty list uchar float weights\ncomment after the elements\n"
       << "end_header\n";
     for(std::size_t v = 0; v < points.size(); ++v)
-      s << float(points[v][0]) << " " << float(points[v][1]) << " " << float(points[v][2]) << " 0 0 1 " << v % 256
+      s << float(points[v][0]) << " " << float(points[v][1]) << " " << float(points[v][2])
+        << (with_normals ? " 0 0 1 " : " ") << v % 256
         << " " << (7 * v) % 256 << " 200 255 " << 0.5 * double(v) << " " << 1.0 / double(v + 3) << "\n";
     for(std::size_t f = 0; f < faces.size(); ++f)
       s << "3 " << faces[f][0] << " " << faces[f][1] << " " << faces[f][2] << " " << f % 256 << " " << -int(f)
@@ -194,6 +197,20 @@ TEST_F(File_attributes, PlyKeepsEveryElementAndPropertyInEachEncoding)
   }
   EXPECT_EQ(results[0], results[1]);
   EXPECT_EQ(results[1], results[2]);
+}
+
+// Without vertex normals the writer reads nothing of the file's faces but the PLY's own
+// face element (the tool frees the faces it read before smoothing): the faces, their
+// properties and every other element come back as they were.
+TEST_F(File_attributes, PlyWithoutNormalsKeepsItsFacesAndProperties)
+{
+  write("in.ply", attributed_ply(false));
+  ASSERT_EQ(smooth("in.ply", "out.ply"), 0) << slurp(path("stderr.txt"));
+  const fpsmooth::Ply_file in = fpsmooth::read_ply_file(path("in.ply"));
+  const fpsmooth::Ply_file out = fpsmooth::read_ply_file(path("out.ply"));
+  EXPECT_FALSE(fpsmooth::has_ply_vertex_normals(in));
+  expect_same_except_vertices(in, out);
+  EXPECT_NE(fpsmooth::ply_positions(in), fpsmooth::ply_positions(out));
 }
 
 // A clean triangle file goes through the flat path, where the working copy holds the

@@ -74,6 +74,16 @@ struct Iteration_buffers
   std::vector<Vec3> input_positions;  // where the vertices were, when their moves are bounded
   Guidance_buffers guidance;          // the guided filter's patches and guidance normals
   std::vector<unsigned char> folded;  // per face, whether it is folded (fold untangling)
+
+  // Frees what only the iterations use, so that the residual-noise correction after
+  // them (its estimate's own arrays) does not raise the peak memory.
+  void release_iteration_arrays()
+  {
+    std::vector<Vec3>().swap(targets);
+    std::vector<Vec3>().swap(new_positions);
+    std::vector<unsigned char>().swap(folded);
+    guidance = Guidance_buffers{};
+  }
 };
 
 // The displacement bounds of the call, each the one given or the automatic one from the
@@ -282,6 +292,7 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
       break;
   }
   const bool automatic_bound = !settings.displacement_bound && !settings.rms_displacement_bound;
+  buffers.release_iteration_arrays();
   if(automatic_bound && outcome.iterations > 0 && outcome.noise_level > 0.0)
     correct_for_residual_noise<ConcurrencyTag>(settings.noise_corrections, settings.clean_surface_reading, wm,
                                                neighbors, buffers.input_positions, buffers, outcome);
