@@ -58,7 +58,6 @@ struct Iteration_state
   fps::Face_geometry geometry;
   std::vector<double> measures;
   std::vector<fps::Vec3> targets, new_positions;
-  std::vector<double> squared_moves;
 
   explicit Iteration_state(int levels)
     : mesh(noisy_sphere(levels)),
@@ -127,7 +126,7 @@ void BM_vertex_update(benchmark::State& state)
   Iteration_state s(int(state.range(0)));
   for(auto _ : state)
     benchmark::DoNotOptimize(fps::fit_vertices_to_targets<Tag>(s.wm.triangles, s.wm.positions, s.wm.is_fixed, s.wm.vertex_faces,
-                                                                s.geometry, s.targets, s.new_positions, s.squared_moves));
+                                                                s.geometry, s.targets, s.new_positions));
   set_counters(state, s.wm.triangles.size());
 }
 

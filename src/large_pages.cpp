@@ -5,7 +5,11 @@
 // advice that the kernel back it with transparent huge pages (Linux's madvise mode,
 // Debian's default, gives them only where asked). A large array then costs one page
 // fault per 2 MB instead of one per 4 KB when it is first written, and fewer TLB misses
-// when the neighbourhood walk reads it at random; doc/performance.md has the figures.
+// when the neighbourhood walk reads it at random. And glibc's threshold for giving a
+// block its own mapping is fixed at 1 MB: by default it rises to the size of every
+// mapped block freed (up to 32 MB), after which such blocks come from the heap, where
+// what is freed stays resident; a fixed threshold gives every large array back to the
+// system when it is freed. doc/performance.md has the figures of both.
 // Linked into the tool and the benchmarks; the library itself allocates as it always did.
 #include <cstdint>
 #include <cstdlib>
@@ -14,8 +18,17 @@
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 namespace {
+
+#if defined(__GLIBC__)
+constexpr int own_mapping_threshold = 1 << 20;
+// set before main(), at the initialisation of this file's statics
+const int fixed_mmap_threshold = mallopt(M_MMAP_THRESHOLD, own_mapping_threshold);
+#endif
 
 constexpr std::size_t huge_page = std::size_t(2) << 20;
 constexpr std::size_t large_block = std::size_t(4) << 20;

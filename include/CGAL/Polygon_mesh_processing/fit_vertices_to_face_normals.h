@@ -102,14 +102,12 @@ double fit_vertices_to_face_normals(const FaceRange& faces, TriangleMesh& tmesh,
 
   fps::Face_geometry geometry;
   std::vector<fps::Vec3> new_positions;
-  std::vector<double> squared_moves;
   double largest_move = 0;
   for(unsigned int step = 0; step < steps; ++step)
   {
     fps::compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry, false);
     largest_move = fps::fit_vertices_to_targets<ConcurrencyTag>(wm.triangles, wm.positions, wm.is_fixed,
-                                                                wm.vertex_faces, geometry, targets, new_positions,
-                                                                squared_moves);
+                                                                wm.vertex_faces, geometry, targets, new_positions);
     wm.positions.swap(new_positions);
   }
   fps::write_positions<TriangleMesh, decltype(vpm), typename GT::Point_3>(wm, vpm);

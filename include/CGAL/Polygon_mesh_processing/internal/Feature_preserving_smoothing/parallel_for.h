@@ -6,12 +6,14 @@
 
 #include <CGAL/tags.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <type_traits>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 #endif
 
 namespace CGAL {
@@ -37,6 +39,26 @@ void parallel_for(std::size_t n, const Chunk& chunk)
   }
 #endif
   chunk(std::size_t(0), n);
+}
+
+// The largest of `chunk_max(begin, end)` over disjoint sub-ranges covering [0, n), and
+// `lowest` for n = 0: in parallel with TBB for `Parallel_tag`, as one call otherwise.
+// A maximum does not depend on the order it is taken in, so neither does the result.
+template <typename ConcurrencyTag, typename ChunkMax>
+double parallel_max(std::size_t n, double lowest, const ChunkMax& chunk_max)
+{
+  if(n == 0)
+    return lowest;
+#ifdef CGAL_LINKED_WITH_TBB
+  if constexpr(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
+    return tbb::parallel_reduce(
+      tbb::blocked_range<std::size_t>(0, n, 1024), lowest,
+      [&](const tbb::blocked_range<std::size_t>& r, double so_far) {
+        return (std::max)(so_far, chunk_max(r.begin(), r.end()));
+      },
+      [](double a, double b) { return (std::max)(a, b); });
+#endif
+  return (std::max)(lowest, chunk_max(std::size_t(0), n));
 }
 
 } // namespace Feature_preserving_smoothing

@@ -16,7 +16,6 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <numeric>
 #include <optional>
 #include <vector>
 
@@ -70,7 +69,6 @@ struct Iteration_buffers
 {
   Face_geometry geometry;
   std::vector<Vec3> targets, new_positions;
-  std::vector<double> squared_moves;  // per vertex, for the largest move
   std::vector<Vec3> input_positions;  // where the vertices were, when their moves are bounded
   Guidance_buffers guidance;          // the guided filter's patches and guidance normals
   std::vector<unsigned char> folded;  // per face, whether it is folded (fold untangling)
@@ -109,19 +107,19 @@ void choose_displacement_bounds(const Smoothing_settings& settings, const Workin
 }
 
 // The root mean square distance of the free vertices from their input positions
-// `anchors`; `squares` is scratch. The sum runs in one order whatever the threads, so
-// the result does not depend on them.
-template <typename ConcurrencyTag>
-double rms_displacement(const std::vector<Vec3>& positions, const std::vector<Vec3>& anchors,
-                        const std::vector<unsigned char>& is_fixed, std::vector<double>& squares)
+// `anchors`. The sum runs in vertex order whatever the threads, so the result does not
+// depend on them.
+inline double rms_displacement(const std::vector<Vec3>& positions, const std::vector<Vec3>& anchors,
+                               const std::vector<unsigned char>& is_fixed)
 {
-  squares.resize(positions.size());
-  parallel_for<ConcurrencyTag>(positions.size(), [&](std::size_t first, std::size_t last) {
-    for(std::size_t v = first; v < last; ++v)
-      squares[v] = is_fixed[v] ? 0.0 : squared_length(positions[v] - anchors[v]);
-  });
-  const std::size_t free_vertices = std::count(is_fixed.begin(), is_fixed.end(), 0);
-  const double sum = std::accumulate(squares.begin(), squares.end(), 0.0);
+  double sum = 0.0;
+  std::size_t free_vertices = 0;
+  for(std::size_t v = 0; v < positions.size(); ++v)
+    if(!is_fixed[v])
+    {
+      sum += squared_length(positions[v] - anchors[v]);
+      ++free_vertices;
+    }
   return free_vertices == 0 ? 0.0 : std::sqrt(sum / double(free_vertices));
 }
 
@@ -192,7 +190,7 @@ void correct_for_residual_noise(unsigned int rounds, double reading_factor, Work
     outcome.rms_displacement_bound = (std::min)(
       outcome.rms_displacement_bound,
       automatic_rms_displacement_bound_factor * std::sqrt((std::max)(0.0, e0 * e0 - surface_reading * surface_reading)));
-    const double rms = rms_displacement<ConcurrencyTag>(wm.positions, anchors, wm.is_fixed, buffers.squared_moves);
+    const double rms = rms_displacement(wm.positions, anchors, wm.is_fixed);
     if(!(rms > outcome.rms_displacement_bound))
       break;
     scale_displacements<ConcurrencyTag>(wm.positions, anchors, outcome.rms_displacement_bound / rms);
@@ -270,15 +268,13 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
         compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry, false);
       largest_move = fit_vertices_to_targets<ConcurrencyTag>(wm.triangles, wm.positions, wm.is_fixed, wm.vertex_faces,
                                                              geometry,
-                                                             buffers.targets, buffers.new_positions,
-                                                             buffers.squared_moves, weights, limit);
+                                                             buffers.targets, buffers.new_positions, weights, limit);
       wm.positions.swap(buffers.new_positions);
     }
     outcome.iterations = it + 1;
     if(std::isfinite(outcome.rms_displacement_bound))
     {
-      const double rms = rms_displacement<ConcurrencyTag>(wm.positions, buffers.input_positions, wm.is_fixed,
-                                                          buffers.squared_moves);
+      const double rms = rms_displacement(wm.positions, buffers.input_positions, wm.is_fixed);
       if(rms > outcome.rms_displacement_bound)
       {
         const double factor = outcome.rms_displacement_bound / rms;

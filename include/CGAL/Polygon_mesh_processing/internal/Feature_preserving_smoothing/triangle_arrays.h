@@ -195,7 +195,8 @@ Triangle_arrays make_triangle_arrays(const Triangle_input& input)
 // of the vertices that are not constrained (those no triangle uses stay) and, when
 // `measures` is not null, gives the feature measure of every input face. Releases
 // `input.triangles` once the working arrays hold them (in their own order), before the
-// iterations: the caller keeps what it needs of them.
+// iterations: the caller keeps what it needs of them. The face numbering back to the
+// input goes too when no measures are asked for.
 template <typename ConcurrencyTag>
 Feature_preserving_smoothing_result smooth_triangles(Triangle_input& input, const Smoothing_settings& settings,
                                                      std::vector<double>* measures = nullptr)
@@ -203,6 +204,8 @@ Feature_preserving_smoothing_result smooth_triangles(Triangle_input& input, cons
   Triangle_arrays arrays = make_triangle_arrays<ConcurrencyTag>(input);
   const std::size_t number_of_input_faces = input.triangles.size();
   std::vector<Triangle>().swap(input.triangles);
+  if(!measures)
+    std::vector<Index>().swap(arrays.input_face);
   std::vector<double> local_measures;
   const Feature_preserving_smoothing_result outcome =
     run_smoothing<ConcurrencyTag>(arrays.working, arrays.neighbors, settings, local_measures);

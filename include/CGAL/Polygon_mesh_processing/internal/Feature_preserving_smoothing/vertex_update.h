@@ -10,6 +10,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace CGAL {
@@ -95,18 +96,18 @@ inline Vec3 within_bound(const Vec3& p, const Vec3& anchor, double bound)
 // One Jacobi step of the vertex update: every new position from the old ones, with the
 // tangential relaxation of `weights`, held within `limit`. Fixed vertices keep
 // their position. The areas of `geometry` are those of `positions`. Returns the largest
-// distance a vertex moved; `move` is scratch for the squared moves.
+// distance a vertex moved.
 template <typename ConcurrencyTag>
 double fit_vertices_to_targets(const std::vector<Triangle>& triangles, const std::vector<Vec3>& positions,
                                const std::vector<unsigned char>& is_fixed,
                                const Compressed_rows& vertex_faces, const Face_geometry& geometry,
                                const std::vector<Vec3>& targets, std::vector<Vec3>& new_positions,
-                               std::vector<double>& move, const Tangential_weights& weights = {},
-                               const Displacement_limit& limit = {})
+                               const Tangential_weights& weights = {}, const Displacement_limit& limit = {})
 {
   new_positions.resize(positions.size());
-  move.resize(positions.size());
-  parallel_for<ConcurrencyTag>(positions.size(), [&](std::size_t first, std::size_t last) {
+  const double largest_squared_move = parallel_max<ConcurrencyTag>(positions.size(), 0.0, [&](std::size_t first,
+                                                                                               std::size_t last) {
+    double largest = 0.0;
     for(std::size_t v = first; v < last; ++v)
     {
       new_positions[v] = is_fixed[v] ? positions[v]
@@ -114,11 +115,11 @@ double fit_vertices_to_targets(const std::vector<Triangle>& triangles, const std
                                                        geometry, targets, weights);
       if(limit.anchors)
         new_positions[v] = within_bound(new_positions[v], (*limit.anchors)[v], limit.bound);
-      move[v] = squared_length(new_positions[v] - positions[v]);
+      largest = (std::max)(largest, squared_length(new_positions[v] - positions[v]));
     }
+    return largest;
   });
-  const double largest = move.empty() ? 0.0 : *std::max_element(move.begin(), move.end());
-  return std::sqrt(largest);
+  return std::sqrt(largest_squared_move);
 }
 
 } // namespace Feature_preserving_smoothing
