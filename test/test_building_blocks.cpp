@@ -292,7 +292,7 @@ TEST(GuidedFilterZhang2015, WeighsByAreaCentroidDistanceAndGuidanceDistance)
                                        unit_vector(1, 0, 0)};
   Triangle_strip strip(normals);
   strip.geometry.areas = {1.0, 2.0, 0.5, 1.0};
-  const fps::Index_span row{strip.others.data(), strip.others.data() + strip.others.size()};
+  const fps::Index_row row{strip.others.data(), strip.others.data() + strip.others.size()};
   const std::vector<fps::Vec3> same(4, fps::Vec3{0, 0, 1});
   const fps::Vec3 all = fps::guided_normal(0, row, strip.geometry, same, 1e9, 0.35);
   const fps::Vec3 mean = fps::normalized_or_zero(1.0 * normals[0] + 2.0 * normals[1] + 0.5 * normals[2] + normals[3], 0);
@@ -371,33 +371,64 @@ TEST(FoldUntangling, FlagsTheFacesTurnedOverInTheTangentPlane)
 }
 
 // The rows keep narrow offsets while the items fit them and switch to std::size_t
-// ones past that (here 8-bit offsets, past 255 items), the rows the same either way.
-TEST(CompressedRows, RowsAreTheSameWithNarrowAndWideOffsets)
+// ones past that (here 8-bit offsets, past 255 items), the rows the same either way;
+// rows spanning more than 65535 numbers (every 7th here) are stored as 32-bit indices,
+// the others as 16-bit differences, and read back the same, in any order, empty or not.
+TEST(CompressedRows, RowsAreTheSameWithNarrowAndWideOffsetsAndItems)
 {
+  using Rows = fps::Basic_compressed_rows<std::uint8_t>;
   std::vector<std::vector<fps::Index>> rows_in;
   for(fps::Index r = 0; r < 80; ++r)
-    rows_in.push_back(std::vector<fps::Index>(r % 9, r)); // 316 items
-  fps::Basic_compressed_rows<std::uint8_t> pushed;
+  {
+    std::vector<fps::Index> row(r % 9, 1000 * r);
+    for(std::size_t k = 0; k < row.size(); ++k)
+      row[k] += fps::Index(r % 7 == 0 ? 70000 * (row.size() - k) : 3 * k); // decreasing or increasing
+    rows_in.push_back(row); // 316 items
+  }
+  rows_in.push_back({(std::numeric_limits<fps::Index>::max)() - 1, 0}); // the widest span
+  rows_in.push_back({65535, 0});                                        // the widest narrow one
+  Rows pushed;
   std::vector<std::size_t> offsets{0};
   std::vector<fps::Index> items;
+  std::vector<Rows::Row_extent> extents;
+  std::size_t wide = 0, narrow_items = 0;
   for(const auto& row : rows_in)
   {
     pushed.push_row(row.begin(), row.end());
     items.insert(items.end(), row.begin(), row.end());
     offsets.push_back(items.size());
-    EXPECT_EQ(pushed.has_wide_offsets(), items.size() > 255);
+    const bool is_wide = !row.empty() && *std::max_element(row.begin(), row.end()) -
+                                             *std::min_element(row.begin(), row.end()) > 65535;
+    wide += is_wide ? 1 : 0;
+    narrow_items += is_wide ? 0 : row.size();
+    EXPECT_EQ(pushed.has_wide_offsets(), narrow_items > 255);
+    Rows::Row_extent e;
+    e.size = row.size();
+    if(!row.empty())
+      e.least = *std::min_element(row.begin(), row.end()), e.greatest = *std::max_element(row.begin(), row.end());
+    extents.push_back(e);
   }
-  ASSERT_GT(items.size(), 255u);
-  const fps::Basic_compressed_rows<std::uint8_t> built(offsets, items);
-  const fps::Basic_compressed_rows<std::uint8_t> small({0, 2, 3}, {7, 8, 9});
+  ASSERT_GT(narrow_items, 255u);
+  ASSERT_EQ(wide, 10u); // rows 7, 14, 21, 35, 42, 49, 56, 70, 77 and the widest span
+  const Rows built(offsets, items);
+  Rows filled(extents);
+  for(std::size_t r = rows_in.size(); r-- > 0;)
+    filled.fill_row(r, rows_in[r].data());
+  const Rows small({0, 2, 3}, {7, 8, 9});
   EXPECT_TRUE(built.has_wide_offsets());
   EXPECT_FALSE(small.has_wide_offsets());
-  ASSERT_EQ(pushed.number_of_rows(), rows_in.size());
-  ASSERT_EQ(built.number_of_rows(), rows_in.size());
-  for(std::size_t r = 0; r < rows_in.size(); ++r)
+  for(const Rows* rows : std::vector<const Rows*>{&pushed, &built, &filled})
   {
-    EXPECT_EQ(std::vector<fps::Index>(pushed.row(r).begin(), pushed.row(r).end()), rows_in[r]) << r;
-    EXPECT_EQ(std::vector<fps::Index>(built.row(r).begin(), built.row(r).end()), rows_in[r]) << r;
+    ASSERT_EQ(rows->number_of_rows(), rows_in.size());
+    EXPECT_EQ(rows->number_of_wide_rows(), wide);
+    for(std::size_t r = 0; r < rows_in.size(); ++r)
+    {
+      const fps::Index_row row = rows->row(r);
+      EXPECT_EQ(std::vector<fps::Index>(row.begin(), row.end()), rows_in[r]) << r;
+      ASSERT_EQ(row.size(), rows_in[r].size());
+      for(std::size_t k = 0; k < row.size(); ++k)
+        EXPECT_EQ(row[k], rows_in[r][k]);
+    }
   }
   EXPECT_EQ(std::vector<fps::Index>(small.row(0).begin(), small.row(0).end()), (std::vector<fps::Index>{7, 8}));
   EXPECT_EQ(small.row(1).size(), 1u);

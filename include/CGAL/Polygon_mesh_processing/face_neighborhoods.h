@@ -37,8 +37,9 @@ public:
   using face_descriptor = typename boost::graph_traits<TriangleMesh>::face_descriptor;
   /// the number of a face in the set (an unsigned integer)
   using Index = internal::Feature_preserving_smoothing::Index;
-  /// a contiguous range of `Index`, with `begin()`, `end()`, `size()` and `operator[]`
-  using Index_range = internal::Feature_preserving_smoothing::Index_span;
+  /// a random-access range of `Index`, with `begin()`, `end()`, `size()` and `operator[]` (a view; the
+  /// indices are stored in 16 bits where they fit, so it is not contiguous in memory)
+  using Index_range = internal::Feature_preserving_smoothing::Index_row;
 
   /// \returns the number of faces in the set
   std::size_t size() const { return faces_.size(); }

@@ -60,7 +60,7 @@ void mean_filter_face_normals(const TriangleMesh& tmesh, const Face_neighborhood
                                                 get_const_property_map(CGAL::vertex_point, tmesh));
   const fps::Face_geometry geometry = fps::read_face_geometry(neighborhoods, tmesh, vpm);
   fps::filter_each_face(neighborhoods, face_normals, filtered_normals,
-                        [&](std::size_t i, fps::Index_span nb, const std::vector<fps::Vec3>& normals) {
+                        [&](std::size_t i, fps::Index_row nb, const std::vector<fps::Vec3>& normals) {
                           return fps::mean_normal(i, nb, normals, geometry.areas);
                         });
 }
@@ -116,7 +116,7 @@ void bilateral_filter_face_normals(const TriangleMesh& tmesh, const Face_neighbo
                                                 get_const_property_map(CGAL::vertex_point, tmesh));
   const fps::Face_geometry geometry = fps::read_face_geometry(neighborhoods, tmesh, vpm);
   fps::filter_each_face(neighborhoods, face_normals, filtered_normals,
-                        [&](std::size_t i, fps::Index_span nb, const std::vector<fps::Vec3>& normals) {
+                        [&](std::size_t i, fps::Index_row nb, const std::vector<fps::Vec3>& normals) {
                           return fps::bilateral_normal(i, nb, normals, geometry.areas, geometry.centroids,
                                                        spatial_sigma, range_sigma);
                         });
@@ -174,7 +174,7 @@ void angle_median_filter_face_normals(const Face_neighborhoods<TriangleMesh>& ne
   std::vector<fps::Index> window;
   std::vector<double> angle_sums;
   fps::filter_each_face(neighborhoods, face_normals, filtered_normals,
-                        [&](std::size_t i, fps::Index_span nb, const std::vector<fps::Vec3>& normals) {
+                        [&](std::size_t i, fps::Index_row nb, const std::vector<fps::Vec3>& normals) {
                           return fps::angle_median_normal(i, nb, normals, window, angle_sums);
                         });
 }

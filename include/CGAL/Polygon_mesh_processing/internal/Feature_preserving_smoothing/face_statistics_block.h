@@ -147,7 +147,7 @@ struct Lane_sums
 // The faces of one block, lane by lane: their rows, their own normals and areas.
 struct Block_faces
 {
-  Index_span rows[statistics_lanes];
+  Index_row rows[statistics_lanes];
   Block nx, ny, nz, area, row_sizes;
   std::size_t longest = 0; // the longest row
 };
@@ -187,7 +187,7 @@ Lane_sums<width> walk_neighborhoods(std::size_t first, const Block_faces& b, con
   {
     Lane_indices j;
     for(std::size_t l = 0; l < L; ++l)
-      j.face[l] = std::int32_t(k < b.rows[l].size() ? b.rows[l].begin()[k] : Index(first + l));
+      j.face[l] = std::int32_t(k < b.rows[l].size() ? b.rows[l][k] : Index(first + l));
     const Block in_row = broadcast(double(k)) < b.row_sizes ? broadcast(1.0) : Block{};
     const Gathered_neighbor g = gather_neighbor(j, in_row, normals, areas);
     sums.sx = g.usable ? sums.sx + g.area * g.x : sums.sx;
@@ -245,7 +245,7 @@ void write_statistics(std::size_t first, const Block_faces& b, const Lane_sums<w
     const Vec3 m = normalized_or_zero(Vec3{sums.sx[l], sums.sy[l], sums.sz[l]}, min_normal_length * sums.total_area[l]);
     out[l].mean = is_zero(m) ? ni : m;
     const double slot = sums.nearest_slot[l];
-    out[l].nearest = slot < 0 ? ni : normals[b.rows[l].begin()[std::size_t(slot)]];
+    out[l].nearest = slot < 0 ? ni : normals[b.rows[l][std::size_t(slot)]];
     out[l].measure = sums.count[l] == 0 ? 0.0 : deviation[l] / sums.count[l];
     out[l].folded = is_folded_against(ni, b.area[l], Vec3{sums.sx[l], sums.sy[l], sums.sz[l]});
   }

@@ -157,7 +157,7 @@ void filter_face_normals_pass(Normal_filter filter, const Compressed_rows& neigh
     std::vector<double> scratch;
     for(std::size_t i = first; i < last; ++i)
     {
-      const Index_span nb = neighbors.row(i);
+      const Index_row nb = neighbors.row(i);
       switch(filter)
       {
         case Normal_filter::MEAN:

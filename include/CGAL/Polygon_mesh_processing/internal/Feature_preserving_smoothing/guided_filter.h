@@ -52,7 +52,7 @@ inline bool share_an_edge(const Triangle& a, const Triangle& b)
 // pairs of P, times the largest over pairs of P that share an edge, divided by the sum
 // over those (a relative total variation: one straight feature through P counts little
 // against many noisy edges); and the mean normal of P. Degenerate faces are left out.
-inline Patch_consistency patch_consistency(std::size_t i, Index_span neighbors,
+inline Patch_consistency patch_consistency(std::size_t i, Index_row neighbors,
                                            const std::vector<Triangle>& triangles, const Face_geometry& geometry,
                                            std::vector<Index>& patch)
 {
@@ -90,7 +90,7 @@ inline Patch_consistency patch_consistency(std::size_t i, Index_span neighbors,
 
 // The guidance normal of face `i`: the mean normal of the most consistent of the patches
 // of T and of its neighbours (the first of equals, in row order); zero for a degenerate face.
-inline Vec3 guidance_normal(std::size_t i, Index_span neighbors, const std::vector<Vec3>& normals,
+inline Vec3 guidance_normal(std::size_t i, Index_row neighbors, const std::vector<Vec3>& normals,
                             const std::vector<Patch_consistency>& patches)
 {
   if(is_zero(normals[i]))
@@ -104,7 +104,7 @@ inline Vec3 guidance_normal(std::size_t i, Index_span neighbors, const std::vect
 
 // Zhang et al., eq. 1: the joint bilateral normal of T with the guidance normals as range
 // keys, so that the range weight compares guidance, not the noisy normals.
-inline Vec3 guided_normal(std::size_t i, Index_span neighbors, const Face_geometry& geometry,
+inline Vec3 guided_normal(std::size_t i, Index_row neighbors, const Face_geometry& geometry,
                           const std::vector<Vec3>& guidance, double sigma_spatial, double sigma_range)
 {
   return joint_bilateral_normal(i, neighbors, geometry.normals, geometry.areas, geometry.centroids, guidance,

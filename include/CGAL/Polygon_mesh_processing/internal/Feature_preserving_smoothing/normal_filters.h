@@ -27,7 +27,7 @@ namespace Feature_preserving_smoothing {
 
 // eqs. 2-3: the area-weighted mean m(T) of the normals of N(T), T included, with
 // w(S) = 1, normalised. Opposite normals that cancel leave n(T) itself.
-inline Vec3 mean_normal(std::size_t i, Index_span neighbors,
+inline Vec3 mean_normal(std::size_t i, Index_row neighbors,
                         const std::vector<Vec3>& normals, const std::vector<double>& areas)
 {
   if(is_zero(normals[i]))
@@ -46,7 +46,7 @@ inline Vec3 mean_normal(std::size_t i, Index_span neighbors,
 // eq. 9: e_i, the normal n_j of N(T) \ {T} nearest to n_i (the first of equals); n_i
 // itself when T has no usable neighbour. The nearest is tracked by index, without a
 // branch: which neighbour is nearest is as good as random under noise.
-inline Vec3 nearest_normal(std::size_t i, Index_span neighbors, const std::vector<Vec3>& normals)
+inline Vec3 nearest_normal(std::size_t i, Index_row neighbors, const std::vector<Vec3>& normals)
 {
   const Vec3& ni = normals[i];
   if(is_zero(ni))
@@ -71,7 +71,7 @@ inline double angle_between_unit_vectors(const Vec3& a, const Vec3& b)
 
 // eq. 1: the angle median n_AMED over the window {T} U N(T), the member whose sum of
 // angles to all members is least (ties: the earliest, T first). `window` is scratch.
-inline Vec3 angle_median_normal(std::size_t i, Index_span neighbors,
+inline Vec3 angle_median_normal(std::size_t i, Index_row neighbors,
                                 const std::vector<Vec3>& normals, std::vector<Index>& window,
                                 std::vector<double>& angle_sums)
 {
@@ -128,7 +128,7 @@ inline double* distance_buffer(std::size_t count, double (&local)[max_network_in
 // distances d_j = ||n_i - n_j||, j in N(T) \ {T}, from their median. Zero when T has
 // no usable neighbour. `overflow` is scratch for neighbourhoods of more than
 // max_network_input faces.
-inline double feature_measure(std::size_t i, Index_span neighbors,
+inline double feature_measure(std::size_t i, Index_row neighbors,
                               const std::vector<Vec3>& normals, std::vector<double>& overflow)
 {
   const Vec3& ni = normals[i];
@@ -164,7 +164,7 @@ inline bool is_folded_against(const Vec3& n, double area, const Vec3& sum)
   return dot(n, sum) < area * dot(n, n);
 }
 
-inline Face_statistics face_statistics(std::size_t i, Index_span neighbors, const std::vector<Vec3>& normals,
+inline Face_statistics face_statistics(std::size_t i, Index_row neighbors, const std::vector<Vec3>& normals,
                                        const std::vector<double>& areas, std::vector<double>& overflow)
 {
   const Vec3& ni = normals[i];
@@ -226,7 +226,7 @@ inline Vec3 feature_weighted_normal(const Vec3& mean, const Vec3& nearest, doubl
 // Gaussian of the distance between centroids (sigma_spatial) and by a Gaussian of the
 // distance between the range keys of T and of the neighbour (sigma_range), normalised;
 // n(T) itself when the sum (nearly) vanishes. Degenerate faces take no part.
-inline Vec3 joint_bilateral_normal(std::size_t i, Index_span neighbors, const std::vector<Vec3>& normals,
+inline Vec3 joint_bilateral_normal(std::size_t i, Index_row neighbors, const std::vector<Vec3>& normals,
                                    const std::vector<double>& areas, const std::vector<Vec3>& centroids,
                                    const std::vector<Vec3>& range_keys, double sigma_spatial, double sigma_range)
 {
@@ -253,7 +253,7 @@ inline Vec3 joint_bilateral_normal(std::size_t i, Index_span neighbors, const st
 // scheme): the joint bilateral normal with the normals themselves as range keys. A
 // neighbour across a sharp edge differs in normal by far more than sigma_range and so
 // weighs (nearly) nothing; on a smooth patch this is the mean.
-inline Vec3 bilateral_normal(std::size_t i, Index_span neighbors, const std::vector<Vec3>& normals,
+inline Vec3 bilateral_normal(std::size_t i, Index_row neighbors, const std::vector<Vec3>& normals,
                              const std::vector<double>& areas, const std::vector<Vec3>& centroids,
                              double sigma_spatial, double sigma_range)
 {

@@ -69,7 +69,8 @@ struct Iteration_buffers
 {
   Face_geometry geometry;
   std::vector<Vec3> targets, new_positions;
-  std::vector<Vec3> input_positions;  // where the vertices were, when their moves are bounded
+  std::vector<Vec3> input_positions;  // where the vertices were, when their moves are bounded and
+                                      // the caller gives no input points
   Guidance_buffers guidance;          // the guided filter's patches and guidance normals
   std::vector<unsigned char> folded;  // per face, whether it is folded (fold untangling)
 
@@ -109,7 +110,7 @@ void choose_displacement_bounds(const Smoothing_settings& settings, const Workin
 // The root mean square distance of the free vertices from their input positions
 // `anchors`. The sum runs in vertex order whatever the threads, so the result does not
 // depend on them.
-inline double rms_displacement(const std::vector<Vec3>& positions, const std::vector<Vec3>& anchors,
+inline double rms_displacement(const std::vector<Vec3>& positions, const Anchors& anchors,
                                const std::vector<unsigned char>& is_fixed)
 {
   double sum = 0.0;
@@ -126,11 +127,14 @@ inline double rms_displacement(const std::vector<Vec3>& positions, const std::ve
 // Brings every vertex back towards its anchor by `factor` (0 < factor <= 1) of its
 // displacement: the displacements keep their directions and relative sizes.
 template <typename ConcurrencyTag>
-void scale_displacements(std::vector<Vec3>& positions, const std::vector<Vec3>& anchors, double factor)
+void scale_displacements(std::vector<Vec3>& positions, const Anchors& anchors, double factor)
 {
   parallel_for<ConcurrencyTag>(positions.size(), [&](std::size_t first, std::size_t last) {
     for(std::size_t v = first; v < last; ++v)
-      positions[v] = anchors[v] + factor * (positions[v] - anchors[v]);
+    {
+      const Vec3 anchor = anchors[v];
+      positions[v] = anchor + factor * (positions[v] - anchor);
+    }
   });
 }
 
@@ -176,7 +180,7 @@ void filter_normals(const Smoothing_settings& settings, const std::vector<Triang
 // reading the result the one before left. Records e1 of the last round and the bound.
 template <typename ConcurrencyTag>
 void correct_for_residual_noise(unsigned int rounds, double reading_factor, Working_arrays& wm,
-                                const Compressed_rows& neighbors, const std::vector<Vec3>& anchors,
+                                const Compressed_rows& neighbors, const Anchors& anchors,
                                 Iteration_buffers& buffers, Feature_preserving_smoothing_result& outcome)
 {
   const double e0 = outcome.noise_level;
@@ -201,10 +205,14 @@ void correct_for_residual_noise(unsigned int rounds, double reading_factor, Work
 // to them (step 5, `vertex_steps` Jacobi steps with the same targets), until
 // `iterations` passes ran or the largest move fell below the tolerance (step 6).
 // The automatic sigma is chosen once, from the feature measures of the input. A
-// callback that returns false stops the loop after a complete iteration.
+// callback that returns false stops the loop after a complete iteration. The bounds
+// measure the moves from `input_points` (by local vertex, the points the positions were
+// made of: positions[v] = input_points[v] - origin) when given, else from a copy of
+// the positions the loop takes.
 template <typename ConcurrencyTag>
 Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Compressed_rows& neighbors,
-                                const Smoothing_settings& settings, std::vector<double>& measures)
+                                const Smoothing_settings& settings, std::vector<double>& measures,
+                                const std::vector<Vec3>* input_points = nullptr)
 {
   Feature_preserving_smoothing_result outcome;
   outcome.sigma = settings.sigma.value_or(0.0);
@@ -217,6 +225,7 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
   const double move_tolerance = settings.tolerance * wm.mean_edge_length;
 
   Iteration_buffers buffers;
+  Anchors anchors; // none until a bound is known
   Displacement_limit limit; // none until the bound is known
   Face_geometry& geometry = buffers.geometry;
   for(unsigned int it = 0; it < settings.iterations; ++it)
@@ -232,9 +241,13 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
         break;
       }
       if(std::isfinite(outcome.displacement_bound) || std::isfinite(outcome.rms_displacement_bound))
-        buffers.input_positions = wm.positions;
+      {
+        if(!input_points)
+          buffers.input_positions = wm.positions;
+        anchors = input_points ? Anchors{input_points->data(), wm.origin} : Anchors{buffers.input_positions.data(), Vec3{}};
+      }
       if(std::isfinite(outcome.displacement_bound))
-        limit = Displacement_limit{&buffers.input_positions, outcome.displacement_bound};
+        limit = Displacement_limit{anchors, outcome.displacement_bound};
     }
     // the feature-weighted pass computes the measures itself; they are needed before it
     // only to choose sigma, once, and for other filters only when the caller wants them
@@ -274,11 +287,11 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
     outcome.iterations = it + 1;
     if(std::isfinite(outcome.rms_displacement_bound))
     {
-      const double rms = rms_displacement(wm.positions, buffers.input_positions, wm.is_fixed);
+      const double rms = rms_displacement(wm.positions, anchors, wm.is_fixed);
       if(rms > outcome.rms_displacement_bound)
       {
         const double factor = outcome.rms_displacement_bound / rms;
-        scale_displacements<ConcurrencyTag>(wm.positions, buffers.input_positions, factor);
+        scale_displacements<ConcurrencyTag>(wm.positions, anchors, factor);
         break;
       }
     }
@@ -291,7 +304,7 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
   buffers.release_iteration_arrays();
   if(automatic_bound && outcome.iterations > 0 && outcome.noise_level > 0.0)
     correct_for_residual_noise<ConcurrencyTag>(settings.noise_corrections, settings.clean_surface_reading, wm,
-                                               neighbors, buffers.input_positions, buffers, outcome);
+                                               neighbors, anchors, buffers, outcome);
   return outcome;
 }
 

@@ -20,6 +20,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/working_mesh.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 #include <vector>
@@ -64,71 +65,78 @@ inline std::vector<Index> locality_order(const Triangle_input& input)
 }
 
 // The faces of the sorted rows `a`, `b` and `c`, once each and `self` left out, in
-// increasing order, written at `out` (when not null); returns how many.
-inline std::size_t merge_rows(Index_span a, Index_span b, Index_span c, Index self, Index* out)
+// increasing order, written at `out`, which has room for all three rows; returns how many.
+inline std::size_t merge_rows(const Index_row& a, const Index_row& b, const Index_row& c, Index self, Index* out)
 {
-  const Index* p[3] = {a.begin(), b.begin(), c.begin()};
-  const Index* end[3] = {a.end(), b.end(), c.end()};
+  const Index_row* rows[3] = {&a, &b, &c};
+  std::size_t next[3] = {0, 0, 0};
   std::size_t count = 0;
   for(;;)
   {
     Index least = no_face;
     for(int r = 0; r < 3; ++r)
-      if(p[r] != end[r] && *p[r] < least)
-        least = *p[r];
+      if(next[r] < rows[r]->size())
+        least = (std::min)(least, (*rows[r])[next[r]]);
     if(least == no_face)
       return count;
     for(int r = 0; r < 3; ++r)
-      if(p[r] != end[r] && *p[r] == least)
-        ++p[r];
+      if(next[r] < rows[r]->size() && (*rows[r])[next[r]] == least)
+        ++next[r];
     if(least != self)
-    {
-      if(out)
-        out[count] = least;
-      ++count;
-    }
+      out[count++] = least;
   }
 }
 
 // N(T) of every face: the faces around its three corners, T left out, in increasing
-// order. Each row is counted, then written, both independently per face.
+// order. Each row is merged twice, independently per face: once for its extent (the
+// layout of the rows), once to be stored.
 template <typename ConcurrencyTag>
 Compressed_rows vertex_sharing_neighbors(const std::vector<Triangle>& triangles, const Compressed_rows& vertex_faces)
 {
-  const auto merged = [&](std::size_t t, Index* out) {
+  const auto merged = [&](std::size_t t, std::vector<Index>& row) {
     const Triangle& tri = triangles[t];
-    return merge_rows(vertex_faces.row(tri[0]), vertex_faces.row(tri[1]), vertex_faces.row(tri[2]), Index(t), out);
+    const Index_row a = vertex_faces.row(tri[0]), b = vertex_faces.row(tri[1]), c = vertex_faces.row(tri[2]);
+    row.resize(a.size() + b.size() + c.size());
+    row.resize(merge_rows(a, b, c, Index(t), row.data()));
   };
-  std::vector<std::size_t> offsets(triangles.size() + 1, 0);
+  std::vector<Compressed_rows::Row_extent> extents(triangles.size());
   parallel_for<ConcurrencyTag>(triangles.size(), [&](std::size_t first, std::size_t last) {
+    std::vector<Index> row;
     for(std::size_t t = first; t < last; ++t)
-      offsets[t + 1] = merged(t, nullptr);
+    {
+      merged(t, row);
+      extents[t].size = row.size();
+      if(!row.empty())
+        extents[t].least = row.front(), extents[t].greatest = row.back();
+    }
   });
-  for(std::size_t t = 0; t < triangles.size(); ++t)
-    offsets[t + 1] += offsets[t];
-  std::vector<Index> items(offsets.back());
+  Compressed_rows rows(extents);
   parallel_for<ConcurrencyTag>(triangles.size(), [&](std::size_t first, std::size_t last) {
+    std::vector<Index> row;
     for(std::size_t t = first; t < last; ++t)
-      merged(t, items.data() + offsets[t]);
+    {
+      merged(t, row);
+      rows.fill_row(t, row.data());
+    }
   });
-  return Compressed_rows(std::move(offsets), std::move(items));
+  return rows;
 }
 
 // The face other than `t` around both `a` and `b` (the one across their edge), or
 // `no_face` on a border.
 inline Index face_across(const Compressed_rows& vertex_faces, Index a, Index b, Index t)
 {
-  const Index_span ra = vertex_faces.row(a), rb = vertex_faces.row(b);
-  for(const Index* i = ra.begin(), *j = rb.begin(); i != ra.end() && j != rb.end();)
+  const Index_row ra = vertex_faces.row(a), rb = vertex_faces.row(b);
+  for(std::size_t i = 0, j = 0; i < ra.size() && j < rb.size();)
   {
-    if(*i < *j)
+    if(ra[i] < rb[j])
       ++i;
-    else if(*j < *i)
+    else if(rb[j] < ra[i])
       ++j;
-    else if(*i == t)
+    else if(ra[i] == t)
       ++i, ++j;
     else
-      return *i;
+      return ra[i];
   }
   return no_face;
 }

@@ -47,7 +47,7 @@ struct Tangential_weights
 // where it is when there is none. The centroids C come from `triangles` and
 // `positions` (eq. 6), the areas from `geometry`. With a tangential weight > 0, the
 // tangential relaxation above is added, its sums taken in the same walk over the faces.
-inline Vec3 fitted_position(const Vec3& p, Index_span incident_faces, const std::vector<Triangle>& triangles,
+inline Vec3 fitted_position(const Vec3& p, Index_row incident_faces, const std::vector<Triangle>& triangles,
                             const std::vector<Vec3>& positions, const Face_geometry& geometry,
                             const std::vector<Vec3>& targets, const Tangential_weights& weights = {})
 {
@@ -76,11 +76,22 @@ inline Vec3 fitted_position(const Vec3& p, Index_span incident_faces, const std:
                       : fitted;
 }
 
+// Where the vertices were when the smoothing began, in the working frame: anchor v is
+// points[v] - origin, the expression the working positions were made by, so it has their
+// bits. The points are a copy of the positions (origin 0) or the input's own points.
+struct Anchors
+{
+  const Vec3* points = nullptr;
+  Vec3 origin;
+
+  Vec3 operator[](std::size_t v) const { return points[v] - origin; }
+};
+
 // How far vertices may end from where they started (the displacement bound): no
 // vertex farther than `bound` from its anchor, its input position. No anchors: no limit.
 struct Displacement_limit
 {
-  const std::vector<Vec3>* anchors = nullptr;
+  Anchors anchors;
   double bound = 0;
 };
 
@@ -113,8 +124,8 @@ double fit_vertices_to_targets(const std::vector<Triangle>& triangles, const std
       new_positions[v] = is_fixed[v] ? positions[v]
                                      : fitted_position(positions[v], vertex_faces.row(v), triangles, positions,
                                                        geometry, targets, weights);
-      if(limit.anchors)
-        new_positions[v] = within_bound(new_positions[v], (*limit.anchors)[v], limit.bound);
+      if(limit.anchors.points)
+        new_positions[v] = within_bound(new_positions[v], limit.anchors[v], limit.bound);
       largest = (std::max)(largest, squared_length(new_positions[v] - positions[v]));
     }
     return largest;
