@@ -199,12 +199,55 @@ Triangle_arrays make_triangle_arrays(const Triangle_input& input)
   return arrays;
 }
 
+// The input points taken out of a Triangle_input while the loop runs: those of the
+// vertices triangles use in local vertex order (the loop's anchors, in place of a copy of
+// its own), the others aside, to be put back where they were.
+struct Lent_points
+{
+  std::vector<Vec3> local;                     // by local vertex
+  std::vector<std::pair<Index, Vec3>> unused;  // input vertices no triangle uses
+  std::size_t number_of_input_points = 0;
+};
+
+// Takes `input.points` out of `input` (freed) into the order of `input_vertex`.
+inline Lent_points lend_points(Triangle_input& input, const std::vector<Index>& input_vertex)
+{
+  Lent_points lent;
+  lent.number_of_input_points = input.points.size();
+  lent.local.resize(input_vertex.size());
+  std::vector<unsigned char> is_used(input.points.size(), 0);
+  for(std::size_t v = 0; v < input_vertex.size(); ++v)
+  {
+    lent.local[v] = input.points[input_vertex[v]];
+    is_used[input_vertex[v]] = 1;
+  }
+  for(std::size_t i = 0; i < input.points.size(); ++i)
+    if(!is_used[i])
+      lent.unused.emplace_back(Index(i), input.points[i]);
+  std::vector<Vec3>().swap(input.points);
+  return lent;
+}
+
+// Puts the lent points back into `input.points`, those of the vertices that moved (not
+// fixed, when `moved`) at their working positions, the others as they were, bit for bit.
+inline void return_points(Lent_points& lent, const Working_arrays& wm, const std::vector<Index>& input_vertex,
+                          bool moved, Triangle_input& input)
+{
+  input.points.resize(lent.number_of_input_points);
+  for(std::size_t v = 0; v < input_vertex.size(); ++v)
+    input.points[input_vertex[v]] = moved && !wm.is_fixed[v] ? wm.positions[v] + wm.origin : lent.local[v];
+  for(const auto& [i, point] : lent.unused)
+    input.points[i] = point;
+  lent = Lent_points{};
+}
+
 // The smoothing of `input` as feature_preserving_smoothing() runs it: moves the points
 // of the vertices that are not constrained (those no triangle uses stay) and, when
 // `measures` is not null, gives the feature measure of every input face. Releases
 // `input.triangles` once the working arrays hold them (in their own order), before the
 // iterations: the caller keeps what it needs of them. The face numbering back to the
-// input goes too when no measures are asked for.
+// input goes too when no measures are asked for. The points are lent to the loop as the
+// anchors of its displacement bound and are back in `input.points` when it returns.
 template <typename ConcurrencyTag>
 Feature_preserving_smoothing_result smooth_triangles(Triangle_input& input, const Smoothing_settings& settings,
                                                      std::vector<double>* measures = nullptr)
@@ -214,14 +257,11 @@ Feature_preserving_smoothing_result smooth_triangles(Triangle_input& input, cons
   std::vector<Triangle>().swap(input.triangles);
   if(!measures)
     std::vector<Index>().swap(arrays.input_face);
+  Lent_points lent = lend_points(input, arrays.input_vertex);
   std::vector<double> local_measures;
   const Feature_preserving_smoothing_result outcome =
-    run_smoothing<ConcurrencyTag>(arrays.working, arrays.neighbors, settings, local_measures);
-  const Working_arrays& wm = arrays.working;
-  if(outcome.moved_vertices()) // else the points stay bit for bit
-    for(std::size_t v = 0; v < wm.positions.size(); ++v)
-      if(!wm.is_fixed[v])
-        input.points[arrays.input_vertex[v]] = wm.positions[v] + wm.origin;
+    run_smoothing<ConcurrencyTag>(arrays.working, arrays.neighbors, settings, local_measures, &lent.local);
+  return_points(lent, arrays.working, arrays.input_vertex, outcome.moved_vertices(), input);
   if(measures)
   {
     measures->assign(number_of_input_faces, 0.0);
