@@ -21,6 +21,9 @@ With several levels, each row also gives the whole run's time per face and its p
 bytes per face (issue 12's goal 3: time per face constant within 20% across sizes, about
 200 bytes per face at peak), and --plot FILE draws both against the number of faces.
 --meshlab-max FACES skips MeshLab above that size (its 30 iterations take minutes there).
+--torus FACES adds goal 3's largest mesh: `bench/square_torus.py`'s noisy square-section
+torus of that many faces (CGAL's subdivision cannot make 100 M faces on 24 GB), one
+default run on two threads, its time and peak memory (no MeshLab, no repeats).
 
 Ratios are of one run on one machine; rerun rather than compare figures of two runs.
 """
@@ -55,6 +58,17 @@ def make_input(build, level, workdir, have_meshlab):
     return scan
 
 
+def run_torus(tool, faces):
+    """One default two-thread run on the noisy square torus of about `faces` faces."""
+    with tempfile.TemporaryDirectory(prefix="fpsmooth-torus-") as workdir:
+        torus, out = os.path.join(workdir, "torus.ply"), os.path.join(workdir, "out.ply")
+        generator = os.path.join(os.path.dirname(os.path.abspath(__file__)), "square_torus.py")
+        subprocess.run([sys.executable, generator, torus, "--faces", str(faces)], check=True, capture_output=True)
+        row = {"torus": True, "faces": faces_of(torus), "input_mb": os.path.getsize(torus) / 1e6}
+        row["fps_2"], row["fps_2_mb"] = best_of([tool, "smooth", torus, out, "--quiet", "--threads", "2"], 1)
+        return row
+
+
 def faces_of(ply):
     with open(ply, "rb") as f:
         for line in f:
@@ -73,6 +87,7 @@ def main():
     p.add_argument("--json", help="write every figure to this file")
     p.add_argument("--plot", help="write an SVG of time and peak memory per face against size")
     p.add_argument("--meshlab-max", type=int, default=None, help="run MeshLab only up to this many faces")
+    p.add_argument("--torus", type=int, default=None, help="also smooth a noisy square torus of this many faces")
     args = p.parse_args()
     tool = os.path.join(args.build, "fpsmooth")
     have_meshlab = bool(shutil.which("meshlabserver") and shutil.which("xvfb-run"))
@@ -102,6 +117,12 @@ def main():
                     ["xvfb-run", "-a", "meshlabserver", "-i", scan, "-o", out, "-s", script], args.repeats)
             rows.append(row)
             print_row(row, len(rows) == 1)
+    if args.torus:
+        torus_row = run_torus(tool, args.torus)
+        print(f"square torus: {torus_row['faces']} faces, 2 threads {torus_row['fps_2']:.1f} s "
+              f"({1e9 * torus_row['fps_2'] / torus_row['faces']:.0f} ns per face), peak {torus_row['fps_2_mb']:.0f} MiB "
+              f"({torus_row['fps_2_mb'] * 2 ** 20 / torus_row['faces']:.0f} bytes per face)", flush=True)
+        rows.append(torus_row)
     if args.json:
         with open(args.json, "w") as f:
             json.dump(rows, f, indent=1)
@@ -114,7 +135,8 @@ def plot(rows, path):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    faces = [r["faces"] for r in rows]
+    torus = [r for r in rows if r.get("torus")]
+    rows = [r for r in rows if not r.get("torus")]
     fig, (time_axes, memory_axes) = plt.subplots(1, 2, figsize=(10, 4))
     series = [("fps_1", "fpsmooth, 1 thread"), ("fps_2", "fpsmooth, 2 threads"), ("meshlab", "MeshLab TwoStep 30 x 1 x 1")]
     for key, label in series:
@@ -125,6 +147,11 @@ def plot(rows, path):
         points = [(r["faces"], r[mb] * 2 ** 20 / r["faces"]) for r in rows if mb in r]
         if points and key != "fps_2":
             memory_axes.plot(*zip(*points), marker="o", label=label)
+    for r in torus:
+        time_axes.plot(r["faces"], 1e6 * r["fps_2"] / r["faces"], marker="s", linestyle="none",
+                       label="fpsmooth, 2 threads, square torus")
+        memory_axes.plot(r["faces"], r["fps_2_mb"] * 2 ** 20 / r["faces"], marker="s", linestyle="none",
+                         label="fpsmooth, 2 threads, square torus")
     memory_axes.axhline(200, color="grey", linestyle="--", label="issue 12's 200 bytes per face")
     for axes, title in ((time_axes, "whole run, microseconds per face"), (memory_axes, "peak memory, bytes per face")):
         axes.set_xscale("log")
