@@ -138,20 +138,21 @@ def plot(rows, path):
     torus = [r for r in rows if r.get("torus")]
     rows = [r for r in rows if not r.get("torus")]
     fig, (time_axes, memory_axes) = plt.subplots(1, 2, figsize=(10, 4))
-    series = [("fps_1", "fpsmooth, 1 thread"), ("fps_2", "fpsmooth, 2 threads"), ("meshlab", "MeshLab TwoStep 30 x 1 x 1")]
-    for key, label in series:
+    series = [("fps_1", "fpsmooth, 1 thread", "C0"), ("fps_2", "fpsmooth, 2 threads", "C1"),
+              ("meshlab", "MeshLab TwoStep 30 x 1 x 1", "C2")]
+    for key, label, color in series:
         points = [(r["faces"], 1e6 * r[key] / r["faces"]) for r in rows if key in r]
         if points:
-            time_axes.plot(*zip(*points), marker="o", label=label)
+            time_axes.plot(*zip(*points), marker="o", color=color, label=label)
         mb = key + "_mb"
         points = [(r["faces"], r[mb] * 2 ** 20 / r["faces"]) for r in rows if mb in r]
         if points and key != "fps_2":
-            memory_axes.plot(*zip(*points), marker="o", label=label)
+            memory_axes.plot(*zip(*points), marker="o", color=color, label=label)
     for r in torus:
-        time_axes.plot(r["faces"], 1e6 * r["fps_2"] / r["faces"], marker="s", linestyle="none",
-                       label="fpsmooth, 2 threads, square torus")
-        memory_axes.plot(r["faces"], r["fps_2_mb"] * 2 ** 20 / r["faces"], marker="s", linestyle="none",
-                         label="fpsmooth, 2 threads, square torus")
+        label = "fpsmooth, 2 threads, square torus"
+        time_axes.plot(r["faces"], 1e6 * r["fps_2"] / r["faces"], marker="s", color="C3", linestyle="none", label=label)
+        memory_axes.plot(r["faces"], r["fps_2_mb"] * 2 ** 20 / r["faces"], marker="s", color="C3", linestyle="none",
+                         label=label)
     memory_axes.axhline(200, color="grey", linestyle="--", label="issue 12's 200 bytes per face")
     for axes, title in ((time_axes, "whole run, microseconds per face"), (memory_axes, "peak memory, bytes per face")):
         axes.set_xscale("log")
