@@ -168,6 +168,20 @@ inline Block_faces load_block(std::size_t first, const Compressed_rows& neighbor
   return b;
 }
 
+// The neighbours of the block slot by slot: slot k holds the k-th neighbour of every lane,
+// or the lane's own face past the end of its row. Each row is decoded once, in one loop.
+inline void lane_indices_by_slot(std::size_t first, const Block_faces& b, Lane_indices* slots)
+{
+  for(std::size_t l = 0; l < statistics_lanes; ++l)
+  {
+    const Index_row& row = b.rows[l];
+    for(std::size_t k = 0; k < row.size(); ++k)
+      slots[k].face[l] = std::int32_t(row[k]);
+    for(std::size_t k = row.size(); k < b.longest; ++k)
+      slots[k].face[l] = std::int32_t(first + l);
+  }
+}
+
 // Step 1, gather and sum: the walk over N(T) of every lane, neighbour k of all lanes at
 // once (a lane past the end of its row gathers its own face, unusable): the sums of
 // eqs. 2-3, the nearest normal of eq. 9 and the distances of eq. 8.
@@ -175,7 +189,8 @@ template <std::size_t width>
 Lane_sums<width> walk_neighborhoods(std::size_t first, const Block_faces& b, const std::vector<Vec3>& normals,
                                     const std::vector<double>& areas)
 {
-  constexpr std::size_t L = statistics_lanes;
+  Lane_indices slots[width];
+  lane_indices_by_slot(first, b, slots);
   const Block infinity = broadcast(std::numeric_limits<double>::infinity());
   Lane_sums<width> sums;
   sums.sx = b.area * b.nx, sums.sy = b.area * b.ny, sums.sz = b.area * b.nz;
@@ -185,11 +200,8 @@ Lane_sums<width> walk_neighborhoods(std::size_t first, const Block_faces& b, con
   sums.count = Block{};
   for(std::size_t k = 0; k < b.longest; ++k)
   {
-    Lane_indices j;
-    for(std::size_t l = 0; l < L; ++l)
-      j.face[l] = std::int32_t(k < b.rows[l].size() ? b.rows[l][k] : Index(first + l));
     const Block in_row = broadcast(double(k)) < b.row_sizes ? broadcast(1.0) : Block{};
-    const Gathered_neighbor g = gather_neighbor(j, in_row, normals, areas);
+    const Gathered_neighbor g = gather_neighbor(slots[k], in_row, normals, areas);
     sums.sx = g.usable ? sums.sx + g.area * g.x : sums.sx;
     sums.sy = g.usable ? sums.sy + g.area * g.y : sums.sy;
     sums.sz = g.usable ? sums.sz + g.area * g.z : sums.sz;
