@@ -5,7 +5,7 @@
 // lane (GCC's and Clang's vector extensions, on a target with AVX or AVX-512): the walk
 // over N(T) of eqs. 2-3, 9 and 8, the square roots, the sorting network of eq. 7 and
 // the deviation sum, with no branch and no dependence between lanes. Only the loads of
-// the neighbours' normals and areas stay scalar (a gather).
+// the neighbours' normals and areas stay scalar, lane by lane.
 //
 // Every lane performs the operations of face_statistics() in the same order on the same
 // values, so the results are the same bit for bit (tested): where a face skips a
@@ -85,50 +85,25 @@ struct Gathered_neighbor
 };
 
 // The face numbers of the k-th neighbours, lane by lane (the face itself past the end of
-// its row), as the 32-bit offsets the gather instructions take.
+// its row).
 struct Lane_indices
 {
-  alignas(32) std::int32_t face[statistics_lanes];
+  Index face[statistics_lanes];
 };
 
-#if defined(__AVX512F__) || defined(__AVX2__)
-// The hardware gather: base[offset[l]] for every lane.
-inline Block gather(const double* base, const Lane_indices& offset)
-{
-  // the masked forms, from zeros: the plain ones start from an undefined register, which
-  // GCC 12 warns of
-#if defined(__AVX512F__)
-  return _mm512_mask_i32gather_pd(_mm512_setzero_pd(), __mmask8(0xff),
-                                  _mm256_load_si256(reinterpret_cast<const __m256i*>(offset.face)), base, 8);
-#else
-  return _mm256_mask_i32gather_pd(_mm256_setzero_pd(), base,
-                                  _mm_load_si128(reinterpret_cast<const __m128i*>(offset.face)),
-                                  _mm256_castsi256_pd(_mm256_set1_epi64x(-1)), 8);
-#endif
-}
-#else
-inline Block gather(const double* base, const Lane_indices& offset)
-{
-  Block v;
-  for(std::size_t l = 0; l < statistics_lanes; ++l)
-    v[l] = base[offset.face[l]];
-  return v;
-}
-#endif
-
+// The k-th neighbours' normals and areas, loaded lane by lane: on AMD Zen 4 a whole run
+// is 7% faster than with the hardware gather instructions (doc/performance.md, "What
+// was changed, measured").
 inline Gathered_neighbor gather_neighbor(const Lane_indices& j, Block usable_slot,
                                          const std::vector<Vec3>& normals, const std::vector<double>& areas)
 {
-  static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 is three packed doubles");
-  Lane_indices j3;
-  for(std::size_t l = 0; l < statistics_lanes; ++l)
-    j3.face[l] = 3 * j.face[l];
-  const double* first_normal = &normals.front().x;
   Gathered_neighbor g;
-  g.x = gather(first_normal, j3);
-  g.y = gather(first_normal + 1, j3);
-  g.z = gather(first_normal + 2, j3);
-  g.area = gather(areas.data(), j);
+  for(std::size_t l = 0; l < statistics_lanes; ++l)
+  {
+    const Vec3& n = normals[j.face[l]];
+    g.x[l] = n.x, g.y[l] = n.y, g.z[l] = n.z;
+    g.area[l] = areas[j.face[l]];
+  }
   const Block zero{};
   g.usable = (usable_slot != zero) & ((g.x != zero) | (g.y != zero) | (g.z != zero));
   return g;
@@ -176,9 +151,9 @@ inline void lane_indices_by_slot(std::size_t first, const Block_faces& b, Lane_i
   {
     const Index_row& row = b.rows[l];
     for(std::size_t k = 0; k < row.size(); ++k)
-      slots[k].face[l] = std::int32_t(row[k]);
+      slots[k].face[l] = row[k];
     for(std::size_t k = row.size(); k < b.longest; ++k)
-      slots[k].face[l] = std::int32_t(first + l);
+      slots[k].face[l] = Index(first + l);
   }
 }
 
@@ -278,22 +253,18 @@ void block_statistics(std::size_t first, const Compressed_rows& neighbors, const
 
 // face_statistics() of faces first .. first + statistics_lanes - 1, the same bit for bit,
 // into out[0 .. statistics_lanes - 1]. A neighbourhood of more than max_network_input
-// faces, or a mesh too large for 32-bit gather offsets, sends the block through
-// face_statistics(), with `overflow` as its scratch.
+// faces sends the block through face_statistics(), with `overflow` as its scratch.
 inline void face_statistics_block(std::size_t first, const Compressed_rows& neighbors,
                                   const std::vector<Vec3>& normals, const std::vector<double>& areas,
                                   std::vector<double>& overflow, Face_statistics* out)
 {
 #if defined(CGAL_FPS_HAS_BLOCK_STATISTICS)
-  // the gathers' offsets 3 j must fit in a 32-bit integer
-  constexpr std::size_t max_faces = std::size_t((std::numeric_limits<std::int32_t>::max)()) / 3;
-  const bool offsets_fit = normals.size() <= max_faces;
   std::size_t longest = 0;
   for(std::size_t l = 0; l < statistics_lanes; ++l)
     longest = (std::max)(longest, neighbors.row(first + l).size());
-  if(offsets_fit && longest <= 16)
+  if(longest <= 16)
     return block_statistics<16>(first, neighbors, normals, areas, out);
-  if(offsets_fit && longest <= max_network_input)
+  if(longest <= max_network_input)
     return block_statistics<max_network_input>(first, neighbors, normals, areas, out);
 #endif
   for(std::size_t l = 0; l < statistics_lanes; ++l)
