@@ -108,6 +108,20 @@ public:
     Index least = 0, greatest = 0;
   };
 
+  // the extent of the row [first, last)
+  template <typename Iterator>
+  static Row_extent extent_of(Iterator first, Iterator last)
+  {
+    Row_extent e;
+    e.size = std::size_t(std::distance(first, last));
+    if(first != last)
+    {
+      const auto least_greatest = std::minmax_element(first, last);
+      e.least = Index(*least_greatest.first), e.greatest = Index(*least_greatest.second);
+    }
+    return e;
+  }
+
   Basic_compressed_rows() : offsets_(1, 0) {}
   // the rows items[offsets[i] .. offsets[i + 1]); offsets starts at 0 and ends at items.size()
   Basic_compressed_rows(const std::vector<std::size_t>& offsets, const std::vector<Index>& items)
@@ -142,12 +156,7 @@ public:
   template <typename Iterator>
   void push_row(Iterator first, Iterator last)
   {
-    Row_extent e;
-    for(Iterator j = first; j != last; ++j, ++e.size)
-    {
-      e.least = e.size == 0 ? Index(*j) : (std::min)(e.least, Index(*j));
-      e.greatest = e.size == 0 ? Index(*j) : (std::max)(e.greatest, Index(*j));
-    }
+    const Row_extent e = extent_of(first, last);
     if(needs_wide(e))
     {
       bases_.push_back(Index(number_of_wide_rows()));
@@ -193,17 +202,6 @@ private:
   static bool fits_narrow(std::size_t n) { return n <= std::size_t((std::numeric_limits<NarrowOffset>::max)()); }
   static bool needs_wide(const Row_extent& e) { return e.size > 0 && std::size_t(e.greatest - e.least) > narrow_span; }
   static Index base_of(const Row_extent& e) { return e.size > 0 ? e.least : empty_row; }
-  static Row_extent extent_of(const Index* first, const Index* last)
-  {
-    Row_extent e;
-    e.size = std::size_t(last - first);
-    if(first != last)
-    {
-      const auto least_greatest = std::minmax_element(first, last);
-      e.least = *least_greatest.first, e.greatest = *least_greatest.second;
-    }
-    return e;
-  }
 
   std::size_t narrow_offset(std::size_t i) const
   {

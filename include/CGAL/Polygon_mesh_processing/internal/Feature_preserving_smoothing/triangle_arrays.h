@@ -105,9 +105,7 @@ Compressed_rows vertex_sharing_neighbors(const std::vector<Triangle>& triangles,
     for(std::size_t t = first; t < last; ++t)
     {
       merged(t, row);
-      extents[t].size = row.size();
-      if(!row.empty())
-        extents[t].least = row.front(), extents[t].greatest = row.back();
+      extents[t] = Compressed_rows::extent_of(row.begin(), row.end());
     }
   });
   Compressed_rows rows(extents);
