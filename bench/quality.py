@@ -103,6 +103,8 @@ METHODS = {
     "feature_3": ("feature-weighted, 3 passes", fpsmooth_args("--filter", "feature", "--normal-passes", "3"), None),
     "default_no_tangential": ("the default without its tangential relaxation", fpsmooth_args("--tangential", "0"), None),
     "default_no_untangling": ("the default without its fold untangling", fpsmooth_args("--untangle", "0"), None),
+    "default_untangling_in_bounds": ("the default with its fold untangling's moves counted in the displacement "
+                                     "bounds", fpsmooth_args("--count-untangling-in-bounds"), None),
     "default_no_noise_correction": ("the default without its residual-noise correction",
                                     fpsmooth_args("--noise-corrections", "0"), None),
     "default_surface_reading_1": ("the default with its residual-noise correction as before: 2 rounds, the "

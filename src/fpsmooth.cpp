@@ -342,7 +342,7 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     Smooth_options options;
     std::string in, out, filter = "feature";
     std::string encoding;
-    bool in_place = false, triangulate = false, unbounded = false, rms_unbounded = false;
+    bool in_place = false, triangulate = false, unbounded = false, rms_unbounded = false, count_untangling = false;
   };
   auto a = std::make_shared<Arguments>();
   Smooth_options& so = a->options;
@@ -403,6 +403,9 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     ->excludes(bound)
     ->excludes(rms_bound)
     ->excludes(rms_unbounded);
+  smooth->add_flag("--count-untangling-in-bounds", a->count_untangling,
+                   "the displacement bounds count the fold untangling's moves too (by default they leave them out, "
+                   "up to the vertex bound)");
   smooth->add_option("--tolerance", sr.tolerance,
                      "stop when no vertex moves more than this many mean edge lengths (default 0: run every iteration)")
     ->check(finite_number(0));
@@ -432,6 +435,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     a->options.request.filter = fpsmooth::filter_names().at(a->filter);
     if(a->unbounded)
       a->options.request.displacement_bound = std::numeric_limits<double>::infinity();
+    if(a->count_untangling)
+      a->options.request.count_untangling_in_bounds = true;
     if(a->rms_unbounded)
       a->options.request.rms_displacement_bound = std::numeric_limits<double>::infinity();
     if(!a->encoding.empty())

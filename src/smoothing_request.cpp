@@ -47,6 +47,7 @@ auto named_parameters(const Smoothing_request& r)
     .convergence_tolerance(r.tolerance)
     .displacement_bound(r.displacement_bound)
     .rms_displacement_bound(r.rms_displacement_bound)
+    .count_untangling_in_bounds(r.count_untangling_in_bounds)
     .residual_noise_correction(r.noise_corrections)
     .clean_surface_reading_factor(r.clean_surface_reading)
     .callback(r.callback);

@@ -25,6 +25,7 @@ struct Smoothing_request
   std::optional<CGAL::Polygon_mesh_processing::Normal_filter> filter;
   std::optional<double> sigma, spatial_sigma, range_sigma, tangential, fold_untangling, tolerance,
     displacement_bound, rms_displacement_bound, clean_surface_reading;
+  std::optional<bool> count_untangling_in_bounds;
   std::optional<double> sharp_angle;      // the edges detect_sharp_edges() finds at this angle are constrained
   std::vector<bool> constrained_vertices; // by vertex index; empty: none
   std::vector<bool> faces;                // the faces to smooth, by face index; empty: all of them

@@ -11,6 +11,7 @@
 #include "noise.h"
 #include "test_meshes.h"
 
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
 
 #include <gtest/gtest.h>
@@ -93,19 +94,55 @@ TEST(DoNoHarm, NoVertexMovesFartherThanTheBound)
 {
   const fpsmooth::Mesh noisy = noisy_grid_cube(0.3);
   fpsmooth::Mesh automatic = noisy, given = noisy, unbounded = noisy;
-  const auto result = PMP::feature_preserving_smoothing(automatic);
+  // the bounds counting every move (the grid cube's corners fold faces, whose untangling
+  // moves they otherwise leave out: TheBoundsLeaveTheFoldUntanglingsMovesOut)
+  const auto counted = dp::count_untangling_in_bounds(true);
+  const auto result = PMP::feature_preserving_smoothing(automatic, counted);
   EXPECT_GT(result.iterations, 0u);
   EXPECT_LE(largest_move(noisy, automatic), result.displacement_bound * (1 + 1e-12));
   EXPECT_GT(largest_move(noisy, automatic), 0.5 * result.displacement_bound); // it moved, up to near the bound
 
   const double bound = 0.25 * result.displacement_bound;
-  const auto given_result = PMP::feature_preserving_smoothing(given, dp::displacement_bound(bound));
+  const auto given_result =
+    PMP::feature_preserving_smoothing(given, dp::displacement_bound(bound).count_untangling_in_bounds(true));
   EXPECT_EQ(given_result.displacement_bound, bound);
   EXPECT_EQ(given_result.noise_level, 0.0); // not estimated when given
   EXPECT_LE(largest_move(noisy, given), bound * (1 + 1e-12));
 
   PMP::feature_preserving_smoothing(unbounded, dp::displacement_bound(std::numeric_limits<double>::infinity()));
   EXPECT_GT(largest_move(noisy, unbounded), result.displacement_bound);
+}
+
+// The fold untangling turns triangles back in the tangent plane, which does not move the
+// surface: the bounds leave those moves out (their sum per vertex held within the vertex
+// bound), so a vertex ends at most twice the bound from its input position; counted in,
+// the untangling stops with the bound before the folds are gone, and more faces stay
+// folded. Without folded faces both are the same, bit for bit.
+TEST(DoNoHarm, TheBoundsLeaveTheFoldUntanglingsMovesOut)
+{
+  const fpsmooth::Mesh clean = fpsmooth::make_grid_cube(16);
+  fpsmooth::Mesh noisy = clean;
+  fpsmooth::add_gaussian_noise(noisy, 0.6, fpsmooth::median_edge_length(clean), 3, fpsmooth::Noise_direction::RANDOM);
+  fpsmooth::Mesh left_out = noisy, counted = noisy;
+  const auto result = PMP::feature_preserving_smoothing(left_out);
+  const auto counted_result = PMP::feature_preserving_smoothing(counted, dp::count_untangling_in_bounds(true));
+  ASSERT_GT(result.folded_faces, 0u);
+  EXPECT_EQ(result.displacement_bound, counted_result.displacement_bound);
+  EXPECT_LE(largest_move(noisy, counted), counted_result.displacement_bound * (1 + 1e-12));
+  EXPECT_LE(largest_move(noisy, left_out), 2 * result.displacement_bound * (1 + 1e-12));
+  auto folded = [&](const fpsmooth::Mesh& m) {
+    std::size_t count = 0;
+    for(auto f : faces(clean))
+      count += PMP::compute_face_normal(f, clean) * PMP::compute_face_normal(f, m) < 0;
+    return count;
+  };
+  EXPECT_LT(folded(left_out), folded(counted)) << folded(counted) << " -> " << folded(left_out);
+
+  const fpsmooth::Mesh unfolded = noisy_grid_cube(0.1);
+  fpsmooth::Mesh plain = unfolded, counted_plain = unfolded;
+  ASSERT_EQ(PMP::feature_preserving_smoothing(plain).folded_faces, 0u);
+  PMP::feature_preserving_smoothing(counted_plain, dp::count_untangling_in_bounds(true));
+  EXPECT_EQ(positions(plain), positions(counted_plain));
 }
 
 TEST(DoNoHarm, ZeroBoundMovesNothingAndStillReportsTheMeasures)
@@ -141,12 +178,14 @@ TEST(DoNoHarm, TheRmsBoundStopsTheSmoothingOnceTheVerticesMovedAsFarAsTheNoiseEx
 {
   const fpsmooth::Mesh noisy = noisy_grid_cube(0.3);
   fpsmooth::Mesh automatic = noisy, given = noisy, vertex_bound_only = noisy;
-  const auto result = PMP::feature_preserving_smoothing(automatic);
+  const auto counted = dp::count_untangling_in_bounds(true); // every move counts (the corners fold faces)
+  const auto result = PMP::feature_preserving_smoothing(automatic, counted);
   EXPECT_LE(rms_move(noisy, automatic), result.rms_displacement_bound * (1 + 1e-12));
 
   // a smaller bound stops the loop early, with the displacements scaled onto the bound
   const double bound = 0.25 * result.rms_displacement_bound;
-  const auto given_result = PMP::feature_preserving_smoothing(given, dp::rms_displacement_bound(bound));
+  const auto given_result =
+    PMP::feature_preserving_smoothing(given, dp::rms_displacement_bound(bound).count_untangling_in_bounds(true));
   EXPECT_EQ(given_result.rms_displacement_bound, bound);
   EXPECT_EQ(given_result.displacement_bound, result.displacement_bound); // still automatic
   EXPECT_LT(given_result.iterations, 30u);

@@ -104,6 +104,8 @@ enum clean_surface_reading_factor_t { clean_surface_reading_factor /**< the tag'
 enum displacement_bound_t { displacement_bound /**< the tag's only value */ };
 /// tag of the named parameter `rms_displacement_bound`
 enum rms_displacement_bound_t { rms_displacement_bound /**< the tag's only value */ };
+/// tag of the named parameter `count_untangling_in_bounds`
+enum count_untangling_in_bounds_t { count_untangling_in_bounds /**< the tag's only value */ };
 /// tag of the named parameter `face_feature_measure_map`
 enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only value */ };
 } // namespace denoising_np
@@ -125,6 +127,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
   X(CGAL::Polygon_mesh_processing::denoising_np::fold_untangling_t, fold_untangling)     \
   X(CGAL::Polygon_mesh_processing::denoising_np::displacement_bound_t, displacement_bound) \
   X(CGAL::Polygon_mesh_processing::denoising_np::rms_displacement_bound_t, rms_displacement_bound) \
+  X(CGAL::Polygon_mesh_processing::denoising_np::count_untangling_in_bounds_t, count_untangling_in_bounds) \
   X(CGAL::Polygon_mesh_processing::denoising_np::residual_noise_correction_t, residual_noise_correction) \
   X(CGAL::Polygon_mesh_processing::denoising_np::clean_surface_reading_factor_t,         \
     clean_surface_reading_factor)                                                        \
@@ -152,7 +155,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 /// the package's `sigma()`, `normal_filter()`, `vertex_update_iterations()`,
 /// `convergence_tolerance()`, `normal_filter_iterations()`, `spatial_sigma()`,
 /// `range_sigma()`, `tangential_smoothing()`, `fold_untangling()`, `displacement_bound()`,
-/// `rms_displacement_bound()`, `residual_noise_correction()`, `clean_surface_reading_factor()` and
+/// `rms_displacement_bound()`, `count_untangling_in_bounds()`, `residual_noise_correction()`, `clean_surface_reading_factor()` and
 /// `face_feature_measure_map()`, and CGAL's
 /// `number_of_iterations()`, `vertex_point_map()`, `geom_traits()`,
 /// `vertex_is_constrained_map()`, `edge_is_constrained_map()`, `face_index_map()`,

@@ -151,6 +151,16 @@ namespace Polygon_mesh_processing {
 ///                       `std::numeric_limits<double>::infinity()`: none}
 ///     \cgalParamExtra{the per-iteration cost is one pass over the vertices}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{count_untangling_in_bounds}
+///     \cgalParamDescription{whether both displacement bounds count the fold untangling's moves. By default
+///                           they leave them out: the bounds measure each vertex from its input position
+///                           plus the sum of its untangling moves, a sum itself held within
+///                           `displacement_bound`, so that turning folded triangles back in the tangent
+///                           plane does not use up the room the noise explains}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`false` (measured in doc/results.md); `true`: every move counts}
+///     \cgalParamExtra{leaving them out costs one vector per vertex, from the first folded face on}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{residual_noise_correction}
 ///     \cgalParamDescription{rounds of the residual-noise correction of the automatic root mean square
 ///                           bound: after the loop, the noise level estimated on the result (which the

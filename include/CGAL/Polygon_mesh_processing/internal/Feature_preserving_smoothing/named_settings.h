@@ -36,6 +36,10 @@ constexpr unsigned int default_residual_noise_corrections = 4;
 // "The residual-noise correction").
 constexpr double default_clean_surface_reading_factor = 1.5;
 
+// Whether the displacement bounds of the default call count the fold untangling's
+// moves (doc/algorithm.md, "Fold untangling": they are left out, up to the vertex bound).
+constexpr bool default_count_untangling_in_bounds = false;
+
 // The settings of the smoothing loop that the named parameters `np` of a call of
 // feature_preserving_smoothing() ask for (the property maps aside).
 template <typename NamedParameters>
@@ -59,6 +63,8 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
   settings.range_sigma = optional_parameter(get_parameter(np, denoising_np::range_sigma));
   settings.displacement_bound = optional_parameter(get_parameter(np, denoising_np::displacement_bound));
   settings.rms_displacement_bound = optional_parameter(get_parameter(np, denoising_np::rms_displacement_bound));
+  settings.untangling_in_bounds =
+    parameter_or(get_parameter(np, denoising_np::count_untangling_in_bounds), default_count_untangling_in_bounds);
   settings.noise_corrections = parameter_or(get_parameter(np, denoising_np::residual_noise_correction),
                                            default_residual_noise_corrections);
   settings.clean_surface_reading = parameter_or(get_parameter(np, denoising_np::clean_surface_reading_factor),

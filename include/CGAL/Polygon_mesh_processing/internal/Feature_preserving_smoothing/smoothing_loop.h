@@ -13,6 +13,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vertex_update.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/working_mesh.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -38,6 +39,7 @@ struct Smoothing_settings
   std::optional<double> range_sigma;        // bilateral filter: normal-difference sigma
   std::optional<double> displacement_bound; // largest distance a vertex may move from its input position
   std::optional<double> rms_displacement_bound; // largest root mean square distance from the input positions
+  bool untangling_in_bounds = false;        // the bounds count the fold untangling's moves too
   unsigned int noise_corrections = 0;       // rounds of the residual-noise correction of the automatic bound
   double clean_surface_reading = 1;         // the correction's factor on the result's noise reading
   double tolerance = 0;                     // relative to the mean edge length; 0: run every iteration
@@ -73,6 +75,8 @@ struct Iteration_buffers
                                       // the caller gives no input points
   Guidance_buffers guidance;          // the guided filter's patches and guidance normals
   std::vector<unsigned char> folded;  // per face, whether it is folded (fold untangling)
+  std::vector<Vec3> untangling_moves; // per vertex, the sum of its untangling moves, which the bounds leave out
+                                      // (from the first folded face on)
 
   // Frees what only the iterations use, so that the residual-noise correction after
   // them (its estimate's own arrays) does not raise the peak memory.
@@ -107,32 +111,39 @@ void choose_displacement_bounds(const Smoothing_settings& settings, const Workin
     settings.displacement_bound ? none : automatic_rms_displacement_bound_factor * outcome.noise_level);
 }
 
-// The root mean square distance of the free vertices from their input positions
-// `anchors`. The sum runs in vertex order whatever the threads, so the result does not
-// depend on them.
+// Where the bounds measure vertex v from: its input position, plus the sum of its fold
+// untangling moves when they are left out (`untangling_moves` not empty).
+inline Vec3 bound_reference(const Anchors& anchors, const std::vector<Vec3>& untangling_moves, std::size_t v)
+{
+  return untangling_moves.empty() ? anchors[v] : anchors[v] + untangling_moves[v];
+}
+
+// The root mean square distance of the free vertices from their bound_reference(). The
+// sum runs in vertex order whatever the threads, so the result does not depend on them.
 inline double rms_displacement(const std::vector<Vec3>& positions, const Anchors& anchors,
-                               const std::vector<unsigned char>& is_fixed)
+                               const std::vector<Vec3>& untangling_moves, const std::vector<unsigned char>& is_fixed)
 {
   double sum = 0.0;
   std::size_t free_vertices = 0;
   for(std::size_t v = 0; v < positions.size(); ++v)
     if(!is_fixed[v])
     {
-      sum += squared_length(positions[v] - anchors[v]);
+      sum += squared_length(positions[v] - bound_reference(anchors, untangling_moves, v));
       ++free_vertices;
     }
   return free_vertices == 0 ? 0.0 : std::sqrt(sum / double(free_vertices));
 }
 
-// Brings every vertex back towards its anchor by `factor` (0 < factor <= 1) of its
-// displacement: the displacements keep their directions and relative sizes.
+// Brings every vertex back towards its bound_reference() by `factor` (0 < factor <= 1)
+// of its displacement: the displacements keep their directions and relative sizes.
 template <typename ConcurrencyTag>
-void scale_displacements(std::vector<Vec3>& positions, const Anchors& anchors, double factor)
+void scale_displacements(std::vector<Vec3>& positions, const Anchors& anchors,
+                         const std::vector<Vec3>& untangling_moves, double factor)
 {
   parallel_for<ConcurrencyTag>(positions.size(), [&](std::size_t first, std::size_t last) {
     for(std::size_t v = first; v < last; ++v)
     {
-      const Vec3 anchor = anchors[v];
+      const Vec3 anchor = bound_reference(anchors, untangling_moves, v);
       positions[v] = anchor + factor * (positions[v] - anchor);
     }
   });
@@ -194,10 +205,11 @@ void correct_for_residual_noise(unsigned int rounds, double reading_factor, Work
     outcome.rms_displacement_bound = (std::min)(
       outcome.rms_displacement_bound,
       automatic_rms_displacement_bound_factor * std::sqrt((std::max)(0.0, e0 * e0 - surface_reading * surface_reading)));
-    const double rms = rms_displacement(wm.positions, anchors, wm.is_fixed);
+    const double rms = rms_displacement(wm.positions, anchors, buffers.untangling_moves, wm.is_fixed);
     if(!(rms > outcome.rms_displacement_bound))
       break;
-    scale_displacements<ConcurrencyTag>(wm.positions, anchors, outcome.rms_displacement_bound / rms);
+    scale_displacements<ConcurrencyTag>(wm.positions, anchors, buffers.untangling_moves,
+                                        outcome.rms_displacement_bound / rms);
   }
 }
 
@@ -272,6 +284,12 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
       outcome.folded_faces = count_folded_faces(buffers.folded);
     if(untangle)
       give_folded_faces_their_neighbors_target<ConcurrencyTag>(neighbors, geometry, buffers.folded, buffers.targets);
+    if(untangle && limit.anchors.points && !settings.untangling_in_bounds && !limit.untangling_moves &&
+       std::find(buffers.folded.begin(), buffers.folded.end(), 1) != buffers.folded.end())
+    { // the bounds leave the untangling's moves out from the first folded face on
+      buffers.untangling_moves.assign(wm.positions.size(), Vec3{});
+      limit.untangling_moves = &buffers.untangling_moves;
+    }
     const Tangential_weights weights{settings.tangential, settings.fold_untangling,
                                      untangle ? &buffers.folded : nullptr};
     double largest_move = 0;
@@ -287,11 +305,11 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
     outcome.iterations = it + 1;
     if(std::isfinite(outcome.rms_displacement_bound))
     {
-      const double rms = rms_displacement(wm.positions, anchors, wm.is_fixed);
+      const double rms = rms_displacement(wm.positions, anchors, buffers.untangling_moves, wm.is_fixed);
       if(rms > outcome.rms_displacement_bound)
       {
         const double factor = outcome.rms_displacement_bound / rms;
-        scale_displacements<ConcurrencyTag>(wm.positions, anchors, factor);
+        scale_displacements<ConcurrencyTag>(wm.positions, anchors, buffers.untangling_moves, factor);
         break;
       }
     }

@@ -46,10 +46,13 @@ struct Tangential_weights
 // the faces T around P that are not degenerate and have a target normal m(T); P stays
 // where it is when there is none. The centroids C come from `triangles` and
 // `positions` (eq. 6), the areas from `geometry`. With a tangential weight > 0, the
-// tangential relaxation above is added, its sums taken in the same walk over the faces.
+// tangential relaxation above is added, its sums taken in the same walk over the faces;
+// where it is the fold untangling's (`at_folds`), it is also added to `*untangling_move`
+// when given.
 inline Vec3 fitted_position(const Vec3& p, Index_row incident_faces, const std::vector<Triangle>& triangles,
                             const std::vector<Vec3>& positions, const Face_geometry& geometry,
-                            const std::vector<Vec3>& targets, const Tangential_weights& weights = {})
+                            const std::vector<Vec3>& targets, const Tangential_weights& weights = {},
+                            Vec3* untangling_move = nullptr)
 {
   Vec3 displacement, weighted_centroids, weighted_normals;
   double total_area = 0.0;
@@ -71,9 +74,14 @@ inline Vec3 fitted_position(const Vec3& p, Index_row incident_faces, const std::
   if(!(total_area > 0.0))
     return p;
   const Vec3 fitted = p + (1.0 / total_area) * displacement; // eq. 4
-  const double lambda = at_fold ? (std::max)(weights.everywhere, weights.at_folds) : weights.everywhere;
-  return lambda > 0.0 ? fitted + tangential_relaxation(p, weighted_centroids, weighted_normals, total_area, lambda)
-                      : fitted;
+  const bool untangling = at_fold && weights.at_folds > weights.everywhere;
+  const double lambda = untangling ? weights.at_folds : weights.everywhere;
+  if(!(lambda > 0.0))
+    return fitted;
+  const Vec3 relaxation = tangential_relaxation(p, weighted_centroids, weighted_normals, total_area, lambda);
+  if(untangling && untangling_move)
+    *untangling_move += relaxation;
+  return fitted + relaxation;
 }
 
 // Where the vertices were when the smoothing began, in the working frame: anchor v is
@@ -88,11 +96,14 @@ struct Anchors
 };
 
 // How far vertices may end from where they started (the displacement bound): no
-// vertex farther than `bound` from its anchor, its input position. No anchors: no limit.
+// vertex farther than `bound` from its anchor, its input position, plus (when
+// `untangling_moves` is given) the sum of its fold-untangling moves, itself held within
+// `bound`: the bound leaves those moves out. No anchors: no limit.
 struct Displacement_limit
 {
   Anchors anchors;
   double bound = 0;
+  std::vector<Vec3>* untangling_moves = nullptr;
 };
 
 // `p`, or the point of the sphere of radius `bound` around `anchor` on the way to it
@@ -121,11 +132,20 @@ double fit_vertices_to_targets(const std::vector<Triangle>& triangles, const std
     double largest = 0.0;
     for(std::size_t v = first; v < last; ++v)
     {
+      Vec3* untangling_move = limit.untangling_moves && !is_fixed[v] ? &(*limit.untangling_moves)[v] : nullptr;
       new_positions[v] = is_fixed[v] ? positions[v]
                                      : fitted_position(positions[v], vertex_faces.row(v), triangles, positions,
-                                                       geometry, targets, weights);
+                                                       geometry, targets, weights, untangling_move);
       if(limit.anchors.points)
-        new_positions[v] = within_bound(new_positions[v], limit.anchors[v], limit.bound);
+      {
+        Vec3 anchor = limit.anchors[v];
+        if(untangling_move)
+        {
+          *untangling_move = within_bound(*untangling_move, Vec3{}, limit.bound);
+          anchor += *untangling_move;
+        }
+        new_positions[v] = within_bound(new_positions[v], anchor, limit.bound);
+      }
       largest = (std::max)(largest, squared_length(new_positions[v] - positions[v]));
     }
     return largest;
