@@ -156,7 +156,8 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
                            std::optional<py::array> faces, int threads, std::optional<double> spatial_sigma,
                            std::optional<double> range_sigma, std::optional<double> displacement_bound,
                            std::optional<double> rms_displacement_bound, std::optional<double> untangle,
-                           std::optional<double> noise_corrections, std::optional<double> surface_reading)
+                           std::optional<double> noise_corrections, std::optional<double> surface_reading,
+                           std::optional<bool> count_untangling_in_bounds)
 {
   Mesh mesh = checked_mesh(v, f);
   fpsmooth::Smoothing_request a;
@@ -182,6 +183,7 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
   if(rms_displacement_bound && !(*rms_displacement_bound >= 0))
     throw py::value_error("rms_displacement_bound must be non-negative (inf: unbounded)");
   a.rms_displacement_bound = rms_displacement_bound;
+  a.count_untangling_in_bounds = count_untangling_in_bounds;
   if(filter)
   {
     const auto named = fpsmooth::filter_names().find(*filter);
@@ -266,7 +268,7 @@ PYBIND11_MODULE(_fpsmooth, m)
         py::arg("spatial_sigma") = py::none(), py::arg("range_sigma") = py::none(),
         py::arg("displacement_bound") = py::none(), py::arg("rms_displacement_bound") = py::none(),
         py::arg("untangle") = py::none(), py::arg("noise_corrections") = py::none(),
-        py::arg("surface_reading") = py::none());
+        py::arg("surface_reading") = py::none(), py::arg("count_untangling_in_bounds") = py::none());
   m.def("feature_measure", &feature_measure, py::arg("V"), py::arg("F"));
   m.def("add_noise", &add_noise, py::arg("V"), py::arg("F"), py::arg("level"), py::arg("seed") = 1,
         py::arg("direction") = "normal");

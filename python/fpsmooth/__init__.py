@@ -21,7 +21,7 @@ __all__ = ["smooth", "feature_measure", "add_noise", "compare"]
 def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None, tangential=None,
            vertex_steps=None, tolerance=None, constrained=None, sharp_angle=None, faces=None, threads=1,
            spatial_sigma=None, range_sigma=None, displacement_bound=None, rms_displacement_bound=None,
-           untangle=None, noise_corrections=None, surface_reading=None):
+           untangle=None, noise_corrections=None, surface_reading=None, count_untangling_in_bounds=None):
     """Smooth a triangle mesh, keeping its sharp edges and corners.
 
     Filters the face normals over 1-ring face neighbourhoods and moves the vertices to fit
@@ -73,6 +73,10 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
     surface_reading : float in [0, 10], how many times the result's noise reading the
         correction takes for the clean surface's (default 1.5; larger values leave more of a
         coarse, curved mesh as it is)
+    count_untangling_in_bounds : bool, whether both displacement bounds count the fold
+        untangling's moves (default False: they leave them out, their sum per vertex held
+        within the vertex bound, so that turning folded triangles back in the tangent plane
+        does not use up the room the noise explains)
 
     Returns
     -------
@@ -83,7 +87,8 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
                    sharp_angle=sharp_angle, faces=faces, threads=threads, spatial_sigma=spatial_sigma,
                    range_sigma=range_sigma, displacement_bound=displacement_bound,
                    rms_displacement_bound=rms_displacement_bound, untangle=untangle,
-                   noise_corrections=noise_corrections, surface_reading=surface_reading)
+                   noise_corrections=noise_corrections, surface_reading=surface_reading,
+                   count_untangling_in_bounds=count_untangling_in_bounds)
 
 
 def feature_measure(V, F):

@@ -95,6 +95,7 @@ def test_default_call_matches_the_tool_on_a_noisy_fandisk(noisy_fandisk):
     ({"untangle": 0.5, "iterations": 3}, ["--untangle", 0.5, "--iterations", 3]),
     ({"noise_corrections": 0}, ["--noise-corrections", 0]),
     ({"surface_reading": 1.0}, ["--surface-reading", 1.0]),
+    ({"count_untangling_in_bounds": True}, ["--count-untangling-in-bounds"]),
     ({"rms_displacement_bound": float("inf"), "iterations": 3}, ["--rms-unbounded", "--iterations", 3]),
     ({"filter": "bilateral", "spatial_sigma": 0.03, "range_sigma": 0.3, "iterations": 2},
      ["--filter", "bilateral", "--spatial-sigma", 0.03, "--range-sigma", 0.3, "--iterations", 2]),
@@ -289,6 +290,7 @@ def test_a_non_manifold_edge_raises():
     ({"faces": np.zeros(len(F_OK) + 1, dtype=bool)}, ValueError),
     ({"faces": np.zeros(len(F_OK))}, TypeError),
     ({"filter": 3}, TypeError),
+    ({"count_untangling_in_bounds": "yes"}, TypeError),
 ])
 def test_bad_arguments_raise(arguments, error):
     with pytest.raises(error):
