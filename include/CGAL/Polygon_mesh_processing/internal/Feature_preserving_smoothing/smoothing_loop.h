@@ -75,8 +75,8 @@ struct Iteration_buffers
                                       // the caller gives no input points
   Guidance_buffers guidance;          // the guided filter's patches and guidance normals
   std::vector<unsigned char> folded;  // per face, whether it is folded (fold untangling)
-  std::vector<Vec3> untangling_moves; // per vertex, the sum of its untangling moves, which the bounds leave out
-                                      // (from the first folded face on)
+  std::vector<Untangling_move> untangling_moves; // per vertex, the sum of its untangling moves, which
+                                                 // the bounds leave out (from the first folded face on)
 
   // Frees what only the iterations use, so that the residual-noise correction after
   // them (its estimate's own arrays) does not raise the peak memory.
@@ -113,15 +113,16 @@ void choose_displacement_bounds(const Smoothing_settings& settings, const Workin
 
 // Where the bounds measure vertex v from: its input position, plus the sum of its fold
 // untangling moves when they are left out (`untangling_moves` not empty).
-inline Vec3 bound_reference(const Anchors& anchors, const std::vector<Vec3>& untangling_moves, std::size_t v)
+inline Vec3 bound_reference(const Anchors& anchors, const std::vector<Untangling_move>& untangling_moves, std::size_t v)
 {
-  return untangling_moves.empty() ? anchors[v] : anchors[v] + untangling_moves[v];
+  return untangling_moves.empty() ? anchors[v] : anchors[v] + untangling_moves[v].vec();
 }
 
 // The root mean square distance of the free vertices from their bound_reference(). The
 // sum runs in vertex order whatever the threads, so the result does not depend on them.
 inline double rms_displacement(const std::vector<Vec3>& positions, const Anchors& anchors,
-                               const std::vector<Vec3>& untangling_moves, const std::vector<unsigned char>& is_fixed)
+                               const std::vector<Untangling_move>& untangling_moves,
+                               const std::vector<unsigned char>& is_fixed)
 {
   double sum = 0.0;
   std::size_t free_vertices = 0;
@@ -138,7 +139,7 @@ inline double rms_displacement(const std::vector<Vec3>& positions, const Anchors
 // of its displacement: the displacements keep their directions and relative sizes.
 template <typename ConcurrencyTag>
 void scale_displacements(std::vector<Vec3>& positions, const Anchors& anchors,
-                         const std::vector<Vec3>& untangling_moves, double factor)
+                         const std::vector<Untangling_move>& untangling_moves, double factor)
 {
   parallel_for<ConcurrencyTag>(positions.size(), [&](std::size_t first, std::size_t last) {
     for(std::size_t v = first; v < last; ++v)
@@ -287,7 +288,7 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
     if(untangle && limit.anchors.points && !settings.untangling_in_bounds && !limit.untangling_moves &&
        std::find(buffers.folded.begin(), buffers.folded.end(), 1) != buffers.folded.end())
     { // the bounds leave the untangling's moves out from the first folded face on
-      buffers.untangling_moves.assign(wm.positions.size(), Vec3{});
+      buffers.untangling_moves.assign(wm.positions.size(), Untangling_move{});
       limit.untangling_moves = &buffers.untangling_moves;
     }
     const Tangential_weights weights{settings.tangential, settings.fold_untangling,

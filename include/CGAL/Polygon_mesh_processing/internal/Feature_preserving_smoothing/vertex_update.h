@@ -95,6 +95,17 @@ struct Anchors
   Vec3 operator[](std::size_t v) const { return points[v] - origin; }
 };
 
+// The sum of a vertex's fold-untangling moves, which the displacement bounds leave out,
+// in single precision: it only shifts the point the bounds measure from, and a mesh of a
+// million vertices keeps 12 MB for it instead of 24.
+struct Untangling_move
+{
+  float x = 0, y = 0, z = 0;
+
+  Vec3 vec() const { return {x, y, z}; }
+  static Untangling_move of(const Vec3& v) { return {float(v.x), float(v.y), float(v.z)}; }
+};
+
 // How far vertices may end from where they started (the displacement bound): no
 // vertex farther than `bound` from its anchor, its input position, plus (when
 // `untangling_moves` is given) the sum of its fold-untangling moves, itself held within
@@ -103,7 +114,7 @@ struct Displacement_limit
 {
   Anchors anchors;
   double bound = 0;
-  std::vector<Vec3>* untangling_moves = nullptr;
+  std::vector<Untangling_move>* untangling_moves = nullptr;
 };
 
 // `p`, or the point of the sphere of radius `bound` around `anchor` on the way to it
@@ -132,17 +143,19 @@ double fit_vertices_to_targets(const std::vector<Triangle>& triangles, const std
     double largest = 0.0;
     for(std::size_t v = first; v < last; ++v)
     {
-      Vec3* untangling_move = limit.untangling_moves && !is_fixed[v] ? &(*limit.untangling_moves)[v] : nullptr;
+      Untangling_move* untangled = limit.untangling_moves && !is_fixed[v] ? &(*limit.untangling_moves)[v] : nullptr;
+      Vec3 untangling_move;
       new_positions[v] = is_fixed[v] ? positions[v]
                                      : fitted_position(positions[v], vertex_faces.row(v), triangles, positions,
-                                                       geometry, targets, weights, untangling_move);
+                                                       geometry, targets, weights,
+                                                       untangled ? &untangling_move : nullptr);
       if(limit.anchors.points)
       {
         Vec3 anchor = limit.anchors[v];
-        if(untangling_move)
+        if(untangled)
         {
-          *untangling_move = within_bound(*untangling_move, Vec3{}, limit.bound);
-          anchor += *untangling_move;
+          *untangled = Untangling_move::of(within_bound(untangled->vec() + untangling_move, Vec3{}, limit.bound));
+          anchor += untangled->vec();
         }
         new_positions[v] = within_bound(new_positions[v], anchor, limit.bound);
       }
