@@ -11,7 +11,6 @@
 #include "noise.h"
 #include "test_meshes.h"
 
-#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
 
 #include <gtest/gtest.h>
@@ -130,12 +129,7 @@ TEST(DoNoHarm, TheBoundsLeaveTheFoldUntanglingsMovesOut)
   EXPECT_EQ(result.displacement_bound, counted_result.displacement_bound);
   EXPECT_LE(largest_move(noisy, counted), counted_result.displacement_bound * (1 + 1e-12));
   EXPECT_LE(largest_move(noisy, left_out), 2 * result.displacement_bound * (1 + 1e-12));
-  auto folded = [&](const fpsmooth::Mesh& m) {
-    std::size_t count = 0;
-    for(auto f : faces(clean))
-      count += PMP::compute_face_normal(f, clean) * PMP::compute_face_normal(f, m) < 0;
-    return count;
-  };
+  auto folded = [&](const fpsmooth::Mesh& m) { return folded_faces(clean, m); };
   EXPECT_LT(folded(left_out), folded(counted)) << folded(counted) << " -> " << folded(left_out);
 
   const fpsmooth::Mesh unfolded = noisy_grid_cube(0.1);

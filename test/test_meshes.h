@@ -6,6 +6,7 @@
 #define FPSMOOTH_TEST_MESHES_H
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Simple_cartesian.h>
@@ -152,6 +153,18 @@ std::vector<std::array<double, 3>> positions(const Mesh& mesh)
     result.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
   }
   return result;
+}
+
+// The faces of `result` whose normal points more than 90 degrees from the same face's
+// normal in `clean` (folded over); the meshes share their faces.
+template <typename Mesh>
+std::size_t folded_faces(const Mesh& clean, const Mesh& result)
+{
+  std::size_t count = 0;
+  for(auto f : faces(clean))
+    count += CGAL::Polygon_mesh_processing::compute_face_normal(f, clean) *
+               CGAL::Polygon_mesh_processing::compute_face_normal(f, result) < 0;
+  return count;
 }
 
 } // namespace test_meshes

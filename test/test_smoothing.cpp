@@ -242,12 +242,7 @@ TEST(FeaturePreservingSmoothing, FoldUntanglingHelpsAgainstNoiseInRandomDirectio
   fpsmooth::Mesh plain = noisy, none = noisy;
   PMP::feature_preserving_smoothing(plain);
   PMP::feature_preserving_smoothing(none, dp::fold_untangling(0.0));
-  auto folded = [&](const fpsmooth::Mesh& m) {
-    std::size_t count = 0;
-    for(auto f : faces(clean))
-      count += PMP::compute_face_normal(f, clean) * PMP::compute_face_normal(f, m) < 0;
-    return count;
-  };
+  auto folded = [&](const fpsmooth::Mesh& m) { return folded_faces(clean, m); };
   EXPECT_GT(folded(noisy), 0u);
   EXPECT_LT(folded(plain), folded(none)) << folded(none) << " -> " << folded(plain);
   EXPECT_LT(normal_error(clean, plain), normal_error(clean, none))
