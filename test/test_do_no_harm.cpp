@@ -139,6 +139,32 @@ TEST(DoNoHarm, TheBoundsLeaveTheFoldUntanglingsMovesOut)
   EXPECT_EQ(positions(plain), positions(counted_plain));
 }
 
+// The residual-noise correction lowers the root mean square bound below the one the loop
+// ran with and scales the result towards the input positions, the untangling sums with
+// it: every vertex's displacement from its input is the uncorrected one times a single
+// factor, folded faces or not (scaled towards p0 + u instead, the vertices that untangled
+// folds would keep their untangling moves whole).
+TEST(DoNoHarm, TheResidualNoiseCorrectionScalesTheUntanglingMovesToo)
+{
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");
+  fpsmooth::Mesh noisy = clean;
+  fpsmooth::add_gaussian_noise(noisy, 0.2, fpsmooth::median_edge_length(clean), 3, fpsmooth::Noise_direction::RANDOM);
+  fpsmooth::Mesh corrected = noisy, uncorrected = noisy;
+  const auto result = PMP::feature_preserving_smoothing(corrected, dp::residual_noise_correction(1u));
+  const auto plain = PMP::feature_preserving_smoothing(uncorrected, dp::residual_noise_correction(0u));
+  ASSERT_GT(plain.folded_faces, 0u);
+  ASSERT_LT(result.rms_displacement_bound, plain.rms_displacement_bound);
+  const double factor = rms_move(noisy, corrected) / rms_move(noisy, uncorrected);
+  ASSERT_LT(factor, 0.99);
+  const auto input = positions(noisy), ends = positions(corrected), loop_ends = positions(uncorrected);
+  double largest_deviation = 0;
+  for(std::size_t v = 0; v < input.size(); ++v)
+    for(int i = 0; i < 3; ++i)
+      largest_deviation = std::max(
+        largest_deviation, std::abs(ends[v][i] - (input[v][i] + factor * (loop_ends[v][i] - input[v][i]))));
+  EXPECT_LT(largest_deviation, 1e-6 * fpsmooth::median_edge_length(clean)) << "factor " << factor;
+}
+
 TEST(DoNoHarm, ZeroBoundMovesNothingAndStillReportsTheMeasures)
 {
   const fpsmooth::Mesh noisy = noisy_grid_cube(0.1);

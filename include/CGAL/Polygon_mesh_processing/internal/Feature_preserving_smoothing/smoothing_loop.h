@@ -150,6 +150,21 @@ void scale_displacements(std::vector<Vec3>& positions, const Anchors& anchors,
   });
 }
 
+// Brings every vertex back towards its input position (its anchor) by `factor`
+// (0 < factor <= 1), and its untangling sum with it: the distances from
+// bound_reference() scale by `factor` too. The residual-noise correction lowers the
+// bound below what the loop ran with, and the untangling sums were held within the
+// vertex bound of the input's noise: scaled with the displacements, they shrink with the
+// noise the result is corrected to.
+template <typename ConcurrencyTag>
+void scale_displacements_and_untangling_moves(std::vector<Vec3>& positions, const Anchors& anchors,
+                                              std::vector<Untangling_move>& untangling_moves, double factor)
+{
+  scale_displacements<ConcurrencyTag>(positions, anchors, {}, factor);
+  for(Untangling_move& u : untangling_moves)
+    u = Untangling_move::of(factor * u.vec());
+}
+
 // Steps 1-4 of section 3, `normal_passes` times: each pass filters the normals the one
 // before it left (areas and centroids stay those of the current positions), as Sun et
 // al. 2007 iterate their normal filter before each vertex update. Leaves the filtered
@@ -209,8 +224,8 @@ void correct_for_residual_noise(unsigned int rounds, double reading_factor, Work
     const double rms = rms_displacement(wm.positions, anchors, buffers.untangling_moves, wm.is_fixed);
     if(!(rms > outcome.rms_displacement_bound))
       break;
-    scale_displacements<ConcurrencyTag>(wm.positions, anchors, buffers.untangling_moves,
-                                        outcome.rms_displacement_bound / rms);
+    scale_displacements_and_untangling_moves<ConcurrencyTag>(wm.positions, anchors, buffers.untangling_moves,
+                                                             outcome.rms_displacement_bound / rms);
   }
 }
 
