@@ -168,7 +168,8 @@ namespace Polygon_mesh_processing {
 ///                           clean surface's own reading (times `clean_surface_reading_factor`) and
 ///                           subtracted in quadrature from the input's estimate; the bound becomes 1.5
 ///                           times the difference and the result's displacements are scaled onto it when
-///                           farther. Each round reads the result the one before left}
+///                           farther (towards the input positions, the fold untangling's sums with them).
+///                           Each round reads the result the one before left}
 ///     \cgalParamType{unsigned int}
 ///     \cgalParamDefault{`4` (measured in doc/results.md); `0`: none. Only with both bounds automatic}
 ///     \cgalParamExtra{each round costs about one iteration (a noise estimate); the rounds stop once the

@@ -160,9 +160,15 @@ template <typename ConcurrencyTag>
 void scale_displacements_and_untangling_moves(std::vector<Vec3>& positions, const Anchors& anchors,
                                               std::vector<Untangling_move>& untangling_moves, double factor)
 {
-  scale_displacements<ConcurrencyTag>(positions, anchors, {}, factor);
-  for(Untangling_move& u : untangling_moves)
-    u = Untangling_move::of(factor * u.vec());
+  parallel_for<ConcurrencyTag>(positions.size(), [&](std::size_t first, std::size_t last) {
+    for(std::size_t v = first; v < last; ++v)
+    {
+      const Vec3 anchor = anchors[v];
+      positions[v] = anchor + factor * (positions[v] - anchor);
+      if(!untangling_moves.empty())
+        untangling_moves[v] = Untangling_move::of(factor * untangling_moves[v].vec());
+    }
+  });
 }
 
 // Steps 1-4 of section 3, `normal_passes` times: each pass filters the normals the one
