@@ -105,6 +105,8 @@ METHODS = {
     "default_no_untangling": ("the default without its fold untangling", fpsmooth_args("--untangle", "0"), None),
     "default_untangling_in_bounds": ("the default with its fold untangling's moves counted in the displacement "
                                      "bounds", fpsmooth_args("--count-untangling-in-bounds"), None),
+    "default_no_correlation_stop": ("the default without its residual correlation stop",
+                                    fpsmooth_args("--no-correlation-stop"), None),
     "default_no_noise_correction": ("the default without its residual-noise correction",
                                     fpsmooth_args("--noise-corrections", "0"), None),
     "default_surface_reading_1": ("the default with its residual-noise correction as before: 2 rounds, the "

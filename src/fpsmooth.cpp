@@ -194,6 +194,8 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
       std::cerr << ", displacement bound " << std::setprecision(6) << result.displacement_bound;
     if(std::isfinite(result.rms_displacement_bound))
       std::cerr << ", rms displacement bound " << std::setprecision(6) << result.rms_displacement_bound;
+    if(result.residual_correlation != 0)
+      std::cerr << ", residual correlation " << std::setprecision(3) << result.residual_correlation;
     if(result.folded_faces > 0)
       std::cerr << ", " << result.folded_faces << " folded faces untangled";
     if(result.iterations > 0 && !result.moved_vertices())
@@ -342,7 +344,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     Smooth_options options;
     std::string in, out, filter = "feature";
     std::string encoding;
-    bool in_place = false, triangulate = false, unbounded = false, rms_unbounded = false, count_untangling = false;
+    bool in_place = false, triangulate = false, unbounded = false, rms_unbounded = false, count_untangling = false,
+         no_correlation_stop = false;
   };
   auto a = std::make_shared<Arguments>();
   Smooth_options& so = a->options;
@@ -374,6 +377,15 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
                      "how many times the noise level read on the result the residual-noise correction takes for "
                      "the clean surface's (default 1.5; larger values leave more of a coarse, curved mesh as it is)")
     ->check(finite_number(0, 10));
+  auto* correlation_stop =
+    smooth->add_option("--correlation-stop", sr.correlation_stop,
+                       "stop after the first iteration whose residual correlation (of neighbouring vertices' "
+                       "displacements along the normals, -0.5 to 1) reaches this (default 0: what the loop took "
+                       "away is white noise no more)")
+      ->check(finite_number(-1, 1));
+  smooth->add_flag("--no-correlation-stop", a->no_correlation_stop,
+                   "no residual correlation stop: run until the root mean square bound or --iterations")
+    ->excludes(correlation_stop);
   smooth->add_option("--untangle", sr.fold_untangling,
                      "tangential smoothing at faces folded against their neighbours, whose targets become their "
                      "neighbours' (default 0.25; 0: none, the paper's update)")
@@ -439,6 +451,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
       a->options.request.count_untangling_in_bounds = true;
     if(a->rms_unbounded)
       a->options.request.rms_displacement_bound = std::numeric_limits<double>::infinity();
+    if(a->no_correlation_stop)
+      a->options.request.correlation_stop = std::numeric_limits<double>::infinity();
     if(!a->encoding.empty())
       a->options.encoding = a->encoding == "ascii" ? Output_encoding::ascii : Output_encoding::binary;
     command = [a] { return run_smooth(a->in, a->out, a->in_place, a->triangulate, a->options); };

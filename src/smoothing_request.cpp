@@ -50,6 +50,7 @@ auto named_parameters(const Smoothing_request& r)
     .count_untangling_in_bounds(r.count_untangling_in_bounds)
     .residual_noise_correction(r.noise_corrections)
     .clean_surface_reading_factor(r.clean_surface_reading)
+    .residual_correlation_stop(r.correlation_stop)
     .callback(r.callback);
 }
 

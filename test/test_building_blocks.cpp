@@ -13,12 +13,14 @@
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/guided_filter.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/locality.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/mesh_triangles.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/smoothing_loop.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <random>
 #include <vector>
@@ -894,4 +896,54 @@ TEST(FeaturePreservingFilters, CleanCubeCornerIsAFixedPointOfTheFeatureAndBilate
   EXPECT_LT(feature_move, 1e-12);
   EXPECT_LT(bilateral_move, 1e-12);
   EXPECT_GT(mean_move, 0.01); // the mean rounds the edges and the corner
+}
+
+// The residual correlation of doc/algorithm.md, "The residual correlation stop", on a
+// flat grid whose face normals are all +z, with displacements r along z worked out by
+// hand: rho = sum (r_a r_b + r_b r_c + r_c r_a) / sum (r_a^2 + r_b^2 + r_c^2).
+TEST(ResidualCorrelationStop, KnownAnswersOnAFlatGrid)
+{
+  namespace fps = PMP::internal::Feature_preserving_smoothing;
+  const int n = 64; // 8192 faces: two blocks of the sums
+  const Soup soup = grid(n);
+  std::vector<fps::Triangle> triangles;
+  for(const auto& t : soup.triangles)
+    triangles.push_back({fps::Index(t[0]), fps::Index(t[1]), fps::Index(t[2])});
+  std::vector<fps::Vec3> input;
+  for(const auto& p : soup.points)
+    input.push_back({p[0], p[1], p[2]});
+  const fps::Anchors anchors{input.data(), fps::Vec3{}};
+  const std::vector<fps::Vec3> normals(triangles.size(), fps::Vec3{0, 0, 1});
+  const std::vector<fps::Untangling_move> none;
+  auto correlation = [&](const std::function<double(std::size_t)>& r,
+                         const std::vector<fps::Untangling_move>& moves = {}) {
+    std::vector<fps::Vec3> moved = input;
+    for(std::size_t v = 0; v < moved.size(); ++v)
+      moved[v].z += r(v);
+    return fps::residual_correlation<CGAL::Sequential_tag>(triangles, moved, anchors, moves, normals);
+  };
+  EXPECT_EQ(correlation([](std::size_t) { return 0.0; }), 0.0); // nothing moved: 0, no division
+  EXPECT_NEAR(correlation([](std::size_t) { return 0.3; }), 1.0, 1e-12); // neighbours move together
+  // rows alternating +1, -1: every triangle has two corners on one row and one on the
+  // other, so its products are 1 - 1 - 1 and its squares 3
+  EXPECT_NEAR(correlation([&](std::size_t v) { return (v / (n + 1)) % 2 ? -1.0 : 1.0; }), -1.0 / 3.0, 1e-12);
+  // a smooth bulge: neighbours nearly equal
+  EXPECT_GT(correlation([&](std::size_t v) { return 0.1 * soup.points[v][0] * soup.points[v][0]; }), 0.9);
+  // independent noise: white
+  std::mt19937 engine(5);
+  std::normal_distribution<double> gaussian(0.0, 0.01);
+  std::vector<double> noise(input.size());
+  for(double& x : noise)
+    x = gaussian(engine);
+  EXPECT_LT(std::abs(correlation([&](std::size_t v) { return noise[v]; })), 0.05);
+  // the fold untangling's moves are left out: a vertex moved by its untangling sum alone
+  // has no residual (0.25: exact in the sums' single precision)
+  std::vector<fps::Untangling_move> moves(input.size(), fps::Untangling_move::of(fps::Vec3{0, 0, 0.25}));
+  EXPECT_EQ(correlation([](std::size_t) { return 0.25; }, moves), 0.0);
+  // the same for every thread count: fixed blocks of faces, added in order
+  std::vector<fps::Vec3> moved = input;
+  for(std::size_t v = 0; v < moved.size(); ++v)
+    moved[v].z += noise[v];
+  EXPECT_EQ(fps::residual_correlation<CGAL::Parallel_if_available_tag>(triangles, moved, anchors, none, normals),
+            fps::residual_correlation<CGAL::Sequential_tag>(triangles, moved, anchors, none, normals));
 }

@@ -165,6 +165,52 @@ TEST(DoNoHarm, TheResidualNoiseCorrectionScalesTheUntanglingMovesToo)
   EXPECT_LT(largest_deviation, 1e-6 * fpsmooth::median_edge_length(clean)) << "factor " << factor;
 }
 
+// The residual correlation stop (doc/algorithm.md): on a coarse organic mesh the loop
+// stops at the first iteration whose residual correlation reaches 0, long before the root
+// mean square bound, with less error than it has when it runs on; on a regular CAD mesh,
+// whose residual stays negative, the stop changes nothing.
+TEST(ResidualCorrelationStop, StopsACurvedMeshOnceTheResidualIsWhite)
+{
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");
+  fpsmooth::Mesh noisy = clean;
+  fpsmooth::add_gaussian_noise(noisy, 0.2, fpsmooth::mean_edge_length(clean), 1, fpsmooth::Noise_direction::NORMAL);
+  fpsmooth::Mesh stopped = noisy, run_on = noisy, one_fewer = noisy;
+  const auto result = PMP::feature_preserving_smoothing(stopped);
+  const auto without = PMP::feature_preserving_smoothing(
+    run_on, dp::residual_correlation_stop(std::numeric_limits<double>::infinity()));
+  EXPECT_GE(result.residual_correlation, 0.0);
+  EXPECT_EQ(without.residual_correlation, 0.0); // not measured without the stop
+  ASSERT_GT(result.iterations, 1u);
+  EXPECT_LT(result.iterations, without.iterations);
+  const auto before = PMP::feature_preserving_smoothing(one_fewer, dp::number_of_iterations(result.iterations - 1));
+  EXPECT_LT(before.residual_correlation, 0.0); // the first iteration to reach 0
+  const double error = fpsmooth::compare_meshes(clean, stopped).mean_normal_angle_degrees;
+  const double error_run_on = fpsmooth::compare_meshes(clean, run_on).mean_normal_angle_degrees;
+  EXPECT_LT(error, 0.9 * error_run_on) << error << " against " << error_run_on;
+}
+
+TEST(ResidualCorrelationStop, LeavesARegularCadMeshAsTheRmsBoundDoes)
+{
+  const fpsmooth::Mesh noisy = noisy_grid_cube(0.2);
+  fpsmooth::Mesh stopped = noisy, run_on = noisy;
+  const auto result = PMP::feature_preserving_smoothing(stopped);
+  const auto without = PMP::feature_preserving_smoothing(
+    run_on, dp::residual_correlation_stop(std::numeric_limits<double>::infinity()));
+  EXPECT_LT(result.residual_correlation, 0.0);
+  EXPECT_EQ(result.iterations, without.iterations);
+  EXPECT_EQ(positions(stopped), positions(run_on));
+}
+
+// A threshold the first iteration already reaches stops the loop after it.
+TEST(ResidualCorrelationStop, ALowThresholdStopsAfterTheFirstIteration)
+{
+  const fpsmooth::Mesh noisy = noisy_grid_cube(0.2);
+  fpsmooth::Mesh mesh = noisy;
+  const auto result = PMP::feature_preserving_smoothing(mesh, dp::residual_correlation_stop(-1.0));
+  EXPECT_EQ(result.iterations, 1u);
+  EXPECT_GT(largest_move(noisy, mesh), 0.0);
+}
+
 TEST(DoNoHarm, ZeroBoundMovesNothingAndStillReportsTheMeasures)
 {
   const fpsmooth::Mesh noisy = noisy_grid_cube(0.1);
@@ -244,10 +290,12 @@ TEST(DoNoHarm, TheResidualNoiseCorrectionTakesTheResultsReadingForTheCleanSurfac
 {
   const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");
   fpsmooth::Mesh corrected = clean, uncorrected = clean, read_as_it_is = clean;
-  const auto result = PMP::feature_preserving_smoothing(corrected);
-  const auto plain = PMP::feature_preserving_smoothing(uncorrected, dp::residual_noise_correction(0u));
-  const auto factor_1 =
-    PMP::feature_preserving_smoothing(read_as_it_is, dp::residual_noise_correction(2u).clean_surface_reading_factor(1.0));
+  // the correction alone: the residual correlation stop also ends the loop early here
+  const auto no_stop = dp::residual_correlation_stop(std::numeric_limits<double>::infinity());
+  const auto result = PMP::feature_preserving_smoothing(corrected, no_stop);
+  const auto plain = PMP::feature_preserving_smoothing(uncorrected, no_stop.residual_noise_correction(0u));
+  const auto factor_1 = PMP::feature_preserving_smoothing(
+    read_as_it_is, no_stop.residual_noise_correction(2u).clean_surface_reading_factor(1.0));
   EXPECT_EQ(plain.residual_noise_level, 0.0);
   EXPECT_EQ(result.noise_level, plain.noise_level);
   const double e0 = result.noise_level, e1 = result.residual_noise_level;

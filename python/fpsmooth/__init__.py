@@ -21,7 +21,8 @@ __all__ = ["smooth", "feature_measure", "add_noise", "compare"]
 def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None, tangential=None,
            vertex_steps=None, tolerance=None, constrained=None, sharp_angle=None, faces=None, threads=1,
            spatial_sigma=None, range_sigma=None, displacement_bound=None, rms_displacement_bound=None,
-           untangle=None, noise_corrections=None, surface_reading=None, count_untangling_in_bounds=None):
+           untangle=None, noise_corrections=None, surface_reading=None, count_untangling_in_bounds=None,
+           correlation_stop=None):
     """Smooth a triangle mesh, keeping its sharp edges and corners.
 
     Filters the face normals over 1-ring face neighbourhoods and moves the vertices to fit
@@ -31,7 +32,8 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
     faces), the automatic sigma, no vertex moving farther than
     4 times the noise level estimated from the input, and a stop once the vertices have
     moved 1.5 times that level in root mean square (so a clean mesh comes back unchanged),
-    that level corrected by what the estimate still reads on the result (up to 4 rounds).
+    that level corrected by what the estimate still reads on the result (up to 4 rounds),
+    or once what the loop took away stops looking like noise (the residual correlation).
     An argument left out (None) takes the library's default.
 
     Parameters
@@ -77,6 +79,10 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
         untangling's moves (default False: they leave them out, their sum per vertex held
         within the vertex bound, so that turning folded triangles back in the tangent plane
         does not use up the room the noise explains)
+    correlation_stop : float in [-1, 1], stop after the first iteration whose residual
+        correlation (of neighbouring vertices' displacements along the face normals, -0.5
+        to 1) reaches this (default 0: what the loop took away is white noise no more;
+        ``float("inf")``: none). Only with both bounds automatic
 
     Returns
     -------
@@ -88,7 +94,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
                    range_sigma=range_sigma, displacement_bound=displacement_bound,
                    rms_displacement_bound=rms_displacement_bound, untangle=untangle,
                    noise_corrections=noise_corrections, surface_reading=surface_reading,
-                   count_untangling_in_bounds=count_untangling_in_bounds)
+                   count_untangling_in_bounds=count_untangling_in_bounds, correlation_stop=correlation_stop)
 
 
 def feature_measure(V, F):

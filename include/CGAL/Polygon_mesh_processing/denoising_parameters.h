@@ -67,6 +67,9 @@ struct Feature_preserving_smoothing_result
   /// the noise level estimated on the result, which the residual-noise correction took for
   /// the clean surface's own reading (0 when the correction did not run)
   double residual_noise_level = 0;
+  /// the residual correlation after the last iteration (`residual_correlation_stop`; 0 when that stop was
+  /// not in use)
+  double residual_correlation = 0;
 
   /// \brief whether the call moved any vertex.
   /// \return `true` when an iteration ran and the root mean square bound let the vertices
@@ -100,6 +103,8 @@ enum fold_untangling_t { fold_untangling /**< the tag's only value */ };
 enum residual_noise_correction_t { residual_noise_correction /**< the tag's only value */ };
 /// tag of the named parameter `clean_surface_reading_factor`
 enum clean_surface_reading_factor_t { clean_surface_reading_factor /**< the tag's only value */ };
+/// tag of the named parameter `residual_correlation_stop`
+enum residual_correlation_stop_t { residual_correlation_stop /**< the tag's only value */ };
 /// tag of the named parameter `displacement_bound`
 enum displacement_bound_t { displacement_bound /**< the tag's only value */ };
 /// tag of the named parameter `rms_displacement_bound`
@@ -131,6 +136,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
   X(CGAL::Polygon_mesh_processing::denoising_np::residual_noise_correction_t, residual_noise_correction) \
   X(CGAL::Polygon_mesh_processing::denoising_np::clean_surface_reading_factor_t,         \
     clean_surface_reading_factor)                                                        \
+  X(CGAL::Polygon_mesh_processing::denoising_np::residual_correlation_stop_t, residual_correlation_stop) \
   X(CGAL::Polygon_mesh_processing::denoising_np::face_feature_measure_map_t,             \
     face_feature_measure_map)
 
@@ -155,7 +161,8 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 /// the package's `sigma()`, `normal_filter()`, `vertex_update_iterations()`,
 /// `convergence_tolerance()`, `normal_filter_iterations()`, `spatial_sigma()`,
 /// `range_sigma()`, `tangential_smoothing()`, `fold_untangling()`, `displacement_bound()`,
-/// `rms_displacement_bound()`, `count_untangling_in_bounds()`, `residual_noise_correction()`, `clean_surface_reading_factor()` and
+/// `rms_displacement_bound()`, `count_untangling_in_bounds()`, `residual_noise_correction()`, `clean_surface_reading_factor()`,
+/// `residual_correlation_stop()` and
 /// `face_feature_measure_map()`, and CGAL's
 /// `number_of_iterations()`, `vertex_point_map()`, `geom_traits()`,
 /// `vertex_is_constrained_map()`, `edge_is_constrained_map()`, `face_index_map()`,

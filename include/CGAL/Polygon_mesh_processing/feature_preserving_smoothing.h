@@ -50,7 +50,9 @@ namespace Polygon_mesh_processing {
 /// `rms_displacement_bound`, by default 1.5 times that level: a mesh without noise comes
 /// back as it went in (with `iterations` 0), a noisy one is smoothed only as far as its
 /// noise explains, that level corrected afterwards by what the estimate still reads on
-/// the result (`residual_noise_correction`). Faces folded over by the noise are turned
+/// the result (`residual_noise_correction`); the loop also stops once what it took away stops
+/// looking like noise, neighbouring vertices moving together (`residual_correlation_stop`).
+/// Faces folded over by the noise are turned
 /// back (`fold_untangling`). The paper's method lets vertices move freely
 /// (`displacement_bound(infinity)`) and has neither `tangential_smoothing` nor
 /// `fold_untangling`.
@@ -182,6 +184,19 @@ namespace Polygon_mesh_processing {
 ///                           would. Larger values leave more of a coarse, curved mesh as it is}
 ///     \cgalParamType{double, at least 0}
 ///     \cgalParamDefault{`1.5` (measured in doc/results.md); `1`: the result's reading as it is}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{residual_correlation_stop}
+///     \cgalParamDescription{stop after the first iteration whose residual correlation reaches this value:
+///                           the correlation, in [-1/2, 1], of neighbouring vertices' displacements from
+///                           their input positions along the face normals. What the loop takes away from
+///                           noise independent from vertex to vertex is white (0); its first iterations
+///                           take away the roughest part, which alternates between neighbours (below 0);
+///                           once they flatten the surface's own curvature, neighbours move together
+///                           (above 0). The result's correlation is `residual_correlation`}
+///     \cgalParamType{double}
+///     \cgalParamDefault{`0` (measured in doc/results.md); `std::numeric_limits<double>::infinity()`: none.
+///                       Only with both bounds automatic}
+///     \cgalParamExtra{the per-iteration cost is one pass over the faces}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_update_iterations}
 ///     \cgalParamDescription{Jacobi vertex-update steps per normal-filter pass, with the same target normals}

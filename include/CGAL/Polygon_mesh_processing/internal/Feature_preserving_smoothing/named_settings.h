@@ -36,6 +36,11 @@ constexpr unsigned int default_residual_noise_corrections = 4;
 // "The residual-noise correction").
 constexpr double default_clean_surface_reading_factor = 1.5;
 
+// The default call stops after the first iteration whose residual correlation reaches
+// this (doc/algorithm.md, "The residual correlation stop"): 0 is a white residual, what
+// the loop took away looking like noise no more.
+constexpr double default_residual_correlation_stop = 0.0;
+
 // Whether the displacement bounds of the default call count the fold untangling's
 // moves (doc/algorithm.md, "Fold untangling": they are left out, up to the vertex bound).
 constexpr bool default_count_untangling_in_bounds = false;
@@ -69,6 +74,8 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
                                            default_residual_noise_corrections);
   settings.clean_surface_reading = parameter_or(get_parameter(np, denoising_np::clean_surface_reading_factor),
                                                 default_clean_surface_reading_factor);
+  settings.correlation_stop = parameter_or(get_parameter(np, denoising_np::residual_correlation_stop),
+                                           default_residual_correlation_stop);
   settings.tolerance = parameter_or(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
   settings.want_measures =
     !parameters::is_default_parameter<NamedParameters, denoising_np::face_feature_measure_map_t>::value;

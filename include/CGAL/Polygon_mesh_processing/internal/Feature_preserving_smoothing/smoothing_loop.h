@@ -42,6 +42,8 @@ struct Smoothing_settings
   bool untangling_in_bounds = false;        // the bounds count the fold untangling's moves too
   unsigned int noise_corrections = 0;       // rounds of the residual-noise correction of the automatic bound
   double clean_surface_reading = 1;         // the correction's factor on the result's noise reading
+  double correlation_stop = std::numeric_limits<double>::infinity(); // residual correlation that stops the
+                                                                     // loop (infinity: none)
   double tolerance = 0;                     // relative to the mean edge length; 0: run every iteration
   bool want_measures = false;
   std::function<bool(double)> callback; // told the fraction done after each iteration; false stops
@@ -171,6 +173,53 @@ void scale_displacements_and_untangling_moves(std::vector<Vec3>& positions, cons
   });
 }
 
+// The residual correlation (doc/algorithm.md, "The residual correlation stop"): with r
+// the displacement of a vertex from its bound_reference() along a face's normal n,
+//
+//   rho = sum over faces of (r_a r_b + r_b r_c + r_c r_a) / sum over faces of (r_a^2 + r_b^2 + r_c^2),
+//
+// the correlation of neighbouring vertices' displacements, in [-1/2, 1]. What the loop
+// takes away from noise that is independent from vertex to vertex is white (rho near 0);
+// its first iterations take away the roughest part, which alternates between neighbours
+// (rho < 0); once they flatten the surface's own curvature, neighbours move together
+// (rho > 0). 0 when nothing moved. The sums run in fixed blocks of faces, added in block
+// order, so the result does not depend on the threads.
+template <typename ConcurrencyTag>
+double residual_correlation(const std::vector<Triangle>& triangles, const std::vector<Vec3>& positions,
+                            const Anchors& anchors, const std::vector<Untangling_move>& untangling_moves,
+                            const std::vector<Vec3>& normals)
+{
+  constexpr std::size_t block = 4096;
+  const std::size_t blocks = (triangles.size() + block - 1) / block;
+  std::vector<double> neighbor_products(blocks), squares(blocks);
+  parallel_for<ConcurrencyTag>(blocks, [&](std::size_t first, std::size_t last) {
+    for(std::size_t b = first; b < last; ++b)
+    {
+      double products = 0, sum_of_squares = 0;
+      for(std::size_t f = b * block; f < (std::min)(triangles.size(), (b + 1) * block); ++f)
+      {
+        double r[3];
+        for(int k = 0; k < 3; ++k)
+        {
+          const std::size_t v = triangles[f][k];
+          r[k] = dot(positions[v] - bound_reference(anchors, untangling_moves, v), normals[f]);
+        }
+        products += r[0] * r[1] + r[1] * r[2] + r[2] * r[0];
+        sum_of_squares += r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+      }
+      neighbor_products[b] = products;
+      squares[b] = sum_of_squares;
+    }
+  });
+  double products = 0, sum_of_squares = 0;
+  for(std::size_t b = 0; b < blocks; ++b)
+  {
+    products += neighbor_products[b];
+    sum_of_squares += squares[b];
+  }
+  return sum_of_squares > 0 ? products / sum_of_squares : 0.0;
+}
+
 // Steps 1-4 of section 3, `normal_passes` times: each pass filters the normals the one
 // before it left (areas and centroids stay those of the current positions), as Sun et
 // al. 2007 iterate their normal filter before each vertex update. Leaves the filtered
@@ -257,6 +306,8 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
   const bool filter_reads_centroids =
     settings.filter == Normal_filter::BILATERAL || settings.filter == Normal_filter::GUIDED;
   const double move_tolerance = settings.tolerance * wm.mean_edge_length;
+  const bool automatic_bound = !settings.displacement_bound && !settings.rms_displacement_bound;
+  bool correlation_stop = false; // with the automatic bounds on a noisy input (known after the first estimate)
 
   Iteration_buffers buffers;
   Anchors anchors; // none until a bound is known
@@ -282,6 +333,7 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
       }
       if(std::isfinite(outcome.displacement_bound))
         limit = Displacement_limit{anchors, outcome.displacement_bound};
+      correlation_stop = automatic_bound && std::isfinite(settings.correlation_stop);
     }
     // the feature-weighted pass computes the measures itself; they are needed before it
     // only to choose sigma, once, and for other filters only when the caller wants them
@@ -335,12 +387,18 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
         break;
       }
     }
+    if(correlation_stop)
+    {
+      outcome.residual_correlation =
+        residual_correlation<ConcurrencyTag>(wm.triangles, wm.positions, anchors, buffers.untangling_moves, buffers.targets);
+      if(outcome.residual_correlation >= settings.correlation_stop)
+        break;
+    }
     if(largest_move <= move_tolerance && settings.tolerance > 0)
       break;
     if(settings.callback && !settings.callback(double(it + 1) / settings.iterations))
       break;
   }
-  const bool automatic_bound = !settings.displacement_bound && !settings.rms_displacement_bound;
   buffers.release_iteration_arrays();
   if(automatic_bound && outcome.iterations > 0 && outcome.noise_level > 0.0)
     correct_for_residual_noise<ConcurrencyTag>(settings.noise_corrections, settings.clean_surface_reading, wm,
