@@ -320,16 +320,26 @@ Soup grid_with_a_fold(int n)
   return soup;
 }
 
-fps::Face_geometry geometry_of(const Soup& soup)
+// A soup as the loop's flat arrays: its triangles and its points.
+struct Flat_soup
 {
   std::vector<fps::Triangle> triangles;
-  for(const auto& t : soup.triangles)
-    triangles.push_back({fps::Index(t[0]), fps::Index(t[1]), fps::Index(t[2])});
   std::vector<fps::Vec3> positions;
-  for(const auto& p : soup.points)
-    positions.push_back({p[0], p[1], p[2]});
+
+  explicit Flat_soup(const Soup& soup)
+  {
+    for(const auto& t : soup.triangles)
+      triangles.push_back({fps::Index(t[0]), fps::Index(t[1]), fps::Index(t[2])});
+    for(const auto& p : soup.points)
+      positions.push_back({p[0], p[1], p[2]});
+  }
+};
+
+fps::Face_geometry geometry_of(const Soup& soup)
+{
+  const Flat_soup flat(soup);
   fps::Face_geometry geometry;
-  fps::compute_face_geometry<CGAL::Sequential_tag>(triangles, positions, geometry);
+  fps::compute_face_geometry<CGAL::Sequential_tag>(flat.triangles, flat.positions, geometry);
   return geometry;
 }
 
@@ -903,15 +913,11 @@ TEST(FeaturePreservingFilters, CleanCubeCornerIsAFixedPointOfTheFeatureAndBilate
 // hand: rho = sum (r_a r_b + r_b r_c + r_c r_a) / sum (r_a^2 + r_b^2 + r_c^2).
 TEST(ResidualCorrelationStop, KnownAnswersOnAFlatGrid)
 {
-  namespace fps = PMP::internal::Feature_preserving_smoothing;
   const int n = 64; // 8192 faces: two blocks of the sums
   const Soup soup = grid(n);
-  std::vector<fps::Triangle> triangles;
-  for(const auto& t : soup.triangles)
-    triangles.push_back({fps::Index(t[0]), fps::Index(t[1]), fps::Index(t[2])});
-  std::vector<fps::Vec3> input;
-  for(const auto& p : soup.points)
-    input.push_back({p[0], p[1], p[2]});
+  const Flat_soup flat(soup);
+  const std::vector<fps::Triangle>& triangles = flat.triangles;
+  const std::vector<fps::Vec3>& input = flat.positions;
   const fps::Anchors anchors{input.data(), fps::Vec3{}};
   const std::vector<fps::Vec3> normals(triangles.size(), fps::Vec3{0, 0, 1});
   const std::vector<fps::Untangling_move> none;

@@ -55,7 +55,7 @@ constexpr unsigned int default_vertex_update_iterations(Normal_filter filter)
 /// and how many iterations ran. The filters read their sigmas from it.
 struct Feature_preserving_smoothing_result
 {
-  unsigned int iterations = 0; ///< iterations run (fewer than asked when the tolerance stopped the loop)
+  unsigned int iterations = 0; ///< iterations run (fewer than asked when the tolerance, the root mean square bound or the residual correlation stopped the loop)
   double sigma = 0;            ///< sigma of eq. 11 used by the feature-weighted filter (given or automatic)
   double spatial_sigma = 0;    ///< the bilateral filter's centroid-distance sigma (given or automatic)
   double range_sigma = 0;      ///< the bilateral filter's normal-difference sigma (given or automatic)
