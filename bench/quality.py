@@ -107,6 +107,8 @@ METHODS = {
                                      "bounds", fpsmooth_args("--count-untangling-in-bounds"), None),
     "default_no_correlation_stop": ("the default without its residual correlation stop",
                                     fpsmooth_args("--no-correlation-stop"), None),
+    "default_no_curved_rerun": ("the default without its curved-surface rerun",
+                                fpsmooth_args("--curved-sigma-factor", "1"), None),
     "default_no_noise_correction": ("the default without its residual-noise correction",
                                     fpsmooth_args("--noise-corrections", "0"), None),
     "default_surface_reading_1": ("the default with its residual-noise correction as before: 2 rounds, the "

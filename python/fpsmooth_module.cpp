@@ -158,7 +158,8 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
                            std::optional<double> range_sigma, std::optional<double> displacement_bound,
                            std::optional<double> rms_displacement_bound, std::optional<double> untangle,
                            std::optional<double> noise_corrections, std::optional<double> surface_reading,
-                           std::optional<bool> count_untangling_in_bounds, std::optional<double> correlation_stop)
+                           std::optional<bool> count_untangling_in_bounds, std::optional<double> correlation_stop,
+                           std::optional<double> curved_sigma_factor)
 {
   Mesh mesh = checked_mesh(v, f);
   fpsmooth::Smoothing_request a;
@@ -180,6 +181,7 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
                            *correlation_stop == std::numeric_limits<double>::infinity()))
     throw py::value_error("correlation_stop must be between -1 and 1 (inf: none)");
   a.correlation_stop = correlation_stop;
+  a.curved_surface_sigma_factor = checked_number<double>(curved_sigma_factor, "curved_sigma_factor", 1, 100);
   a.tolerance = checked_number<double>(tolerance, "tolerance", 0, 1e300);
   a.sharp_angle = checked_number<double>(sharp_angle, "sharp_angle", 0, 180);
   if(displacement_bound && !(*displacement_bound >= 0)) // infinity allowed: unbounded
@@ -274,7 +276,7 @@ PYBIND11_MODULE(_fpsmooth, m)
         py::arg("displacement_bound") = py::none(), py::arg("rms_displacement_bound") = py::none(),
         py::arg("untangle") = py::none(), py::arg("noise_corrections") = py::none(),
         py::arg("surface_reading") = py::none(), py::arg("count_untangling_in_bounds") = py::none(),
-        py::arg("correlation_stop") = py::none());
+        py::arg("correlation_stop") = py::none(), py::arg("curved_sigma_factor") = py::none());
   m.def("feature_measure", &feature_measure, py::arg("V"), py::arg("F"));
   m.def("add_noise", &add_noise, py::arg("V"), py::arg("F"), py::arg("level"), py::arg("seed") = 1,
         py::arg("direction") = "normal");

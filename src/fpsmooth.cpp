@@ -187,6 +187,10 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
     const auto filter = o.request.filter.value_or(PMP::Normal_filter::FEATURE_WEIGHTED);
     if(filter == PMP::Normal_filter::FEATURE_WEIGHTED)
       std::cerr << ", sigma " << std::setprecision(17) << result.sigma;
+    if(result.feature_tail_ratio > 0)
+      std::cerr << ", feature tail ratio " << std::setprecision(3) << result.feature_tail_ratio
+                << (result.curved_surface_rerun ? " (a smoothly curved surface: rerun from the input at the curved-surface sigma)"
+                                                : "");
     if(filter == PMP::Normal_filter::BILATERAL || filter == PMP::Normal_filter::GUIDED)
       std::cerr << ", spatial sigma " << std::setprecision(17) << result.spatial_sigma << ", range sigma "
                 << result.range_sigma;
@@ -386,6 +390,11 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
   smooth->add_flag("--no-correlation-stop", a->no_correlation_stop,
                    "no residual correlation stop: run until the root mean square bound or --iterations")
     ->excludes(correlation_stop);
+  smooth->add_option("--curved-sigma-factor", sr.curved_surface_sigma_factor,
+                     "when the correlation stop ended the loop on a smoothly curved surface (feature tail ratio "
+                     "between 3 and 12: no crisp creases), run again from the input with this multiple of the automatic sigma (default "
+                     "2; 1: no rerun)")
+    ->check(finite_number(1, 100));
   smooth->add_option("--untangle", sr.fold_untangling,
                      "tangential smoothing at faces folded against their neighbours, whose targets become their "
                      "neighbours' (default 0.25; 0: none, the paper's update)")

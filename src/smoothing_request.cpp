@@ -51,6 +51,7 @@ auto named_parameters(const Smoothing_request& r)
     .residual_noise_correction(r.noise_corrections)
     .clean_surface_reading_factor(r.clean_surface_reading)
     .residual_correlation_stop(r.correlation_stop)
+    .curved_surface_sigma_factor(r.curved_surface_sigma_factor)
     .callback(r.callback);
 }
 

@@ -24,7 +24,8 @@ struct Smoothing_request
   std::optional<unsigned int> iterations, normal_passes, vertex_steps, noise_corrections;
   std::optional<CGAL::Polygon_mesh_processing::Normal_filter> filter;
   std::optional<double> sigma, spatial_sigma, range_sigma, tangential, fold_untangling, tolerance,
-    displacement_bound, rms_displacement_bound, clean_surface_reading, correlation_stop;
+    displacement_bound, rms_displacement_bound, clean_surface_reading, correlation_stop,
+    curved_surface_sigma_factor;
   std::optional<bool> count_untangling_in_bounds;
   std::optional<double> sharp_angle;      // the edges detect_sharp_edges() finds at this angle are constrained
   std::vector<bool> constrained_vertices; // by vertex index; empty: none

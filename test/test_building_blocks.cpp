@@ -953,3 +953,33 @@ TEST(ResidualCorrelationStop, KnownAnswersOnAFlatGrid)
   EXPECT_EQ(fps::residual_correlation<CGAL::Parallel_if_available_tag>(triangles, moved, anchors, none, normals),
             fps::residual_correlation<CGAL::Sequential_tag>(triangles, moved, anchors, none, normals));
 }
+
+// The feature tail ratio of doc/algorithm.md, "The curved-surface rerun": the element of
+// rank floor(0.9 (n - 1)) of the measures of the faces with a normal over the element of
+// rank floor((n - 1) / 2), worked out by hand.
+TEST(CurvedSurfaceRerun, FeatureTailRatioKnownAnswers)
+{
+  std::vector<double> values{5, 1, 4, 2, 3};
+  EXPECT_EQ(fps::lower_quantile(values, 0.0), 1.0);
+  EXPECT_EQ(fps::lower_quantile(values, 0.9), 4.0); // rank floor(0.9 x 4) = 3
+  EXPECT_EQ(fps::lower_quantile(values, 1.0), 5.0);
+  EXPECT_EQ(fps::lower_median(values), 3.0);
+  const fps::Vec3 up{0, 0, 1}, none{0, 0, 0};
+  std::vector<double> measures;
+  std::vector<fps::Vec3> normals;
+  for(int i = 1; i <= 10; ++i) // 1 .. 10: the 90th percentile is 9 (rank 8), the median 5 (rank 4)
+  {
+    measures.push_back(i);
+    normals.push_back(up);
+  }
+  EXPECT_DOUBLE_EQ(fps::feature_tail_ratio(measures, normals), 9.0 / 5.0);
+  measures.push_back(1000); // a degenerate face's measure is not counted
+  normals.push_back(none);
+  EXPECT_DOUBLE_EQ(fps::feature_tail_ratio(measures, normals), 9.0 / 5.0);
+  // crease faces (4 of 20: more than a tenth) over flat ones: the tail over a zero median is infinite
+  std::vector<double> creases(20, 0.0);
+  creases[0] = creases[5] = creases[10] = creases[15] = 0.5;
+  EXPECT_EQ(fps::feature_tail_ratio(creases, std::vector<fps::Vec3>(20, up)), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(fps::feature_tail_ratio(std::vector<double>(20, 0.0), std::vector<fps::Vec3>(20, up)), 0.0); // flat
+  EXPECT_EQ(fps::feature_tail_ratio({}, {}), 0.0);                                                  // no face
+}

@@ -175,14 +175,16 @@ TEST(ResidualCorrelationStop, StopsACurvedMeshOnceTheResidualIsWhite)
   fpsmooth::Mesh noisy = clean;
   fpsmooth::add_gaussian_noise(noisy, 0.2, fpsmooth::mean_edge_length(clean), 1, fpsmooth::Noise_direction::NORMAL);
   fpsmooth::Mesh stopped = noisy, run_on = noisy, one_fewer = noisy;
-  const auto result = PMP::feature_preserving_smoothing(stopped);
+  const auto no_rerun = dp::curved_surface_sigma_factor(1.0); // the stop alone
+  const auto result = PMP::feature_preserving_smoothing(stopped, no_rerun);
   const auto without = PMP::feature_preserving_smoothing(
     run_on, dp::residual_correlation_stop(std::numeric_limits<double>::infinity()));
   EXPECT_GE(result.residual_correlation, 0.0);
   EXPECT_EQ(without.residual_correlation, 0.0); // not measured without the stop
   ASSERT_GT(result.iterations, 1u);
   EXPECT_LT(result.iterations, without.iterations);
-  const auto before = PMP::feature_preserving_smoothing(one_fewer, dp::number_of_iterations(result.iterations - 1));
+  const auto before =
+    PMP::feature_preserving_smoothing(one_fewer, no_rerun.number_of_iterations(result.iterations - 1));
   EXPECT_LT(before.residual_correlation, 0.0); // the first iteration to reach 0
   const double error = fpsmooth::compare_meshes(clean, stopped).mean_normal_angle_degrees;
   const double error_run_on = fpsmooth::compare_meshes(clean, run_on).mean_normal_angle_degrees;
@@ -199,6 +201,69 @@ TEST(ResidualCorrelationStop, LeavesARegularCadMeshAsTheRmsBoundDoes)
   EXPECT_LT(result.residual_correlation, 0.0);
   EXPECT_EQ(result.iterations, without.iterations);
   EXPECT_EQ(positions(stopped), positions(run_on));
+}
+
+// The curved-surface rerun (doc/algorithm.md): where the correlation stop ends the loop
+// on a smoothly curved surface, the call runs again from the input at twice the
+// automatic sigma, which is then the call's result, bit for bit a call with that sigma.
+TEST(CurvedSurfaceRerun, RerunsACurvedMeshAtTwiceTheSigma)
+{
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");
+  fpsmooth::Mesh noisy = clean;
+  fpsmooth::add_gaussian_noise(noisy, 0.2, fpsmooth::mean_edge_length(clean), 1, fpsmooth::Noise_direction::NORMAL);
+  fpsmooth::Mesh rerun = noisy, once = noisy, given = noisy;
+  const auto result = PMP::feature_preserving_smoothing(rerun);
+  const auto first = PMP::feature_preserving_smoothing(once, dp::curved_surface_sigma_factor(1.0));
+  EXPECT_TRUE(result.curved_surface_rerun);
+  EXPECT_FALSE(first.curved_surface_rerun);
+  EXPECT_GT(result.feature_tail_ratio, 3.0);
+  EXPECT_LT(result.feature_tail_ratio, 12.0);
+  EXPECT_EQ(first.feature_tail_ratio, 0.0); // measured only where a rerun may follow
+  EXPECT_EQ(result.sigma, 2 * first.sigma);
+  const auto with_sigma = PMP::feature_preserving_smoothing(given, dp::sigma(2 * first.sigma));
+  EXPECT_FALSE(with_sigma.curved_surface_rerun); // a given sigma never reruns
+  EXPECT_EQ(with_sigma.feature_tail_ratio, 0.0);
+  EXPECT_EQ(positions(rerun), positions(given));
+  EXPECT_EQ(result.iterations, with_sigma.iterations);
+  const double error = fpsmooth::compare_meshes(clean, rerun).mean_normal_angle_degrees;
+  const double error_once = fpsmooth::compare_meshes(clean, once).mean_normal_angle_degrees;
+  EXPECT_LT(error, 0.95 * error_once) << error << " against " << error_once;
+}
+
+// Where the correlation stop ends the loop on `noisy` and the result's feature tail
+// ratio lies in [lowest, highest], outside the curved-surface band, the call keeps it.
+namespace {
+void expect_first_result_kept(const fpsmooth::Mesh& noisy, double lowest, double highest)
+{
+  fpsmooth::Mesh mesh = noisy, once = noisy;
+  const auto result = PMP::feature_preserving_smoothing(mesh);
+  PMP::feature_preserving_smoothing(once, dp::curved_surface_sigma_factor(1.0));
+  EXPECT_GE(result.residual_correlation, 0.0); // the stop ended the loop
+  EXPECT_LT(result.iterations, 30u);
+  EXPECT_GE(result.feature_tail_ratio, lowest);
+  EXPECT_LE(result.feature_tail_ratio, highest);
+  EXPECT_FALSE(result.curved_surface_rerun);
+  EXPECT_EQ(positions(mesh), positions(once));
+}
+} // namespace
+
+// Crisp creases under strong noise: the stop ends the loop, but the result's feature
+// tail ratio reads the creases and the call keeps it (twice the sigma rounds them).
+TEST(CurvedSurfaceRerun, KeepsTheResultOfAMeshWithCrispCreases)
+{
+  fpsmooth::Mesh noisy = fpsmooth::make_grid_cube(16);
+  fpsmooth::add_gaussian_noise(noisy, 0.6, fpsmooth::median_edge_length(noisy), 3, fpsmooth::Noise_direction::RANDOM);
+  expect_first_result_kept(noisy, 12.0, std::numeric_limits<double>::infinity());
+}
+
+// A coarse mesh of long thin triangles, each face's neighbourhood spanning a crease: the
+// measure is nearly as large everywhere as on the creases, and the call keeps its result.
+TEST(CurvedSurfaceRerun, KeepsTheResultOfAMeshTooCoarseForItsCreases)
+{
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/part.off");
+  fpsmooth::Mesh noisy = clean;
+  fpsmooth::add_gaussian_noise(noisy, 0.2, fpsmooth::mean_edge_length(clean), 2, fpsmooth::Noise_direction::NORMAL);
+  expect_first_result_kept(noisy, std::numeric_limits<double>::min(), 3.0); // measured, so above 0
 }
 
 // A threshold the first iteration already reaches stops the loop after it.

@@ -22,7 +22,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
            vertex_steps=None, tolerance=None, constrained=None, sharp_angle=None, faces=None, threads=1,
            spatial_sigma=None, range_sigma=None, displacement_bound=None, rms_displacement_bound=None,
            untangle=None, noise_corrections=None, surface_reading=None, count_untangling_in_bounds=None,
-           correlation_stop=None):
+           correlation_stop=None, curved_sigma_factor=None):
     """Smooth a triangle mesh, keeping its sharp edges and corners.
 
     Filters the face normals over 1-ring face neighbourhoods and moves the vertices to fit
@@ -33,7 +33,9 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
     4 times the noise level estimated from the input, and a stop once the vertices have
     moved 1.5 times that level in root mean square (so a clean mesh comes back unchanged),
     that level corrected by what the estimate still reads on the result (up to 4 rounds),
-    or once what the loop took away stops looking like noise (the residual correlation).
+    or once what the loop took away stops looking like noise (the residual correlation),
+    then run again from the input with twice the sigma when that stop ended the loop on a
+    smoothly curved surface.
     An argument left out (None) takes the library's default.
 
     Parameters
@@ -83,6 +85,11 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
         correlation (of neighbouring vertices' displacements along the face normals, -0.5
         to 1) reaches this (default 0: what the loop took away is white noise no more;
         ``float("inf")``: none). Only with both bounds automatic
+    curved_sigma_factor : float in [1, 100], when the correlation stop ended the loop and the
+        result reads as a smoothly curved surface (the 90th percentile of its feature measure
+        between 3 and 12 times the median: no crisp creases), run again from the input with this multiple of the automatic sigma
+        (default 2; 1: no rerun). Only with the "feature" filter, the automatic sigma and
+        both bounds automatic
 
     Returns
     -------
@@ -94,7 +101,8 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
                    range_sigma=range_sigma, displacement_bound=displacement_bound,
                    rms_displacement_bound=rms_displacement_bound, untangle=untangle,
                    noise_corrections=noise_corrections, surface_reading=surface_reading,
-                   count_untangling_in_bounds=count_untangling_in_bounds, correlation_stop=correlation_stop)
+                   count_untangling_in_bounds=count_untangling_in_bounds, correlation_stop=correlation_stop,
+                   curved_sigma_factor=curved_sigma_factor)
 
 
 def feature_measure(V, F):

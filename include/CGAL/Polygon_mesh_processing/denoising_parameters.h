@@ -70,6 +70,13 @@ struct Feature_preserving_smoothing_result
   /// the residual correlation after the last iteration (`residual_correlation_stop`; 0 when that stop was
   /// not in use)
   double residual_correlation = 0;
+  /// the feature tail ratio of the result the residual correlation stop ended (the 90th percentile of the
+  /// feature measure s over its median; 0 when not measured: no such stop, `curved_surface_sigma_factor`
+  /// 1, another filter, a given sigma or bound)
+  double feature_tail_ratio = 0;
+  /// whether the call ran again from the input with `curved_surface_sigma_factor` times the automatic
+  /// sigma (`sigma` is then that multiple), the feature tail ratio having read a smoothly curved surface
+  bool curved_surface_rerun = false;
 
   /// \brief whether the call moved any vertex.
   /// \return `true` when an iteration ran and the root mean square bound let the vertices
@@ -105,6 +112,8 @@ enum residual_noise_correction_t { residual_noise_correction /**< the tag's only
 enum clean_surface_reading_factor_t { clean_surface_reading_factor /**< the tag's only value */ };
 /// tag of the named parameter `residual_correlation_stop`
 enum residual_correlation_stop_t { residual_correlation_stop /**< the tag's only value */ };
+/// tag of the named parameter `curved_surface_sigma_factor`
+enum curved_surface_sigma_factor_t { curved_surface_sigma_factor /**< the tag's only value */ };
 /// tag of the named parameter `displacement_bound`
 enum displacement_bound_t { displacement_bound /**< the tag's only value */ };
 /// tag of the named parameter `rms_displacement_bound`
@@ -137,6 +146,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
   X(CGAL::Polygon_mesh_processing::denoising_np::clean_surface_reading_factor_t,         \
     clean_surface_reading_factor)                                                        \
   X(CGAL::Polygon_mesh_processing::denoising_np::residual_correlation_stop_t, residual_correlation_stop) \
+  X(CGAL::Polygon_mesh_processing::denoising_np::curved_surface_sigma_factor_t, curved_surface_sigma_factor) \
   X(CGAL::Polygon_mesh_processing::denoising_np::face_feature_measure_map_t,             \
     face_feature_measure_map)
 
@@ -162,7 +172,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 /// `convergence_tolerance()`, `normal_filter_iterations()`, `spatial_sigma()`,
 /// `range_sigma()`, `tangential_smoothing()`, `fold_untangling()`, `displacement_bound()`,
 /// `rms_displacement_bound()`, `count_untangling_in_bounds()`, `residual_noise_correction()`, `clean_surface_reading_factor()`,
-/// `residual_correlation_stop()` and
+/// `residual_correlation_stop()`, `curved_surface_sigma_factor()` and
 /// `face_feature_measure_map()`, and CGAL's
 /// `number_of_iterations()`, `vertex_point_map()`, `geom_traits()`,
 /// `vertex_is_constrained_map()`, `edge_is_constrained_map()`, `face_index_map()`,

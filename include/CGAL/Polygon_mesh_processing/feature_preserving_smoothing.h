@@ -51,7 +51,9 @@ namespace Polygon_mesh_processing {
 /// back as it went in (with `iterations` 0), a noisy one is smoothed only as far as its
 /// noise explains, that level corrected afterwards by what the estimate still reads on
 /// the result (`residual_noise_correction`); the loop also stops once what it took away stops
-/// looking like noise, neighbouring vertices moving together (`residual_correlation_stop`).
+/// looking like noise, neighbouring vertices moving together (`residual_correlation_stop`);
+/// when that stop ends the loop on a smoothly curved surface, the call runs again from
+/// the input with a larger sigma (`curved_surface_sigma_factor`).
 /// Faces folded over by the noise are turned
 /// back (`fold_untangling`). The paper's method lets vertices move freely
 /// (`displacement_bound(infinity)`) and has neither `tangential_smoothing` nor
@@ -197,6 +199,22 @@ namespace Polygon_mesh_processing {
 ///     \cgalParamDefault{`0` (measured in doc/results.md); `std::numeric_limits<double>::infinity()`: none.
 ///                       Only with both bounds automatic}
 ///     \cgalParamExtra{the per-iteration cost is one pass over the faces}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{curved_surface_sigma_factor}
+///     \cgalParamDescription{when the residual correlation stop ended the loop and the result reads as a
+///                           smoothly curved surface (its feature tail ratio, the 90th percentile of the
+///                           feature measure s over its median, between 3 and 12: `feature_tail_ratio` in
+///                           the result; crisp creases make it larger, a mesh too coarse for its creases
+///                           smaller),
+///                           the call takes that result back and runs again from the input with this
+///                           multiple of the automatic sigma: on a smoothly curved surface the automatic
+///                           sigma takes the curvature for features and keeps noise. The result's
+///                           `curved_surface_rerun` tells whether it ran; `sigma` is then the multiple}
+///     \cgalParamType{double, positive}
+///     \cgalParamDefault{`2` (measured in doc/results.md); `1`: no rerun. Only with the feature-weighted
+///                       filter, the automatic sigma and both bounds automatic}
+///     \cgalParamExtra{a rerun costs up to as many iterations again, only where the stop fired; the
+///                     callback is then told the rerun's progress from the start}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_update_iterations}
 ///     \cgalParamDescription{Jacobi vertex-update steps per normal-filter pass, with the same target normals}

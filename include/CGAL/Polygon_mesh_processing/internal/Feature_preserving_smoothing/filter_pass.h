@@ -17,6 +17,7 @@
 #include <CGAL/assertions.h>
 
 #include <algorithm>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -45,16 +46,42 @@ void compute_feature_measures(const Compressed_rows& neighbors, const std::vecto
   });
 }
 
-// The rule for sigma when the user gives none: `automatic_sigma_factor` times the
-// median of the feature measures of the faces with a normal (zero if there is none).
-inline double automatic_sigma(const std::vector<double>& measures, const std::vector<Vec3>& normals)
+// The feature measures of the faces with a normal.
+inline std::vector<double> measures_of_faces_with_a_normal(const std::vector<double>& measures,
+                                                           const std::vector<Vec3>& normals)
 {
   std::vector<double> values;
   values.reserve(measures.size());
   for(std::size_t i = 0; i < measures.size(); ++i)
     if(!is_zero(normals[i]))
       values.push_back(measures[i]);
+  return values;
+}
+
+// The rule for sigma when the user gives none: `automatic_sigma_factor` times the
+// median of the feature measures of the faces with a normal (zero if there is none).
+inline double automatic_sigma(const std::vector<double>& measures, const std::vector<Vec3>& normals)
+{
+  std::vector<double> values = measures_of_faces_with_a_normal(measures, normals);
   return values.empty() ? 0.0 : automatic_sigma_factor * lower_median(values);
+}
+
+// The feature tail ratio (doc/algorithm.md, "The curved-surface rerun"): the 90th
+// percentile of the feature measures of the faces with a normal over their median.
+// Where flat or gently curved patches meet at crisp creases, the faces along the
+// creases hold the tail and the ratio is large; on a smoothly curved surface the
+// measure spreads evenly over the faces. Infinity when the median is 0 and the
+// percentile is not, 0 without faces or when both are 0.
+inline double feature_tail_ratio(const std::vector<double>& measures, const std::vector<Vec3>& normals)
+{
+  std::vector<double> values = measures_of_faces_with_a_normal(measures, normals);
+  if(values.empty())
+    return 0.0;
+  const double tail = lower_quantile(values, 0.9);
+  const double median = lower_median(values);
+  if(median > 0.0)
+    return tail / median;
+  return tail > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
 }
 
 // The mean distance between the centroid of a face and those of its neighbours, over

@@ -12,13 +12,20 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Feature_preserving_smoothing {
 
+// The element of rank floor(q (n - 1)) of `values` (q in [0, 1]), reordering them.
+// \pre `values` is not empty
+inline double lower_quantile(std::vector<double>& values, double q)
+{
+  const auto rank = values.begin() + std::size_t(q * double(values.size() - 1));
+  std::nth_element(values.begin(), rank, values.end());
+  return *rank;
+}
+
 // The lower median of `values` (the element of rank (n - 1) / 2), reordering them.
 // \pre `values` is not empty
 inline double lower_median(std::vector<double>& values)
 {
-  const auto middle = values.begin() + (values.size() - 1) / 2;
-  std::nth_element(values.begin(), middle, values.end());
-  return *middle;
+  return lower_quantile(values, 0.5);
 }
 
 } // namespace Feature_preserving_smoothing

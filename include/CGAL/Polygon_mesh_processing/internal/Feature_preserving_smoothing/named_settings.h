@@ -41,6 +41,10 @@ constexpr double default_clean_surface_reading_factor = 1.5;
 // the loop took away looking like noise no more.
 constexpr double default_residual_correlation_stop = 0.0;
 
+// The default call's curved-surface rerun multiplies the automatic sigma by this
+// (doc/algorithm.md, "The curved-surface rerun").
+constexpr double default_curved_surface_sigma_factor = 2.0;
+
 // Whether the displacement bounds of the default call count the fold untangling's
 // moves (doc/algorithm.md, "Fold untangling": they are left out, up to the vertex bound).
 constexpr bool default_count_untangling_in_bounds = false;
@@ -76,6 +80,8 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
                                                 default_clean_surface_reading_factor);
   settings.correlation_stop = parameter_or(get_parameter(np, denoising_np::residual_correlation_stop),
                                            default_residual_correlation_stop);
+  settings.curved_surface_sigma_factor = parameter_or(get_parameter(np, denoising_np::curved_surface_sigma_factor),
+                                                     default_curved_surface_sigma_factor);
   settings.tolerance = parameter_or(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
   settings.want_measures =
     !parameters::is_default_parameter<NamedParameters, denoising_np::face_feature_measure_map_t>::value;

@@ -44,6 +44,7 @@ struct Smoothing_settings
   double clean_surface_reading = 1;         // the correction's factor on the result's noise reading
   double correlation_stop = std::numeric_limits<double>::infinity(); // residual correlation that stops the
                                                                      // loop (infinity: none)
+  double curved_surface_sigma_factor = 1;  // sigma multiple of the curved-surface rerun (1: no rerun)
   double tolerance = 0;                     // relative to the mean edge length; 0: run every iteration
   bool want_measures = false;
   std::function<bool(double)> callback; // told the fraction done after each iteration; false stops
@@ -289,14 +290,15 @@ void correct_for_residual_noise(unsigned int rounds, double reading_factor, Work
 // `iterations` passes ran or the largest move fell below the tolerance (step 6).
 // The automatic sigma is chosen once, from the feature measures of the input. A
 // callback that returns false stops the loop after a complete iteration. The bounds
-// measure the moves from `input_points` (by local vertex, the points the positions were
-// made of: positions[v] = input_points[v] - origin) when given, else from a copy of
-// the positions the loop takes.
+// measure the moves from `given_anchors` (the input positions) when not null, else
+// from a copy of the positions the loop takes. `stopped_by_correlation` tells whether
+// the residual correlation stop ended the loop.
 template <typename ConcurrencyTag>
-Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Compressed_rows& neighbors,
-                                const Smoothing_settings& settings, std::vector<double>& measures,
-                                const std::vector<Vec3>* input_points = nullptr)
+Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const Compressed_rows& neighbors,
+                                                       const Smoothing_settings& settings, std::vector<double>& measures,
+                                                       const Anchors* given_anchors, bool& stopped_by_correlation)
 {
+  stopped_by_correlation = false;
   Feature_preserving_smoothing_result outcome;
   outcome.sigma = settings.sigma.value_or(0.0);
   outcome.spatial_sigma = settings.spatial_sigma.value_or(0.0);
@@ -325,11 +327,12 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
           compute_feature_measures<ConcurrencyTag>(neighbors, geometry.normals, measures);
         break;
       }
-      if(std::isfinite(outcome.displacement_bound) || std::isfinite(outcome.rms_displacement_bound))
+      if(given_anchors)
+        anchors = *given_anchors;
+      else if(std::isfinite(outcome.displacement_bound) || std::isfinite(outcome.rms_displacement_bound))
       {
-        if(!input_points)
-          buffers.input_positions = wm.positions;
-        anchors = input_points ? Anchors{input_points->data(), wm.origin} : Anchors{buffers.input_positions.data(), Vec3{}};
+        buffers.input_positions = wm.positions;
+        anchors = Anchors{buffers.input_positions.data(), Vec3{}};
       }
       if(std::isfinite(outcome.displacement_bound))
         limit = Displacement_limit{anchors, outcome.displacement_bound};
@@ -391,7 +394,8 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
     {
       outcome.residual_correlation =
         residual_correlation<ConcurrencyTag>(wm.triangles, wm.positions, anchors, buffers.untangling_moves, buffers.targets);
-      if(outcome.residual_correlation >= settings.correlation_stop)
+      stopped_by_correlation = outcome.residual_correlation >= settings.correlation_stop;
+      if(stopped_by_correlation)
         break;
     }
     if(largest_move <= move_tolerance && settings.tolerance > 0)
@@ -403,6 +407,73 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
   if(automatic_bound && outcome.iterations > 0 && outcome.noise_level > 0.0)
     correct_for_residual_noise<ConcurrencyTag>(settings.noise_corrections, settings.clean_surface_reading, wm,
                                                neighbors, anchors, buffers, outcome);
+  return outcome;
+}
+
+// The curved-surface rerun takes a result whose feature tail ratio lies between these
+// for a smoothly curved surface (doc/algorithm.md, "The curved-surface rerun"): above
+// the greatest, the faces along crisp creases hold the tail; below the least, the
+// measure is nearly as large on every face as on the creases (a mesh too coarse for its
+// creases, each face's neighbourhood spanning one).
+constexpr double curved_surface_least_tail_ratio = 3.0;
+constexpr double curved_surface_greatest_tail_ratio = 12.0;
+
+// The feature tail ratio of the mesh at its current positions (feature_tail_ratio()).
+template <typename ConcurrencyTag>
+double feature_tail_ratio_of(const Working_arrays& wm, const Compressed_rows& neighbors)
+{
+  Face_geometry geometry;
+  compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry, false);
+  std::vector<double> measures;
+  compute_feature_measures<ConcurrencyTag>(neighbors, geometry.normals, measures);
+  return feature_tail_ratio(measures, geometry.normals);
+}
+
+// run_smoothing_once(), and the curved-surface rerun (doc/algorithm.md, "The curved-
+// surface rerun"): when the feature-weighted filter ran with the automatic sigma and
+// bounds and the residual correlation stop ended it, a result whose feature tail ratio
+// reads a smoothly curved surface (between `curved_surface_least_tail_ratio` and
+// `curved_surface_greatest_tail_ratio`) is taken back and the
+// loop runs again from the input positions with `curved_surface_sigma_factor` times
+// that sigma; its result is the call's. The bounds measure the moves from
+// `input_points` (by local vertex, the points the positions were made of: positions[v]
+// = input_points[v] - origin) when given, else from a copy of the positions, taken
+// before the loop when a rerun may need it and by the loop when its bounds do.
+template <typename ConcurrencyTag>
+Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Compressed_rows& neighbors,
+                                                  const Smoothing_settings& settings, std::vector<double>& measures,
+                                                  const std::vector<Vec3>* input_points = nullptr)
+{
+  const double factor = settings.curved_surface_sigma_factor;
+  const bool may_rerun = settings.filter == Normal_filter::FEATURE_WEIGHTED && !settings.sigma &&
+                         std::isfinite(factor) && factor > 0.0 && factor != 1.0 && !settings.displacement_bound &&
+                         !settings.rms_displacement_bound && std::isfinite(settings.correlation_stop);
+  std::vector<Vec3> input_positions;
+  std::optional<Anchors> anchors;
+  if(input_points)
+    anchors = Anchors{input_points->data(), wm.origin};
+  else if(may_rerun)
+  {
+    input_positions = wm.positions;
+    anchors = Anchors{input_positions.data(), Vec3{}};
+  }
+  bool stopped_by_correlation = false;
+  Feature_preserving_smoothing_result outcome = run_smoothing_once<ConcurrencyTag>(
+    wm, neighbors, settings, measures, anchors ? &*anchors : nullptr, stopped_by_correlation);
+  if(!(may_rerun && stopped_by_correlation))
+    return outcome;
+  const double tail_ratio = feature_tail_ratio_of<ConcurrencyTag>(wm, neighbors);
+  outcome.feature_tail_ratio = tail_ratio;
+  if(!(tail_ratio > curved_surface_least_tail_ratio && tail_ratio < curved_surface_greatest_tail_ratio &&
+       outcome.sigma > 0.0))
+    return outcome;
+  for(std::size_t v = 0; v < wm.positions.size(); ++v)
+    wm.positions[v] = (*anchors)[v];
+  Smoothing_settings rerun = settings;
+  rerun.sigma = factor * outcome.sigma;
+  outcome = run_smoothing_once<ConcurrencyTag>(wm, neighbors, rerun, measures, &*anchors, stopped_by_correlation);
+  outcome.feature_tail_ratio = tail_ratio;
+  outcome.curved_surface_rerun = true;
   return outcome;
 }
 
