@@ -279,7 +279,8 @@ namespace Polygon_mesh_processing {
 /// \returns the number of iterations run and the sigma used
 ///
 /// Complexity: O(F k) time per iteration for F faces and neighbourhoods of k faces
-/// (k is about 13 on a regular mesh; the angle-median filter is O(F k^2)), O(F k) memory.
+/// (k is about 13 on a regular mesh; the angle-median filter is O(F k^2)), O(F k) memory;
+/// at most 2 `number_of_iterations` iterations with the curved-surface rerun.
 ///
 /// \pre `tmesh` is a triangle mesh; the kernel has inexact constructions (e.g.
 ///      `Exact_predicates_inexact_constructions_kernel`).
