@@ -191,6 +191,8 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
       std::cerr << ", feature tail ratio " << std::setprecision(3) << result.feature_tail_ratio
                 << (result.curved_surface_rerun ? " (a smoothly curved surface: rerun from the input at the curved-surface sigma)"
                                                 : "");
+    if(result.low_pass_steps > 0)
+      std::cerr << ", " << result.low_pass_steps << " low-pass steps (scored better than the rerun's result)";
     if(filter == PMP::Normal_filter::BILATERAL || filter == PMP::Normal_filter::GUIDED)
       std::cerr << ", spatial sigma " << std::setprecision(17) << result.spatial_sigma << ", range sigma "
                 << result.range_sigma;
@@ -349,7 +351,7 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     std::string in, out, filter = "feature";
     std::string encoding;
     bool in_place = false, triangulate = false, unbounded = false, rms_unbounded = false, count_untangling = false,
-         no_correlation_stop = false;
+         no_correlation_stop = false, no_low_pass = false;
   };
   auto a = std::make_shared<Arguments>();
   Smooth_options& so = a->options;
@@ -395,6 +397,9 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
                      "between 3 and 12: no crisp creases), run again from the input with this multiple of the automatic sigma (default "
                      "2; 1: no rerun)")
     ->check(finite_number(1, 100));
+  smooth->add_flag("--no-low-pass", a->no_low_pass,
+                   "in that rerun, do not weigh the low-pass filter (Taubin's lambda|mu, its steps chosen by "
+                   "generalised cross-validation) against the rerun's result");
   smooth->add_option("--untangle", sr.fold_untangling,
                      "tangential smoothing at faces folded against their neighbours, whose targets become their "
                      "neighbours' (default 0.25; 0: none, the paper's update)")
@@ -462,6 +467,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
       a->options.request.rms_displacement_bound = std::numeric_limits<double>::infinity();
     if(a->no_correlation_stop)
       a->options.request.correlation_stop = std::numeric_limits<double>::infinity();
+    if(a->no_low_pass)
+      a->options.request.curved_surface_low_pass = false;
     if(!a->encoding.empty())
       a->options.encoding = a->encoding == "ascii" ? Output_encoding::ascii : Output_encoding::binary;
     command = [a] { return run_smooth(a->in, a->out, a->in_place, a->triangulate, a->options); };

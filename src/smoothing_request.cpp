@@ -52,6 +52,7 @@ auto named_parameters(const Smoothing_request& r)
     .clean_surface_reading_factor(r.clean_surface_reading)
     .residual_correlation_stop(r.correlation_stop)
     .curved_surface_sigma_factor(r.curved_surface_sigma_factor)
+    .curved_surface_low_pass(r.curved_surface_low_pass)
     .callback(r.callback);
 }
 

@@ -983,3 +983,86 @@ TEST(CurvedSurfaceRerun, FeatureTailRatioKnownAnswers)
   EXPECT_EQ(fps::feature_tail_ratio(std::vector<double>(20, 0.0), std::vector<fps::Vec3>(20, up)), 0.0); // flat
   EXPECT_EQ(fps::feature_tail_ratio({}, {}), 0.0);                                                  // no face
 }
+
+// The low-pass candidate (doc/algorithm.md, "The low-pass candidate"): the umbrella
+// step by hand on a fan of four triangles around a raised centre (each rim vertex is a
+// neighbour of the centre on two of its faces), fixed and face-less vertices keeping
+// their values.
+TEST(LowPassCandidate, UmbrellaStepKnownAnswers)
+{
+  Soup fan{{{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, {5, 5, 5}},
+           {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}}};
+  const Flat_soup flat(fan);
+  const fps::Compressed_rows vertex_faces = fps::incident_faces(flat.triangles, flat.positions.size());
+  std::vector<unsigned char> is_fixed{0, 0, 1, 0, 0, 0};
+  std::vector<fps::Vec3> stepped;
+  fps::umbrella_step<CGAL::Sequential_tag>(flat.triangles, vertex_faces, is_fixed, 0.5, flat.positions, stepped);
+  EXPECT_DOUBLE_EQ(stepped[0].z, 0.5); // halfway to the rim's mean (0, 0, 0)
+  EXPECT_DOUBLE_EQ(stepped[0].x, 0.0);
+  // rim vertex 1 (faces 0 and 3): the mean of (centre + 2) / 2 and (centre + 4) / 2
+  const fps::Vec3 mean1 = 0.25 * (2.0 * flat.positions[0] + flat.positions[2] + flat.positions[4]);
+  const fps::Vec3 expected1 = flat.positions[1] + 0.5 * (mean1 - flat.positions[1]);
+  EXPECT_DOUBLE_EQ(stepped[1].x, expected1.x);
+  EXPECT_DOUBLE_EQ(stepped[1].y, expected1.y);
+  EXPECT_DOUBLE_EQ(stepped[1].z, expected1.z);
+  EXPECT_EQ(stepped[2].x, flat.positions[2].x); // fixed
+  EXPECT_EQ(stepped[2].y, flat.positions[2].y);
+  EXPECT_EQ(stepped[5].z, 5.0); // no face
+  // the lambda|mu step is linear: the step of a + 2 b is the step of a plus twice that of b
+  std::vector<fps::Vec3> a = flat.positions, b(a.size()), sum(a.size()), buffer;
+  for(std::size_t v = 0; v < b.size(); ++v)
+    b[v] = fps::Vec3{0.1 * double(v), -0.2, 0.3 * double(v % 2)};
+  for(std::size_t v = 0; v < a.size(); ++v)
+    sum[v] = a[v] + 2.0 * b[v];
+  for(std::vector<fps::Vec3>* values : {&a, &b, &sum})
+    fps::low_pass_step<CGAL::Sequential_tag>(flat.triangles, vertex_faces, is_fixed, *values, buffer);
+  for(std::size_t v = 0; v < a.size(); ++v)
+    EXPECT_NEAR(fps::length(sum[v] - (a[v] + 2.0 * b[v])), 0.0, 1e-14) << v;
+}
+
+// The filter keeps a plane in its plane (the umbrella of a flat grid is in the grid), and
+// the vertex normals are the plane's; probe signs are fixed, +1 or -1, about half each.
+TEST(LowPassCandidate, KeepsAPlaneAndProbesWithFixedBalancedSigns)
+{
+  const Flat_soup flat(grid(10));
+  const fps::Compressed_rows vertex_faces = fps::incident_faces(flat.triangles, flat.positions.size());
+  std::vector<fps::Vec3> values = flat.positions, buffer;
+  const std::vector<unsigned char> free_vertices(values.size(), 0);
+  for(int step = 0; step < 20; ++step)
+    fps::low_pass_step<CGAL::Sequential_tag>(flat.triangles, vertex_faces, free_vertices, values, buffer);
+  for(const fps::Vec3& p : values)
+    EXPECT_EQ(p.z, 0.0);
+  for(const fps::Vec3& n : fps::vertex_normals<CGAL::Sequential_tag>(flat.triangles, vertex_faces, values))
+    EXPECT_DOUBLE_EQ(n.z, 1.0);
+  double sum = 0;
+  for(std::size_t v = 0; v < 10000; ++v)
+  {
+    const double sign = fps::probe_sign(v);
+    EXPECT_TRUE(sign == 1.0 || sign == -1.0);
+    EXPECT_EQ(sign, fps::probe_sign(v));
+    sum += sign;
+  }
+  EXPECT_LT(std::abs(sum), 400.0); // 4 standard deviations of a fair sign's sum
+}
+
+// The score of gcv_score() by hand: two vertices with a normal (one without is not
+// counted), residuals along the normals 0.3 and 0.1, df = sum of probe sign x response
+// along the normal.
+TEST(LowPassCandidate, GcvScoreKnownAnswers)
+{
+  const fps::Vec3 up{0, 0, 1}, none{};
+  const std::vector<fps::Vec3> normals{up, up, none};
+  const std::vector<fps::Vec3> input{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
+  const std::vector<fps::Vec3> result{{0.5, 0, 0.3}, {1, 0, -0.1}, {2, 7, 9}};
+  std::vector<fps::Vec3> response(3);
+  for(std::size_t v = 0; v < 3; ++v)
+    response[v] = (0.25 * fps::probe_sign(v)) * fps::Vec3{0, 0, 1}; // df = 0.25 per vertex with a normal
+  const double rss = (0.3 * 0.3 + 0.1 * 0.1) / 2.0;
+  EXPECT_DOUBLE_EQ(fps::gcv_score<CGAL::Sequential_tag>(input, result, response, normals),
+                   rss / ((1 - 0.5 / 2.0) * (1 - 0.5 / 2.0)));
+  // the identity (df = n) has no score
+  for(std::size_t v = 0; v < 3; ++v)
+    response[v] = fps::probe_sign(v) * normals[v];
+  EXPECT_EQ(fps::gcv_score<CGAL::Sequential_tag>(input, input, response, normals),
+            std::numeric_limits<double>::infinity());
+}

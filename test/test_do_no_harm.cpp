@@ -12,6 +12,8 @@
 #include "test_meshes.h"
 
 #include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/low_pass_filter.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/working_mesh.h>
 
 #include <gtest/gtest.h>
 
@@ -150,8 +152,11 @@ TEST(DoNoHarm, TheResidualNoiseCorrectionScalesTheUntanglingMovesToo)
   fpsmooth::Mesh noisy = clean;
   fpsmooth::add_gaussian_noise(noisy, 0.2, fpsmooth::median_edge_length(clean), 3, fpsmooth::Noise_direction::RANDOM);
   fpsmooth::Mesh corrected = noisy, uncorrected = noisy;
-  const auto result = PMP::feature_preserving_smoothing(corrected, dp::residual_noise_correction(1u));
-  const auto plain = PMP::feature_preserving_smoothing(uncorrected, dp::residual_noise_correction(0u));
+  // the loop's result, not the low-pass candidate's
+  const auto result =
+    PMP::feature_preserving_smoothing(corrected, dp::residual_noise_correction(1u).curved_surface_low_pass(false));
+  const auto plain =
+    PMP::feature_preserving_smoothing(uncorrected, dp::residual_noise_correction(0u).curved_surface_low_pass(false));
   ASSERT_GT(plain.folded_faces, 0u);
   ASSERT_LT(result.rms_displacement_bound, plain.rms_displacement_bound);
   const double factor = rms_move(noisy, corrected) / rms_move(noisy, uncorrected);
@@ -212,7 +217,7 @@ TEST(CurvedSurfaceRerun, RerunsACurvedMeshAtTwiceTheSigma)
   fpsmooth::Mesh noisy = clean;
   fpsmooth::add_gaussian_noise(noisy, 0.2, fpsmooth::mean_edge_length(clean), 1, fpsmooth::Noise_direction::NORMAL);
   fpsmooth::Mesh rerun = noisy, once = noisy, given = noisy;
-  const auto result = PMP::feature_preserving_smoothing(rerun);
+  const auto result = PMP::feature_preserving_smoothing(rerun, dp::curved_surface_low_pass(false)); // the rerun alone
   const auto first = PMP::feature_preserving_smoothing(once, dp::curved_surface_sigma_factor(1.0));
   EXPECT_TRUE(result.curved_surface_rerun);
   EXPECT_FALSE(first.curved_surface_rerun);
@@ -396,4 +401,81 @@ TEST(DoNoHarm, TooFewVerticesToTellNoiseFromShapeAreLeftAsTheyAre)
   expect_returned_unchanged(to_mesh<fpsmooth::Mesh>(small), "noisy 7 x 7 grid");
   fpsmooth::Mesh mesh = to_mesh<fpsmooth::Mesh>(large);
   EXPECT_GT(PMP::feature_preserving_smoothing(mesh).noise_level, 0.0);
+}
+
+// The low-pass candidate (doc/algorithm.md, "The low-pass candidate"): on the noisy
+// elephant the curved-surface rerun's result scores worse than the low-pass filter, which
+// the call returns; it has less error than the rerun's result, the same for every number
+// of threads.
+TEST(LowPassCandidate, ReplacesTheRerunsResultOnANoisyElephant)
+{
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");
+  fpsmooth::Mesh noisy = clean;
+  fpsmooth::add_gaussian_noise(noisy, 0.2, fpsmooth::mean_edge_length(clean), 1, fpsmooth::Noise_direction::NORMAL);
+  fpsmooth::Mesh low_pass = noisy, rerun = noisy, parallel = noisy;
+  const auto result = PMP::feature_preserving_smoothing(low_pass);
+  const auto rerun_only = PMP::feature_preserving_smoothing(rerun, dp::curved_surface_low_pass(false));
+  PMP::feature_preserving_smoothing<CGAL::Parallel_if_available_tag>(parallel);
+  EXPECT_TRUE(result.curved_surface_rerun);
+  EXPECT_GT(result.low_pass_steps, 0u);
+  EXPECT_EQ(rerun_only.low_pass_steps, 0u);
+  EXPECT_EQ(positions(low_pass), positions(parallel));
+  const double error = fpsmooth::compare_meshes(clean, low_pass).mean_normal_angle_degrees;
+  const double error_rerun = fpsmooth::compare_meshes(clean, rerun).mean_normal_angle_degrees;
+  EXPECT_LT(error, 0.95 * error_rerun) << error << " against " << error_rerun;
+}
+
+// The generalised cross-validation chooses the low-pass filter's steps without knowing
+// the noise: on the elephant under three noise levels, the error of its choice is within
+// 3% of the best step's, found by trying every step against the clean mesh.
+TEST(LowPassCandidate, ChoosesStepsNearTheBestOnANoisyElephant)
+{
+  namespace fps = PMP::internal::Feature_preserving_smoothing;
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");
+  std::vector<fps::Triangle> triangles;
+  for(auto f : clean.faces())
+  {
+    fps::Triangle t;
+    int k = 0;
+    for(auto v : CGAL::vertices_around_face(clean.halfedge(f), clean))
+      t[k++] = fps::Index(v.idx());
+    triangles.push_back(t);
+  }
+  const std::size_t n = clean.number_of_vertices();
+  const fps::Compressed_rows vertex_faces = fps::incident_faces(triangles, n);
+  const std::vector<unsigned char> free_vertices(n, 0);
+  auto points = [&](const fpsmooth::Mesh& mesh) {
+    std::vector<fps::Vec3> p;
+    for(auto v : mesh.vertices())
+      p.push_back(fps::to_vec3(mesh.point(v)));
+    return p;
+  };
+  fps::Face_geometry clean_geometry, geometry;
+  fps::compute_face_geometry<CGAL::Sequential_tag>(triangles, points(clean), clean_geometry, false);
+  auto error_of = [&](const std::vector<fps::Vec3>& p) {
+    fps::compute_face_geometry<CGAL::Sequential_tag>(triangles, p, geometry, false);
+    double sum = 0;
+    for(std::size_t t = 0; t < triangles.size(); ++t)
+      sum += std::acos(std::clamp(fps::dot(geometry.normals[t], clean_geometry.normals[t]), -1.0, 1.0));
+    return sum / double(triangles.size());
+  };
+  for(double level : {0.1, 0.2, 0.3})
+  {
+    fpsmooth::Mesh noisy = clean;
+    fpsmooth::add_gaussian_noise(noisy, level, fpsmooth::mean_edge_length(clean), 2, fpsmooth::Noise_direction::NORMAL);
+    const std::vector<fps::Vec3> input = points(noisy);
+    const std::vector<fps::Vec3> normals = fps::vertex_normals<CGAL::Sequential_tag>(triangles, vertex_faces, input);
+    std::vector<fps::Vec3> chosen;
+    const fps::Low_pass_choice choice = fps::least_gcv_low_pass<CGAL::Sequential_tag>(
+      triangles, vertex_faces, free_vertices, input, normals, 200, 10, chosen);
+    std::vector<fps::Vec3> filtered = input, buffer;
+    double best = std::numeric_limits<double>::infinity();
+    for(int step = 1; step <= 60; ++step)
+    {
+      fps::low_pass_step<CGAL::Sequential_tag>(triangles, vertex_faces, free_vertices, filtered, buffer);
+      best = std::min(best, error_of(filtered));
+    }
+    EXPECT_GT(choice.steps, 0u) << level;
+    EXPECT_LT(error_of(chosen), 1.03 * best) << level << ": " << choice.steps << " steps";
+  }
 }

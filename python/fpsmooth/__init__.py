@@ -22,7 +22,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
            vertex_steps=None, tolerance=None, constrained=None, sharp_angle=None, faces=None, threads=1,
            spatial_sigma=None, range_sigma=None, displacement_bound=None, rms_displacement_bound=None,
            untangle=None, noise_corrections=None, surface_reading=None, count_untangling_in_bounds=None,
-           correlation_stop=None, curved_sigma_factor=None):
+           correlation_stop=None, curved_sigma_factor=None, low_pass=None):
     """Smooth a triangle mesh, keeping its sharp edges and corners.
 
     Filters the face normals over 1-ring face neighbourhoods and moves the vertices to fit
@@ -90,6 +90,9 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
         between 3 and 12 times the median: no crisp creases), run again from the input with this multiple of the automatic sigma
         (default 2; 1: no rerun). Only with the "feature" filter, the automatic sigma and
         both bounds automatic
+    low_pass : bool, whether that rerun weighs the low-pass filter (Taubin's lambda|mu, its
+        steps chosen by generalised cross-validation) against its own result and returns
+        the one that scores better (default True)
 
     Returns
     -------
@@ -102,7 +105,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
                    rms_displacement_bound=rms_displacement_bound, untangle=untangle,
                    noise_corrections=noise_corrections, surface_reading=surface_reading,
                    count_untangling_in_bounds=count_untangling_in_bounds, correlation_stop=correlation_stop,
-                   curved_sigma_factor=curved_sigma_factor)
+                   curved_sigma_factor=curved_sigma_factor, low_pass=low_pass)
 
 
 def feature_measure(V, F):

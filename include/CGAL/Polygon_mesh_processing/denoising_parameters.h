@@ -77,6 +77,10 @@ struct Feature_preserving_smoothing_result
   /// whether the call ran again from the input with `curved_surface_sigma_factor` times the automatic
   /// sigma (`sigma` is then that multiple), the feature tail ratio having read a smoothly curved surface
   bool curved_surface_rerun = false;
+  /// the steps of the low-pass filter the call returned instead of the rerun's result (0: the rerun's
+  /// result, or no rerun), the generalised cross-validation having scored them better
+  /// (`curved_surface_low_pass`)
+  unsigned int low_pass_steps = 0;
 
   /// \brief whether the call moved any vertex.
   /// \return `true` when an iteration ran and the root mean square bound let the vertices
@@ -114,6 +118,8 @@ enum clean_surface_reading_factor_t { clean_surface_reading_factor /**< the tag'
 enum residual_correlation_stop_t { residual_correlation_stop /**< the tag's only value */ };
 /// tag of the named parameter `curved_surface_sigma_factor`
 enum curved_surface_sigma_factor_t { curved_surface_sigma_factor /**< the tag's only value */ };
+/// tag of the named parameter `curved_surface_low_pass`
+enum curved_surface_low_pass_t { curved_surface_low_pass /**< the tag's only value */ };
 /// tag of the named parameter `displacement_bound`
 enum displacement_bound_t { displacement_bound /**< the tag's only value */ };
 /// tag of the named parameter `rms_displacement_bound`
@@ -147,6 +153,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
     clean_surface_reading_factor)                                                        \
   X(CGAL::Polygon_mesh_processing::denoising_np::residual_correlation_stop_t, residual_correlation_stop) \
   X(CGAL::Polygon_mesh_processing::denoising_np::curved_surface_sigma_factor_t, curved_surface_sigma_factor) \
+  X(CGAL::Polygon_mesh_processing::denoising_np::curved_surface_low_pass_t, curved_surface_low_pass) \
   X(CGAL::Polygon_mesh_processing::denoising_np::face_feature_measure_map_t,             \
     face_feature_measure_map)
 
@@ -172,7 +179,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 /// `convergence_tolerance()`, `normal_filter_iterations()`, `spatial_sigma()`,
 /// `range_sigma()`, `tangential_smoothing()`, `fold_untangling()`, `displacement_bound()`,
 /// `rms_displacement_bound()`, `count_untangling_in_bounds()`, `residual_noise_correction()`, `clean_surface_reading_factor()`,
-/// `residual_correlation_stop()`, `curved_surface_sigma_factor()` and
+/// `residual_correlation_stop()`, `curved_surface_sigma_factor()`, `curved_surface_low_pass()` and
 /// `face_feature_measure_map()`, and CGAL's
 /// `number_of_iterations()`, `vertex_point_map()`, `geom_traits()`,
 /// `vertex_is_constrained_map()`, `edge_is_constrained_map()`, `face_index_map()`,

@@ -53,7 +53,9 @@ namespace Polygon_mesh_processing {
 /// the result (`residual_noise_correction`); the loop also stops once what it took away stops
 /// looking like noise, neighbouring vertices moving together (`residual_correlation_stop`);
 /// when that stop ends the loop on a smoothly curved surface, the call runs again from
-/// the input with a larger sigma (`curved_surface_sigma_factor`).
+/// the input with a larger sigma (`curved_surface_sigma_factor`), and weighs that result
+/// against Taubin's lambda|mu low-pass filter from the input, whose steps it chooses, by
+/// generalised cross-validation (`curved_surface_low_pass`).
 /// Faces folded over by the noise are turned
 /// back (`fold_untangling`). The paper's method lets vertices move freely
 /// (`displacement_bound(infinity)`) and has neither `tangential_smoothing` nor
@@ -216,6 +218,23 @@ namespace Polygon_mesh_processing {
 ///     \cgalParamExtra{a rerun costs up to as many iterations again, only where the stop fired; the
 ///                     callback is then told the rerun's progress from the start}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{curved_surface_low_pass}
+///     \cgalParamDescription{whether the curved-surface rerun weighs its result against the lambda|mu
+///                           low-pass filter of Taubin 1995 (0.5 and -0.53, the uniform umbrella) run from
+///                           the input: both are scored by generalised cross-validation along the vertex
+///                           normals (an estimate of the squared error against the noise-free surface, up
+///                           to a constant, that needs no noise level: the residual over the square of one
+///                           minus the degrees of freedom per vertex, these estimated with a fixed +-1 probe),
+///                           the filter's steps (up to 200) chosen by the least score, and the call returns
+///                           the better; the filter's result held within the rerun's root mean square bound
+///                           along the normals. The result's `low_pass_steps` tells how many steps it
+///                           returned (0: the rerun's result)}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`true` (measured in doc/results.md); `false`: the rerun's result. Only where the
+///                       rerun ran}
+///     \cgalParamExtra{costs one more run of the rerun (its response to the probe) and the filter's steps,
+///                     each two umbrella passes over the vertices for the positions and two for the probe}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_update_iterations}
 ///     \cgalParamDescription{Jacobi vertex-update steps per normal-filter pass, with the same target normals}
 ///     \cgalParamType{unsigned int}
@@ -280,7 +299,9 @@ namespace Polygon_mesh_processing {
 ///
 /// Complexity: O(F k) time per iteration for F faces and neighbourhoods of k faces
 /// (k is about 13 on a regular mesh; the angle-median filter is O(F k^2)), O(F k) memory;
-/// at most 2 `number_of_iterations` iterations with the curved-surface rerun.
+/// at most 3 `number_of_iterations` iterations with the curved-surface rerun and its
+/// low-pass candidate (the rerun, its probe run), plus up to 200 low-pass steps of O(V)
+/// each for V vertices.
 ///
 /// \pre `tmesh` is a triangle mesh; the kernel has inexact constructions (e.g.
 ///      `Exact_predicates_inexact_constructions_kernel`).

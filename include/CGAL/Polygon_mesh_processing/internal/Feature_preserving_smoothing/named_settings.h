@@ -45,6 +45,10 @@ constexpr double default_residual_correlation_stop = 0.0;
 // (doc/algorithm.md, "The curved-surface rerun").
 constexpr double default_curved_surface_sigma_factor = 2.0;
 
+// Whether the default call's curved-surface rerun weighs the low-pass filter against its
+// result by the generalised cross-validation (doc/algorithm.md, "The low-pass candidate").
+constexpr bool default_curved_surface_low_pass = true;
+
 // Whether the displacement bounds of the default call count the fold untangling's
 // moves (doc/algorithm.md, "Fold untangling": they are left out, up to the vertex bound).
 constexpr bool default_count_untangling_in_bounds = false;
@@ -82,6 +86,8 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
                                            default_residual_correlation_stop);
   settings.curved_surface_sigma_factor = parameter_or(get_parameter(np, denoising_np::curved_surface_sigma_factor),
                                                      default_curved_surface_sigma_factor);
+  settings.curved_surface_low_pass = parameter_or(get_parameter(np, denoising_np::curved_surface_low_pass),
+                                                  default_curved_surface_low_pass);
   settings.tolerance = parameter_or(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
   settings.want_measures =
     !parameters::is_default_parameter<NamedParameters, denoising_np::face_feature_measure_map_t>::value;

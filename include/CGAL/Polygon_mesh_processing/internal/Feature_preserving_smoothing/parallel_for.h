@@ -7,8 +7,10 @@
 #include <CGAL/tags.h>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <type_traits>
+#include <vector>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
@@ -59,6 +61,35 @@ double parallel_max(std::size_t n, double lowest, const ChunkMax& chunk_max)
       [](double a, double b) { return (std::max)(a, b); });
 #endif
   return (std::max)(lowest, chunk_max(std::size_t(0), n));
+}
+
+// The sums over i in [0, n) of the N values `term(i)` (a std::array<double, N>), taken in
+// fixed blocks of 4096 indices that are added in block order, in parallel with TBB for
+// `Parallel_tag`: the result does not depend on the threads.
+template <typename ConcurrencyTag, std::size_t N, typename Term>
+std::array<double, N> block_sums(std::size_t n, const Term& term)
+{
+  constexpr std::size_t block = 4096;
+  const std::size_t blocks = (n + block - 1) / block;
+  std::vector<std::array<double, N>> partial(blocks);
+  parallel_for<ConcurrencyTag>(blocks, [&](std::size_t first, std::size_t last) {
+    for(std::size_t b = first; b < last; ++b)
+    {
+      std::array<double, N> sums{};
+      for(std::size_t i = b * block; i < (std::min)(n, (b + 1) * block); ++i)
+      {
+        const std::array<double, N> t = term(i);
+        for(std::size_t k = 0; k < N; ++k)
+          sums[k] += t[k];
+      }
+      partial[b] = sums;
+    }
+  });
+  std::array<double, N> total{};
+  for(const std::array<double, N>& sums : partial)
+    for(std::size_t k = 0; k < N; ++k)
+      total[k] += sums[k];
+  return total;
 }
 
 } // namespace Feature_preserving_smoothing

@@ -9,6 +9,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/filter_pass.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/fold_untangling.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/guided_filter.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/low_pass_filter.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/noise_estimate.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vertex_update.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/working_mesh.h>
@@ -45,6 +46,7 @@ struct Smoothing_settings
   double correlation_stop = std::numeric_limits<double>::infinity(); // residual correlation that stops the
                                                                      // loop (infinity: none)
   double curved_surface_sigma_factor = 1;  // sigma multiple of the curved-surface rerun (1: no rerun)
+  bool curved_surface_low_pass = false;     // the rerun weighs the low-pass filter against its result
   double tolerance = 0;                     // relative to the mean edge length; 0: run every iteration
   bool want_measures = false;
   std::function<bool(double)> callback; // told the fraction done after each iteration; false stops
@@ -121,21 +123,31 @@ inline Vec3 bound_reference(const Anchors& anchors, const std::vector<Untangling
   return untangling_moves.empty() ? anchors[v] : anchors[v] + untangling_moves[v].vec();
 }
 
-// The root mean square distance of the free vertices from their bound_reference(). The
-// sum runs in vertex order whatever the threads, so the result does not depend on them.
+// The square root of the mean of `squared(v)` over the free vertices (0 when there is
+// none). The sum runs in vertex order whatever the threads, so the result does not
+// depend on them.
+template <typename Squared>
+double rms_over_free_vertices(const std::vector<unsigned char>& is_fixed, const Squared& squared)
+{
+  double sum = 0.0;
+  std::size_t free_vertices = 0;
+  for(std::size_t v = 0; v < is_fixed.size(); ++v)
+    if(!is_fixed[v])
+    {
+      sum += squared(v);
+      ++free_vertices;
+    }
+  return free_vertices == 0 ? 0.0 : std::sqrt(sum / double(free_vertices));
+}
+
+// The root mean square distance of the free vertices from their bound_reference().
 inline double rms_displacement(const std::vector<Vec3>& positions, const Anchors& anchors,
                                const std::vector<Untangling_move>& untangling_moves,
                                const std::vector<unsigned char>& is_fixed)
 {
-  double sum = 0.0;
-  std::size_t free_vertices = 0;
-  for(std::size_t v = 0; v < positions.size(); ++v)
-    if(!is_fixed[v])
-    {
-      sum += squared_length(positions[v] - bound_reference(anchors, untangling_moves, v));
-      ++free_vertices;
-    }
-  return free_vertices == 0 ? 0.0 : std::sqrt(sum / double(free_vertices));
+  return rms_over_free_vertices(is_fixed, [&](std::size_t v) {
+    return squared_length(positions[v] - bound_reference(anchors, untangling_moves, v));
+  });
 }
 
 // Brings every vertex back towards its bound_reference() by `factor` (0 < factor <= 1)
@@ -190,34 +202,16 @@ double residual_correlation(const std::vector<Triangle>& triangles, const std::v
                             const Anchors& anchors, const std::vector<Untangling_move>& untangling_moves,
                             const std::vector<Vec3>& normals)
 {
-  constexpr std::size_t block = 4096;
-  const std::size_t blocks = (triangles.size() + block - 1) / block;
-  std::vector<double> neighbor_products(blocks), squares(blocks);
-  parallel_for<ConcurrencyTag>(blocks, [&](std::size_t first, std::size_t last) {
-    for(std::size_t b = first; b < last; ++b)
+  const std::array<double, 2> sums = block_sums<ConcurrencyTag, 2>(triangles.size(), [&](std::size_t f) {
+    double r[3];
+    for(int k = 0; k < 3; ++k)
     {
-      double products = 0, sum_of_squares = 0;
-      for(std::size_t f = b * block; f < (std::min)(triangles.size(), (b + 1) * block); ++f)
-      {
-        double r[3];
-        for(int k = 0; k < 3; ++k)
-        {
-          const std::size_t v = triangles[f][k];
-          r[k] = dot(positions[v] - bound_reference(anchors, untangling_moves, v), normals[f]);
-        }
-        products += r[0] * r[1] + r[1] * r[2] + r[2] * r[0];
-        sum_of_squares += r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-      }
-      neighbor_products[b] = products;
-      squares[b] = sum_of_squares;
+      const std::size_t v = triangles[f][k];
+      r[k] = dot(positions[v] - bound_reference(anchors, untangling_moves, v), normals[f]);
     }
+    return std::array<double, 2>{r[0] * r[1] + r[1] * r[2] + r[2] * r[0], r[0] * r[0] + r[1] * r[1] + r[2] * r[2]};
   });
-  double products = 0, sum_of_squares = 0;
-  for(std::size_t b = 0; b < blocks; ++b)
-  {
-    products += neighbor_products[b];
-    sum_of_squares += squares[b];
-  }
+  const double products = sums[0], sum_of_squares = sums[1];
   return sum_of_squares > 0 ? products / sum_of_squares : 0.0;
 }
 
@@ -429,6 +423,82 @@ double feature_tail_ratio_of(const Working_arrays& wm, const Compressed_rows& ne
   return feature_tail_ratio(measures, geometry.normals);
 }
 
+// The low-pass candidate of the curved-surface rerun (doc/algorithm.md, "The low-pass
+// candidate"): its probe moves each input vertex by this multiple of the estimated noise
+// level along its normal, a small change that the loop's stops and bounds follow.
+constexpr double low_pass_probe_scale = 0.1;
+// The low-pass filter runs up to this many steps, and stops once the score has not
+// improved for `low_pass_patience` of them.
+constexpr unsigned int low_pass_max_steps = 200;
+constexpr unsigned int low_pass_patience = 10;
+
+// The root mean square of the part of `moved - input` along the unit `normals`, over
+// the free vertices.
+inline double rms_normal_displacement(const std::vector<Vec3>& input, const std::vector<Vec3>& moved,
+                                      const std::vector<Vec3>& normals, const std::vector<unsigned char>& is_fixed)
+{
+  return rms_over_free_vertices(is_fixed, [&](std::size_t v) {
+    const double d = dot(normals[v], moved[v] - input[v]);
+    return d * d;
+  });
+}
+
+// The curved-surface rerun's result (in `wm.positions`, with its `outcome`) against the
+// low-pass filter from the input (`anchors`), both scored by gcv_score() along the
+// vertex normals of the rerun's result with the same probe: for the rerun, its response
+// is a second run of it (`rerun` settings, no callback) from the input moved by
+// `low_pass_probe_scale` x the noise level along the probe field; for the low-pass filter,
+// least_gcv_low_pass() chooses the steps. The better score's positions stay; the
+// low-pass result held within the rerun's root mean square bound along the normals.
+template <typename ConcurrencyTag>
+void weigh_low_pass_against_rerun(Working_arrays& wm, const Compressed_rows& neighbors,
+                                  const Smoothing_settings& rerun, const Anchors& anchors,
+                                  Feature_preserving_smoothing_result& outcome)
+{
+  const std::size_t n = wm.positions.size();
+  const double scale = low_pass_probe_scale * outcome.noise_level;
+  if(!(scale > 0.0) || !outcome.moved_vertices())
+    return;
+  std::vector<Vec3> input(n);
+  for(std::size_t v = 0; v < n; ++v)
+    input[v] = anchors[v];
+  const std::vector<Vec3> result = wm.positions;
+  const std::vector<Vec3> normals = vertex_normals<ConcurrencyTag>(wm.triangles, wm.vertex_faces, result);
+  double rerun_score = 0;
+  {
+    std::vector<Vec3> probed(n);
+    for(std::size_t v = 0; v < n; ++v)
+      probed[v] = input[v] + (scale * probe_sign(v)) * normals[v];
+    wm.positions = probed;
+    Smoothing_settings probe_run = rerun;
+    probe_run.callback = nullptr;
+    probe_run.want_measures = false;
+    std::vector<double> no_measures;
+    bool stopped_by_correlation = false;
+    const Anchors probed_anchors{probed.data(), Vec3{}};
+    run_smoothing_once<ConcurrencyTag>(wm, neighbors, probe_run, no_measures, &probed_anchors, stopped_by_correlation);
+    std::vector<Vec3>& response = probed; // the probed input is read no more
+    for(std::size_t v = 0; v < n; ++v)
+      response[v] = (1.0 / scale) * (wm.positions[v] - result[v]);
+    rerun_score = gcv_score<ConcurrencyTag>(input, result, response, normals);
+  }
+  const Low_pass_choice low_pass = least_gcv_low_pass<ConcurrencyTag>(
+    wm.triangles, wm.vertex_faces, wm.is_fixed, input, normals, low_pass_max_steps, low_pass_patience, wm.positions);
+  if(!(low_pass.score < rerun_score))
+  {
+    wm.positions = result;
+    return;
+  }
+  outcome.low_pass_steps = low_pass.steps;
+  const double rms = rms_normal_displacement(input, wm.positions, normals, wm.is_fixed);
+  if(rms > outcome.rms_displacement_bound)
+  {
+    const double factor = outcome.rms_displacement_bound / rms;
+    for(std::size_t v = 0; v < n; ++v)
+      wm.positions[v] = input[v] + factor * (wm.positions[v] - input[v]);
+  }
+}
+
 // run_smoothing_once(), and the curved-surface rerun (doc/algorithm.md, "The curved-
 // surface rerun"): when the feature-weighted filter ran with the automatic sigma and
 // bounds and the residual correlation stop ended it, a result whose feature tail ratio
@@ -474,6 +544,8 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
   outcome = run_smoothing_once<ConcurrencyTag>(wm, neighbors, rerun, measures, &*anchors, stopped_by_correlation);
   outcome.feature_tail_ratio = tail_ratio;
   outcome.curved_surface_rerun = true;
+  if(settings.curved_surface_low_pass)
+    weigh_low_pass_against_rerun<ConcurrencyTag>(wm, neighbors, rerun, *anchors, outcome);
   return outcome;
 }
 
