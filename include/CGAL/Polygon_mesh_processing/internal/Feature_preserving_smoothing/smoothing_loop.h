@@ -466,9 +466,9 @@ void weigh_low_pass_against_rerun(Working_arrays& wm, const Compressed_rows& nei
   const std::vector<Vec3> normals = vertex_normals<ConcurrencyTag>(wm.triangles, wm.vertex_faces, result);
   double rerun_score = 0;
   {
-    std::vector<Vec3> probed(n);
+    std::vector<Vec3> probed = probe_field(normals);
     for(std::size_t v = 0; v < n; ++v)
-      probed[v] = input[v] + (scale * probe_sign(v)) * normals[v];
+      probed[v] = input[v] + scale * probed[v];
     wm.positions = probed;
     Smoothing_settings probe_run = rerun;
     probe_run.callback = nullptr;
@@ -492,11 +492,7 @@ void weigh_low_pass_against_rerun(Working_arrays& wm, const Compressed_rows& nei
   outcome.low_pass_steps = low_pass.steps;
   const double rms = rms_normal_displacement(input, wm.positions, normals, wm.is_fixed);
   if(rms > outcome.rms_displacement_bound)
-  {
-    const double factor = outcome.rms_displacement_bound / rms;
-    for(std::size_t v = 0; v < n; ++v)
-      wm.positions[v] = input[v] + factor * (wm.positions[v] - input[v]);
-  }
+    scale_displacements<ConcurrencyTag>(wm.positions, anchors, {}, outcome.rms_displacement_bound / rms);
 }
 
 // run_smoothing_once(), and the curved-surface rerun (doc/algorithm.md, "The curved-
