@@ -860,6 +860,46 @@ TEST(VertexUpdateEq4Eq5Eq6, DegenerateFacesTakeNoPart)
     EXPECT_TRUE(std::isfinite(mesh.point(v).z()));
 }
 
+// The automatic root mean square bound's measure (fit_vertices_to_targets(), its
+// normal_move_squares): the square of each vertex's move from its anchor along its fitted
+// normal, the area-weighted mean of its faces' targets. With every target (0, 0, 1) the
+// rim vertices of a raised fan move up to the centroids' height and sideways by the
+// tangential relaxation: the squares read the move up only.
+TEST(VertexUpdateEq4Eq5Eq6, NormalMoveSquaresReadTheMoveAlongTheFittedNormalOnly)
+{
+  Soup fan{{{0, 0, 1}, {1, 0, 0}, {0, 1.5, 0}, {-1, 0, 0}, {0, -1, 0}, {5, 5, 5}},
+           {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}}};
+  const Flat_soup flat(fan);
+  const fps::Compressed_rows vertex_faces = fps::incident_faces(flat.triangles, flat.positions.size());
+  const std::vector<unsigned char> is_fixed{0, 0, 0, 0, 1, 0};
+  fps::Face_geometry geometry;
+  fps::compute_face_geometry<CGAL::Sequential_tag>(flat.triangles, flat.positions, geometry, false);
+  const std::vector<fps::Vec3> targets(flat.triangles.size(), fps::Vec3{0, 0, 1});
+  const fps::Tangential_weights weights{0.5, 0, nullptr};
+  const fps::Displacement_limit limit{fps::Anchors{flat.positions.data(), fps::Vec3{}}, 10.0, nullptr};
+  std::vector<fps::Vec3> moved;
+  std::vector<double> squares;
+  fps::fit_vertices_to_targets<CGAL::Sequential_tag>(flat.triangles, flat.positions, is_fixed, vertex_faces, geometry,
+                                                    targets, moved, weights, limit, &squares);
+  ASSERT_EQ(squares.size(), flat.positions.size());
+  for(std::size_t v : {0, 1, 2, 3})
+  {
+    const double up = moved[v].z - flat.positions[v].z;
+    EXPECT_NEAR(squares[v], up * up, 1e-15) << v;
+    EXPECT_GT(up * up, 0.01) << v;
+  }
+  // vertex 1 also moved sideways (towards its faces' centroids), which the square leaves out
+  const fps::Vec3 move1 = moved[1] - flat.positions[1];
+  EXPECT_GT(fps::squared_length(move1), squares[1] + 1e-4);
+  EXPECT_EQ(squares[4], 0.0); // fixed
+  EXPECT_EQ(squares[5], 0.0); // no face
+  // without a limit there is no anchor to measure from: the squares stay as they were
+  std::vector<double> untouched(flat.positions.size(), -1.0);
+  fps::fit_vertices_to_targets<CGAL::Sequential_tag>(flat.triangles, flat.positions, is_fixed, vertex_faces, geometry,
+                                                    targets, moved, weights, fps::Displacement_limit{}, &untouched);
+  EXPECT_EQ(untouched, std::vector<double>(flat.positions.size(), -1.0));
+}
+
 // The clean cube corner: three mutually orthogonal planes, so two face normals are either
 // equal (distance 0) or a sqrt 2 apart. With a faces of its own plane and b of the
 // others among N neighbours, the lower median is 0 when a > (N - 1) / 2, and then

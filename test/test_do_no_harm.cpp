@@ -123,7 +123,7 @@ TEST(DoNoHarm, TheBoundsLeaveTheFoldUntanglingsMovesOut)
 {
   const fpsmooth::Mesh clean = fpsmooth::make_grid_cube(16);
   fpsmooth::Mesh noisy = clean;
-  fpsmooth::add_gaussian_noise(noisy, 0.6, fpsmooth::median_edge_length(clean), 3, fpsmooth::Noise_direction::RANDOM);
+  fpsmooth::add_gaussian_noise(noisy, 0.8, fpsmooth::median_edge_length(clean), 5, fpsmooth::Noise_direction::RANDOM);
   fpsmooth::Mesh left_out = noisy, counted = noisy;
   const auto result = PMP::feature_preserving_smoothing(left_out);
   const auto counted_result = PMP::feature_preserving_smoothing(counted, dp::count_untangling_in_bounds(true));
@@ -148,9 +148,9 @@ TEST(DoNoHarm, TheBoundsLeaveTheFoldUntanglingsMovesOut)
 // folds would keep their untangling moves whole).
 TEST(DoNoHarm, TheResidualNoiseCorrectionScalesTheUntanglingMovesToo)
 {
-  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/bunny00.off");
   fpsmooth::Mesh noisy = clean;
-  fpsmooth::add_gaussian_noise(noisy, 0.2, fpsmooth::median_edge_length(clean), 3, fpsmooth::Noise_direction::RANDOM);
+  fpsmooth::add_gaussian_noise(noisy, 0.2, fpsmooth::median_edge_length(clean), 1, fpsmooth::Noise_direction::RANDOM);
   fpsmooth::Mesh corrected = noisy, uncorrected = noisy;
   // the loop's result, not the low-pass candidate's
   const auto result =

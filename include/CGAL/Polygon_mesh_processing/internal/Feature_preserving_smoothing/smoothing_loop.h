@@ -82,6 +82,8 @@ struct Iteration_buffers
   std::vector<unsigned char> folded;  // per face, whether it is folded (fold untangling)
   std::vector<Untangling_move> untangling_moves; // per vertex, the sum of its untangling moves, which
                                                  // the bounds leave out (from the first folded face on)
+  std::vector<double> normal_move_squares; // per vertex, its squared displacement along its fitted normal
+                                          // (the automatic root mean square bound's measure)
 
   // Frees what only the iterations use, so that the residual-noise correction after
   // them (its estimate's own arrays) does not raise the peak memory.
@@ -90,6 +92,7 @@ struct Iteration_buffers
     std::vector<Vec3>().swap(targets);
     std::vector<Vec3>().swap(new_positions);
     std::vector<unsigned char>().swap(folded);
+    std::vector<double>().swap(normal_move_squares);
     guidance = Guidance_buffers{};
   }
 };
@@ -138,6 +141,18 @@ double rms_over_free_vertices(const std::vector<unsigned char>& is_fixed, const 
       ++free_vertices;
     }
   return free_vertices == 0 ? 0.0 : std::sqrt(sum / double(free_vertices));
+}
+
+// The root mean square of the free vertices' displacements from their bound_reference()
+// along the unit `normals` (one per vertex).
+inline double rms_normal_displacement(const std::vector<Vec3>& positions, const Anchors& anchors,
+                                      const std::vector<Untangling_move>& untangling_moves,
+                                      const std::vector<Vec3>& normals, const std::vector<unsigned char>& is_fixed)
+{
+  return rms_over_free_vertices(is_fixed, [&](std::size_t v) {
+    const double d = dot(normals[v], positions[v] - bound_reference(anchors, untangling_moves, v));
+    return d * d;
+  });
 }
 
 // The root mean square distance of the free vertices from their bound_reference().
@@ -251,7 +266,8 @@ void filter_normals(const Smoothing_settings& settings, const std::vector<Triang
 // estimator reads on the clean surface (the curvature of a coarse mesh); on the result,
 // whose noise is gone, the estimate e1 reads only that. The two add in quadrature, so the
 // noise is sqrt(e0^2 - e1^2): the bound becomes the factor times that, and the result's
-// displacements from `anchors` are scaled onto it when farther. The loop flattens the
+// displacements from `anchors` are scaled onto it when farther, measured along the
+// vertex normals of the result, as the loop measures them against the automatic bound. The loop flattens the
 // clean surface too, so the result reads less of it than the clean surface would: the
 // clean surface's reading is taken as `reading_factor` x e1. `rounds` times, each
 // reading the result the one before left. Records e1 of the last round and the bound.
@@ -271,7 +287,9 @@ void correct_for_residual_noise(unsigned int rounds, double reading_factor, Work
     outcome.rms_displacement_bound = (std::min)(
       outcome.rms_displacement_bound,
       automatic_rms_displacement_bound_factor * std::sqrt((std::max)(0.0, e0 * e0 - surface_reading * surface_reading)));
-    const double rms = rms_displacement(wm.positions, anchors, buffers.untangling_moves, wm.is_fixed);
+    const double rms = rms_normal_displacement(
+      wm.positions, anchors, buffers.untangling_moves,
+      vertex_normals<ConcurrencyTag>(wm.triangles, wm.vertex_faces, wm.positions), wm.is_fixed);
     if(!(rms > outcome.rms_displacement_bound))
       break;
     scale_displacements_and_untangling_moves<ConcurrencyTag>(wm.positions, anchors, buffers.untangling_moves,
@@ -363,20 +381,29 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
     }
     const Tangential_weights weights{settings.tangential, settings.fold_untangling,
                                      untangle ? &buffers.folded : nullptr};
+    // the automatic bound is the noise estimate's, which reads along the normals: the
+    // moves are measured along the vertices' fitted normals against it
+    std::vector<double>* normal_move_squares =
+      automatic_bound && limit.anchors.points && std::isfinite(outcome.rms_displacement_bound)
+        ? &buffers.normal_move_squares
+        : nullptr;
     double largest_move = 0;
     for(unsigned int step = 0; step < settings.vertex_steps; ++step)
     {
       if(step > 0)
         compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry, false);
       largest_move = fit_vertices_to_targets<ConcurrencyTag>(wm.triangles, wm.positions, wm.is_fixed, wm.vertex_faces,
-                                                             geometry,
-                                                             buffers.targets, buffers.new_positions, weights, limit);
+                                                             geometry, buffers.targets, buffers.new_positions, weights,
+                                                             limit, normal_move_squares);
       wm.positions.swap(buffers.new_positions);
     }
     outcome.iterations = it + 1;
     if(std::isfinite(outcome.rms_displacement_bound))
     {
-      const double rms = rms_displacement(wm.positions, anchors, buffers.untangling_moves, wm.is_fixed);
+      const double rms =
+        normal_move_squares
+          ? rms_over_free_vertices(wm.is_fixed, [&](std::size_t v) { return (*normal_move_squares)[v]; })
+          : rms_displacement(wm.positions, anchors, buffers.untangling_moves, wm.is_fixed);
       if(rms > outcome.rms_displacement_bound)
       {
         const double factor = outcome.rms_displacement_bound / rms;
@@ -432,17 +459,6 @@ constexpr double low_pass_probe_scale = 0.1;
 constexpr unsigned int low_pass_max_steps = 200;
 constexpr unsigned int low_pass_patience = 10;
 
-// The root mean square of the part of `moved - input` along the unit `normals`, over
-// the free vertices.
-inline double rms_normal_displacement(const std::vector<Vec3>& input, const std::vector<Vec3>& moved,
-                                      const std::vector<Vec3>& normals, const std::vector<unsigned char>& is_fixed)
-{
-  return rms_over_free_vertices(is_fixed, [&](std::size_t v) {
-    const double d = dot(normals[v], moved[v] - input[v]);
-    return d * d;
-  });
-}
-
 // The curved-surface rerun's result (in `wm.positions`, with its `outcome`) against the
 // low-pass filter from the input (`anchors`), both scored by gcv_score() along the
 // vertex normals of the rerun's result with the same probe: for the rerun, its response
@@ -490,7 +506,7 @@ void weigh_low_pass_against_rerun(Working_arrays& wm, const Compressed_rows& nei
     return;
   }
   outcome.low_pass_steps = low_pass.steps;
-  const double rms = rms_normal_displacement(input, wm.positions, normals, wm.is_fixed);
+  const double rms = rms_normal_displacement(wm.positions, anchors, {}, normals, wm.is_fixed);
   if(rms > outcome.rms_displacement_bound)
     scale_displacements<ConcurrencyTag>(wm.positions, anchors, {}, outcome.rms_displacement_bound / rms);
 }

@@ -48,11 +48,13 @@ struct Tangential_weights
 // `positions` (eq. 6), the areas from `geometry`. With a tangential weight > 0, the
 // tangential relaxation above is added, its sums taken in the same walk over the faces;
 // where it is the fold untangling's (`at_folds`), it is also added to `*untangling_move`
-// when given.
+// when given. `*fitted_normal`, when given, becomes the vertex's fitted normal: the
+// area-weighted mean of the target normals of those faces, normalised (zero when there
+// is none).
 inline Vec3 fitted_position(const Vec3& p, Index_row incident_faces, const std::vector<Triangle>& triangles,
                             const std::vector<Vec3>& positions, const Face_geometry& geometry,
                             const std::vector<Vec3>& targets, const Tangential_weights& weights = {},
-                            Vec3* untangling_move = nullptr)
+                            Vec3* untangling_move = nullptr, Vec3* fitted_normal = nullptr)
 {
   Vec3 displacement, weighted_centroids, weighted_normals;
   double total_area = 0.0;
@@ -73,6 +75,8 @@ inline Vec3 fitted_position(const Vec3& p, Index_row incident_faces, const std::
   }
   if(!(total_area > 0.0))
     return p;
+  if(fitted_normal)
+    *fitted_normal = normalized_or_zero(weighted_normals, min_normal_length * total_area);
   const Vec3 fitted = p + (1.0 / total_area) * displacement; // eq. 4
   const bool untangling = at_fold && weights.at_folds > weights.everywhere;
   const double lambda = untangling ? weights.at_folds : weights.everywhere;
@@ -128,27 +132,34 @@ inline Vec3 within_bound(const Vec3& p, const Vec3& anchor, double bound)
 
 // One Jacobi step of the vertex update: every new position from the old ones, with the
 // tangential relaxation of `weights`, held within `limit`. Fixed vertices keep
-// their position. The areas of `geometry` are those of `positions`. Returns the largest
-// distance a vertex moved.
+// their position. The areas of `geometry` are those of `positions`. With a limit and
+// `normal_move_squares` given, the square of every vertex's displacement from the point
+// the limit measures from (its anchor plus its untangling sum), along its fitted normal
+// (fitted_position()), goes into `(*normal_move_squares)[v]` (0 for a fixed vertex).
+// Returns the largest distance a vertex moved.
 template <typename ConcurrencyTag>
 double fit_vertices_to_targets(const std::vector<Triangle>& triangles, const std::vector<Vec3>& positions,
                                const std::vector<unsigned char>& is_fixed,
                                const Compressed_rows& vertex_faces, const Face_geometry& geometry,
                                const std::vector<Vec3>& targets, std::vector<Vec3>& new_positions,
-                               const Tangential_weights& weights = {}, const Displacement_limit& limit = {})
+                               const Tangential_weights& weights = {}, const Displacement_limit& limit = {},
+                               std::vector<double>* normal_move_squares = nullptr)
 {
   new_positions.resize(positions.size());
+  if(normal_move_squares)
+    normal_move_squares->resize(positions.size());
   const double largest_squared_move = parallel_max<ConcurrencyTag>(positions.size(), 0.0, [&](std::size_t first,
                                                                                                std::size_t last) {
     double largest = 0.0;
     for(std::size_t v = first; v < last; ++v)
     {
       Untangling_move* untangled = limit.untangling_moves && !is_fixed[v] ? &(*limit.untangling_moves)[v] : nullptr;
-      Vec3 untangling_move;
+      Vec3 untangling_move, normal;
       new_positions[v] = is_fixed[v] ? positions[v]
                                      : fitted_position(positions[v], vertex_faces.row(v), triangles, positions,
                                                        geometry, targets, weights,
-                                                       untangled ? &untangling_move : nullptr);
+                                                       untangled ? &untangling_move : nullptr,
+                                                       normal_move_squares ? &normal : nullptr);
       if(limit.anchors.points)
       {
         Vec3 anchor = limit.anchors[v];
@@ -158,6 +169,11 @@ double fit_vertices_to_targets(const std::vector<Triangle>& triangles, const std
           anchor += untangled->vec();
         }
         new_positions[v] = within_bound(new_positions[v], anchor, limit.bound);
+        if(normal_move_squares)
+        {
+          const double along = dot(normal, new_positions[v] - anchor);
+          (*normal_move_squares)[v] = along * along;
+        }
       }
       largest = (std::max)(largest, squared_length(new_positions[v] - positions[v]));
     }
