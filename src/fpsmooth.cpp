@@ -418,8 +418,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
   auto* rms_bound =
     smooth->add_option("--rms-displacement-bound", sr.rms_displacement_bound,
                        "stop once the vertices' root mean square distance from their input positions reaches this "
-                       "(default: 1.5 x the noise level estimated from the input; none when --displacement-bound "
-                       "is given)")
+                       "(default: 1.5 x the noise level estimated from the input, against the moves along the vertex "
+                       "normals, as the estimate reads the noise; none when --displacement-bound is given)")
       ->check(finite_number(0));
   auto* rms_unbounded = smooth->add_flag("--rms-unbounded", a->rms_unbounded,
                                          "no root mean square displacement bound (the vertex bound alone)")

@@ -861,11 +861,11 @@ TEST(VertexUpdateEq4Eq5Eq6, DegenerateFacesTakeNoPart)
 }
 
 // The automatic root mean square bound's measure (fit_vertices_to_targets(), its
-// normal_move_squares): the square of each vertex's move from its anchor along its fitted
-// normal, the area-weighted mean of its faces' targets. With every target (0, 0, 1) the
-// rim vertices of a raised fan move up to the centroids' height and sideways by the
-// tangential relaxation: the squares read the move up only.
-TEST(VertexUpdateEq4Eq5Eq6, NormalMoveSquaresReadTheMoveAlongTheFittedNormalOnly)
+// Normal_moves): the squares of the free vertices' moves from their anchors along their
+// fitted normals, the area-weighted means of their faces' targets. With every target
+// (0, 0, 1) the rim vertices of a raised fan move up to the centroids' height and
+// sideways by the tangential relaxation: the squares read the moves up only.
+TEST(VertexUpdateEq4Eq5Eq6, NormalMovesReadTheMovesAlongTheFittedNormalsOnly)
 {
   Soup fan{{{0, 0, 1}, {1, 0, 0}, {0, 1.5, 0}, {-1, 0, 0}, {0, -1, 0}, {5, 5, 5}},
            {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}}};
@@ -878,26 +878,28 @@ TEST(VertexUpdateEq4Eq5Eq6, NormalMoveSquaresReadTheMoveAlongTheFittedNormalOnly
   const fps::Tangential_weights weights{0.5, 0, nullptr};
   const fps::Displacement_limit limit{fps::Anchors{flat.positions.data(), fps::Vec3{}}, 10.0, nullptr};
   std::vector<fps::Vec3> moved;
-  std::vector<double> squares;
+  fps::Normal_moves moves;
   fps::fit_vertices_to_targets<CGAL::Sequential_tag>(flat.triangles, flat.positions, is_fixed, vertex_faces, geometry,
-                                                    targets, moved, weights, limit, &squares);
-  ASSERT_EQ(squares.size(), flat.positions.size());
+                                                    targets, moved, weights, limit, &moves);
+  double up_squares = 0, move_squares = 0;
   for(std::size_t v : {0, 1, 2, 3})
   {
     const double up = moved[v].z - flat.positions[v].z;
-    EXPECT_NEAR(squares[v], up * up, 1e-15) << v;
     EXPECT_GT(up * up, 0.01) << v;
+    up_squares += up * up;
+    move_squares += fps::squared_length(moved[v] - flat.positions[v]);
   }
-  // vertex 1 also moved sideways (towards its faces' centroids), which the square leaves out
-  const fps::Vec3 move1 = moved[1] - flat.positions[1];
-  EXPECT_GT(fps::squared_length(move1), squares[1] + 1e-4);
-  EXPECT_EQ(squares[4], 0.0); // fixed
-  EXPECT_EQ(squares[5], 0.0); // no face
-  // without a limit there is no anchor to measure from: the squares stay as they were
-  std::vector<double> untouched(flat.positions.size(), -1.0);
+  EXPECT_EQ(moved[5].z, 5.0); // no face: free, but it stays
+  EXPECT_EQ(moves.free_vertices, 5.0); // vertex 4 is fixed
+  EXPECT_NEAR(moves.sum_of_squares, up_squares, 1e-15);
+  EXPECT_NEAR(moves.rms(), std::sqrt(up_squares / 5), 1e-15);
+  EXPECT_GT(move_squares, up_squares + 1e-4); // the sideways moves, left out
+  // without a limit there is no anchor to measure from: nothing is written
+  fps::Normal_moves untouched{-1.0, -1.0};
   fps::fit_vertices_to_targets<CGAL::Sequential_tag>(flat.triangles, flat.positions, is_fixed, vertex_faces, geometry,
                                                     targets, moved, weights, fps::Displacement_limit{}, &untouched);
-  EXPECT_EQ(untouched, std::vector<double>(flat.positions.size(), -1.0));
+  EXPECT_EQ(untouched.sum_of_squares, -1.0);
+  EXPECT_EQ(fps::Normal_moves{}.rms(), 0.0);
 }
 
 // The clean cube corner: three mutually orthogonal planes, so two face normals are either

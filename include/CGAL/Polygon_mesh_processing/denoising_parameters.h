@@ -61,7 +61,7 @@ struct Feature_preserving_smoothing_result
   double range_sigma = 0;      ///< the bilateral filter's normal-difference sigma (given or automatic)
   double noise_level = 0;      ///< the estimated noise level of the input, a length (0 when `displacement_bound` was given)
   double displacement_bound = 0; ///< the largest distance a vertex was allowed to move (given or automatic)
-  double rms_displacement_bound = 0; ///< the largest root mean square distance of the vertices from their input positions (given or automatic)
+  double rms_displacement_bound = 0; ///< the largest root mean square distance of the vertices from their input positions (given), or of their moves along the normals (automatic)
   /// faces of the input folded against their neighbours (counted when `fold_untangling` > 0)
   std::size_t folded_faces = 0;
   /// the noise level estimated on the result, which the residual-noise correction took for

@@ -43,48 +43,40 @@ void parallel_for(std::size_t n, const Chunk& chunk)
   chunk(std::size_t(0), n);
 }
 
-// The largest of `chunk_max(begin, end)` over disjoint sub-ranges covering [0, n), and
-// `lowest` for n = 0: in parallel with TBB for `Parallel_tag`, as one call otherwise.
-// A maximum does not depend on the order it is taken in, so neither does the result.
-template <typename ConcurrencyTag, typename ChunkMax>
-double parallel_max(std::size_t n, double lowest, const ChunkMax& chunk_max)
+// `block_value(begin, end)` of every fixed block of `fixed_block_size` indices of [0, n)
+// (the last one shorter), in block order, computed in parallel with TBB for
+// `Parallel_tag`: a reduction over them in that order does not depend on the threads.
+constexpr std::size_t fixed_block_size = 4096;
+
+template <typename ConcurrencyTag, typename Value, typename BlockValue>
+std::vector<Value> values_of_fixed_blocks(std::size_t n, const BlockValue& block_value)
 {
-  if(n == 0)
-    return lowest;
-#ifdef CGAL_LINKED_WITH_TBB
-  if constexpr(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
-    return tbb::parallel_reduce(
-      tbb::blocked_range<std::size_t>(0, n, 1024), lowest,
-      [&](const tbb::blocked_range<std::size_t>& r, double so_far) {
-        return (std::max)(so_far, chunk_max(r.begin(), r.end()));
-      },
-      [](double a, double b) { return (std::max)(a, b); });
-#endif
-  return (std::max)(lowest, chunk_max(std::size_t(0), n));
+  const std::size_t blocks = (n + fixed_block_size - 1) / fixed_block_size;
+  std::vector<Value> values(blocks);
+  parallel_for<ConcurrencyTag>(blocks, [&](std::size_t first, std::size_t last) {
+    for(std::size_t b = first; b < last; ++b)
+      values[b] = block_value(b * fixed_block_size, (std::min)(n, (b + 1) * fixed_block_size));
+  });
+  return values;
 }
 
 // The sums over i in [0, n) of the N values `term(i)` (a std::array<double, N>), taken in
-// fixed blocks of 4096 indices that are added in block order, in parallel with TBB for
-// `Parallel_tag`: the result does not depend on the threads.
+// fixed blocks (values_of_fixed_blocks()) that are added in block order: the result does
+// not depend on the threads.
 template <typename ConcurrencyTag, std::size_t N, typename Term>
 std::array<double, N> block_sums(std::size_t n, const Term& term)
 {
-  constexpr std::size_t block = 4096;
-  const std::size_t blocks = (n + block - 1) / block;
-  std::vector<std::array<double, N>> partial(blocks);
-  parallel_for<ConcurrencyTag>(blocks, [&](std::size_t first, std::size_t last) {
-    for(std::size_t b = first; b < last; ++b)
-    {
+  const std::vector<std::array<double, N>> partial =
+    values_of_fixed_blocks<ConcurrencyTag, std::array<double, N>>(n, [&](std::size_t first, std::size_t last) {
       std::array<double, N> sums{};
-      for(std::size_t i = b * block; i < (std::min)(n, (b + 1) * block); ++i)
+      for(std::size_t i = first; i < last; ++i)
       {
         const std::array<double, N> t = term(i);
         for(std::size_t k = 0; k < N; ++k)
           sums[k] += t[k];
       }
-      partial[b] = sums;
-    }
-  });
+      return sums;
+    });
   std::array<double, N> total{};
   for(const std::array<double, N>& sums : partial)
     for(std::size_t k = 0; k < N; ++k)

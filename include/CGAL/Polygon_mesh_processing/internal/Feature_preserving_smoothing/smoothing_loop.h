@@ -82,8 +82,6 @@ struct Iteration_buffers
   std::vector<unsigned char> folded;  // per face, whether it is folded (fold untangling)
   std::vector<Untangling_move> untangling_moves; // per vertex, the sum of its untangling moves, which
                                                  // the bounds leave out (from the first folded face on)
-  std::vector<double> normal_move_squares; // per vertex, its squared displacement along its fitted normal
-                                          // (the automatic root mean square bound's measure)
 
   // Frees what only the iterations use, so that the residual-noise correction after
   // them (its estimate's own arrays) does not raise the peak memory.
@@ -92,7 +90,6 @@ struct Iteration_buffers
     std::vector<Vec3>().swap(targets);
     std::vector<Vec3>().swap(new_positions);
     std::vector<unsigned char>().swap(folded);
-    std::vector<double>().swap(normal_move_squares);
     guidance = Guidance_buffers{};
   }
 };
@@ -383,10 +380,9 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
                                      untangle ? &buffers.folded : nullptr};
     // the automatic bound is the noise estimate's, which reads along the normals: the
     // moves are measured along the vertices' fitted normals against it
-    std::vector<double>* normal_move_squares =
-      automatic_bound && limit.anchors.points && std::isfinite(outcome.rms_displacement_bound)
-        ? &buffers.normal_move_squares
-        : nullptr;
+    const bool along_normals =
+      automatic_bound && limit.anchors.points && std::isfinite(outcome.rms_displacement_bound);
+    Normal_moves normal_moves;
     double largest_move = 0;
     for(unsigned int step = 0; step < settings.vertex_steps; ++step)
     {
@@ -394,16 +390,15 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
         compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry, false);
       largest_move = fit_vertices_to_targets<ConcurrencyTag>(wm.triangles, wm.positions, wm.is_fixed, wm.vertex_faces,
                                                              geometry, buffers.targets, buffers.new_positions, weights,
-                                                             limit, normal_move_squares);
+                                                             limit, along_normals ? &normal_moves : nullptr);
       wm.positions.swap(buffers.new_positions);
     }
     outcome.iterations = it + 1;
     if(std::isfinite(outcome.rms_displacement_bound))
     {
-      const double rms =
-        normal_move_squares
-          ? rms_over_free_vertices(wm.is_fixed, [&](std::size_t v) { return (*normal_move_squares)[v]; })
-          : rms_displacement(wm.positions, anchors, buffers.untangling_moves, wm.is_fixed);
+      const double rms = along_normals
+                           ? normal_moves.rms()
+                           : rms_displacement(wm.positions, anchors, buffers.untangling_moves, wm.is_fixed);
       if(rms > outcome.rms_displacement_bound)
       {
         const double factor = outcome.rms_displacement_bound / rms;

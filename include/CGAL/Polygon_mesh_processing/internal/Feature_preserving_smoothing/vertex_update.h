@@ -130,55 +130,86 @@ inline Vec3 within_bound(const Vec3& p, const Vec3& anchor, double bound)
   return squared > bound * bound ? anchor + (bound / std::sqrt(squared)) * d : p;
 }
 
+// The moves of a vertex update along the vertices' fitted normals (fitted_position()),
+// from the points a Displacement_limit measures from (the anchors plus the untangling
+// sums): the automatic root mean square bound's measure (doc/algorithm.md, "Along the
+// normals").
+struct Normal_moves
+{
+  double sum_of_squares = 0; // over the free vertices
+  double free_vertices = 0;
+
+  // The root mean square of the moves, 0 without a free vertex.
+  double rms() const { return free_vertices > 0 ? std::sqrt(sum_of_squares / free_vertices) : 0.0; }
+};
+
+// What one block of vertices of a vertex update gives: its largest squared move and its
+// part of the Normal_moves.
+struct Block_moves
+{
+  double largest_squared_move = 0;
+  Normal_moves normal_moves;
+};
+
 // One Jacobi step of the vertex update: every new position from the old ones, with the
 // tangential relaxation of `weights`, held within `limit`. Fixed vertices keep
 // their position. The areas of `geometry` are those of `positions`. With a limit and
-// `normal_move_squares` given, the square of every vertex's displacement from the point
-// the limit measures from (its anchor plus its untangling sum), along its fitted normal
-// (fitted_position()), goes into `(*normal_move_squares)[v]` (0 for a fixed vertex).
-// Returns the largest distance a vertex moved.
+// `normal_moves` given, the squares of the free vertices' moves along their fitted
+// normals go into `*normal_moves`, summed in fixed blocks of vertices added in order (the
+// same on any number of threads). Returns the largest distance a vertex moved.
 template <typename ConcurrencyTag>
 double fit_vertices_to_targets(const std::vector<Triangle>& triangles, const std::vector<Vec3>& positions,
                                const std::vector<unsigned char>& is_fixed,
                                const Compressed_rows& vertex_faces, const Face_geometry& geometry,
                                const std::vector<Vec3>& targets, std::vector<Vec3>& new_positions,
                                const Tangential_weights& weights = {}, const Displacement_limit& limit = {},
-                               std::vector<double>* normal_move_squares = nullptr)
+                               Normal_moves* normal_moves = nullptr)
 {
   new_positions.resize(positions.size());
-  if(normal_move_squares)
-    normal_move_squares->resize(positions.size());
-  const double largest_squared_move = parallel_max<ConcurrencyTag>(positions.size(), 0.0, [&](std::size_t first,
-                                                                                               std::size_t last) {
-    double largest = 0.0;
-    for(std::size_t v = first; v < last; ++v)
-    {
-      Untangling_move* untangled = limit.untangling_moves && !is_fixed[v] ? &(*limit.untangling_moves)[v] : nullptr;
-      Vec3 untangling_move, normal;
-      new_positions[v] = is_fixed[v] ? positions[v]
-                                     : fitted_position(positions[v], vertex_faces.row(v), triangles, positions,
-                                                       geometry, targets, weights,
-                                                       untangled ? &untangling_move : nullptr,
-                                                       normal_move_squares ? &normal : nullptr);
-      if(limit.anchors.points)
+  const bool measure = normal_moves && limit.anchors.points;
+  const std::vector<Block_moves> blocks = values_of_fixed_blocks<ConcurrencyTag, Block_moves>(
+    positions.size(), [&](std::size_t first, std::size_t last) {
+      Block_moves block;
+      for(std::size_t v = first; v < last; ++v)
       {
-        Vec3 anchor = limit.anchors[v];
-        if(untangled)
+        Untangling_move* untangled = limit.untangling_moves && !is_fixed[v] ? &(*limit.untangling_moves)[v] : nullptr;
+        Vec3 untangling_move, normal;
+        new_positions[v] = is_fixed[v] ? positions[v]
+                                       : fitted_position(positions[v], vertex_faces.row(v), triangles, positions,
+                                                         geometry, targets, weights,
+                                                         untangled ? &untangling_move : nullptr,
+                                                         measure ? &normal : nullptr);
+        if(limit.anchors.points)
         {
-          *untangled = Untangling_move::of(within_bound(untangled->vec() + untangling_move, Vec3{}, limit.bound));
-          anchor += untangled->vec();
+          Vec3 anchor = limit.anchors[v];
+          if(untangled)
+          {
+            *untangled = Untangling_move::of(within_bound(untangled->vec() + untangling_move, Vec3{}, limit.bound));
+            anchor += untangled->vec();
+          }
+          new_positions[v] = within_bound(new_positions[v], anchor, limit.bound);
+          if(measure && !is_fixed[v])
+          {
+            const double along = dot(normal, new_positions[v] - anchor);
+            block.normal_moves.sum_of_squares += along * along;
+            block.normal_moves.free_vertices += 1;
+          }
         }
-        new_positions[v] = within_bound(new_positions[v], anchor, limit.bound);
-        if(normal_move_squares)
-        {
-          const double along = dot(normal, new_positions[v] - anchor);
-          (*normal_move_squares)[v] = along * along;
-        }
+        block.largest_squared_move =
+          (std::max)(block.largest_squared_move, squared_length(new_positions[v] - positions[v]));
       }
-      largest = (std::max)(largest, squared_length(new_positions[v] - positions[v]));
-    }
-    return largest;
-  });
+      return block;
+    });
+  double largest_squared_move = 0;
+  Normal_moves sums;
+  for(const Block_moves& block : blocks)
+  {
+    largest_squared_move = (std::max)(largest_squared_move, block.largest_squared_move);
+    sums.sum_of_squares += block.normal_moves.sum_of_squares;
+    sums.free_vertices += block.normal_moves.free_vertices;
+  }
+  if(measure)
+    *normal_moves = sums;
   return std::sqrt(largest_squared_move);
 }
 
