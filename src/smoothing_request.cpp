@@ -53,6 +53,7 @@ auto named_parameters(const Smoothing_request& r)
     .residual_correlation_stop(r.correlation_stop)
     .curved_surface_sigma_factor(r.curved_surface_sigma_factor)
     .curved_surface_low_pass(r.curved_surface_low_pass)
+    .rms_bound_along_normals(r.rms_bound_along_normals)
     .callback(r.callback);
 }
 

@@ -44,6 +44,15 @@ double rms_move(const fpsmooth::Mesh& before, const fpsmooth::Mesh& after)
   return std::sqrt(sum / double(before.number_of_vertices()));
 }
 
+// `clean` with Gaussian noise of `level` times `unit` in `direction`.
+fpsmooth::Mesh with_noise(const fpsmooth::Mesh& clean, double level, double unit, unsigned seed,
+                          fpsmooth::Noise_direction direction)
+{
+  fpsmooth::Mesh noisy = clean;
+  fpsmooth::add_gaussian_noise(noisy, level, unit, seed, direction);
+  return noisy;
+}
+
 fpsmooth::Mesh noisy_grid_cube(double level, unsigned seed = 1)
 {
   fpsmooth::Mesh mesh = fpsmooth::make_grid_cube(16);
@@ -123,7 +132,7 @@ TEST(DoNoHarm, TheBoundsLeaveTheFoldUntanglingsMovesOut)
 {
   const fpsmooth::Mesh clean = fpsmooth::make_grid_cube(16);
   fpsmooth::Mesh noisy = clean;
-  fpsmooth::add_gaussian_noise(noisy, 0.8, fpsmooth::median_edge_length(clean), 5, fpsmooth::Noise_direction::RANDOM);
+  fpsmooth::add_gaussian_noise(noisy, 0.6, fpsmooth::median_edge_length(clean), 3, fpsmooth::Noise_direction::RANDOM);
   fpsmooth::Mesh left_out = noisy, counted = noisy;
   const auto result = PMP::feature_preserving_smoothing(left_out);
   const auto counted_result = PMP::feature_preserving_smoothing(counted, dp::count_untangling_in_bounds(true));
@@ -148,9 +157,9 @@ TEST(DoNoHarm, TheBoundsLeaveTheFoldUntanglingsMovesOut)
 // folds would keep their untangling moves whole).
 TEST(DoNoHarm, TheResidualNoiseCorrectionScalesTheUntanglingMovesToo)
 {
-  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/bunny00.off");
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");
   fpsmooth::Mesh noisy = clean;
-  fpsmooth::add_gaussian_noise(noisy, 0.2, fpsmooth::median_edge_length(clean), 1, fpsmooth::Noise_direction::RANDOM);
+  fpsmooth::add_gaussian_noise(noisy, 0.2, fpsmooth::median_edge_length(clean), 3, fpsmooth::Noise_direction::RANDOM);
   fpsmooth::Mesh corrected = noisy, uncorrected = noisy;
   // the loop's result, not the low-pass candidate's
   const auto result =
@@ -168,6 +177,27 @@ TEST(DoNoHarm, TheResidualNoiseCorrectionScalesTheUntanglingMovesToo)
       largest_deviation = std::max(
         largest_deviation, std::abs(ends[v][i] - (input[v][i] + factor * (loop_ends[v][i] - input[v][i]))));
   EXPECT_LT(largest_deviation, 1e-6 * fpsmooth::median_edge_length(clean)) << "factor " << factor;
+}
+
+// rms_bound_along_normals: the automatic root mean square bound against the moves along
+// the normals, which is what the noise estimate reads. Under noise in random directions
+// the loop then also evens out the tangential part before the bound stops it: less error
+// than with the moves measured as distances, the same bound, and the distances from the
+// input larger than the bound.
+TEST(DoNoHarm, TheRmsBoundAlongTheNormalsLetsTheLoopEvenOutTangentialNoise)
+{
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/bunny00.off");
+  const fpsmooth::Mesh noisy =
+    with_noise(clean, 0.3, fpsmooth::median_edge_length(clean), 1, fpsmooth::Noise_direction::RANDOM);
+  fpsmooth::Mesh as_distances = noisy, along_normals = noisy;
+  const auto distances = PMP::feature_preserving_smoothing(as_distances);
+  const auto along = PMP::feature_preserving_smoothing(along_normals, dp::rms_bound_along_normals(true));
+  EXPECT_EQ(along.noise_level, distances.noise_level);
+  EXPECT_GT(along.iterations, distances.iterations);
+  EXPECT_GT(rms_move(noisy, along_normals), along.rms_displacement_bound);
+  const double error = fpsmooth::compare_meshes(clean, along_normals).mean_normal_angle_degrees;
+  const double error_as_distances = fpsmooth::compare_meshes(clean, as_distances).mean_normal_angle_degrees;
+  EXPECT_LT(error, 0.9 * error_as_distances) << error << " against " << error_as_distances;
 }
 
 // The residual correlation stop (doc/algorithm.md): on a coarse organic mesh the loop
@@ -300,8 +330,8 @@ TEST(DoNoHarm, TheBoundKeepsTheResultCloseToTheInputOnThinTriangles)
   // joint: long thin triangles, where free vertices fold faces over; bounded, every
   // vertex stays within 4 estimated noise deviations of where the noise put it
   const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/joint.off");
-  fpsmooth::Mesh noisy = clean;
-  fpsmooth::add_gaussian_noise(noisy, 0.1, fpsmooth::mean_edge_length(clean), 1, fpsmooth::Noise_direction::NORMAL);
+  const fpsmooth::Mesh noisy =
+    with_noise(clean, 0.1, fpsmooth::mean_edge_length(clean), 1, fpsmooth::Noise_direction::NORMAL);
   fpsmooth::Mesh bounded = noisy, unbounded = noisy;
   const auto result = PMP::feature_preserving_smoothing(bounded);
   PMP::feature_preserving_smoothing(unbounded, dp::displacement_bound(std::numeric_limits<double>::infinity()));

@@ -22,7 +22,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
            vertex_steps=None, tolerance=None, constrained=None, sharp_angle=None, faces=None, threads=1,
            spatial_sigma=None, range_sigma=None, displacement_bound=None, rms_displacement_bound=None,
            untangle=None, noise_corrections=None, surface_reading=None, count_untangling_in_bounds=None,
-           correlation_stop=None, curved_sigma_factor=None, low_pass=None):
+           correlation_stop=None, curved_sigma_factor=None, low_pass=None, rms_along_normals=None):
     """Smooth a triangle mesh, keeping its sharp edges and corners.
 
     Filters the face normals over 1-ring face neighbourhoods and moves the vertices to fit
@@ -93,6 +93,9 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
     low_pass : bool, whether that rerun weighs the low-pass filter (Taubin's lambda|mu, its
         steps chosen by generalised cross-validation) against its own result and returns
         the one that scores better (default True)
+    rms_along_normals : bool, whether the automatic root mean square bound measures the
+        vertices' moves along their normals, as the noise estimate reads the noise (less
+        error under noise in random directions; clean open patches move more; default False)
 
     Returns
     -------
@@ -105,7 +108,8 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
                    rms_displacement_bound=rms_displacement_bound, untangle=untangle,
                    noise_corrections=noise_corrections, surface_reading=surface_reading,
                    count_untangling_in_bounds=count_untangling_in_bounds, correlation_stop=correlation_stop,
-                   curved_sigma_factor=curved_sigma_factor, low_pass=low_pass)
+                   curved_sigma_factor=curved_sigma_factor, low_pass=low_pass,
+                   rms_along_normals=rms_along_normals)
 
 
 def feature_measure(V, F):

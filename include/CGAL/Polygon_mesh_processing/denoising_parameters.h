@@ -61,7 +61,7 @@ struct Feature_preserving_smoothing_result
   double range_sigma = 0;      ///< the bilateral filter's normal-difference sigma (given or automatic)
   double noise_level = 0;      ///< the estimated noise level of the input, a length (0 when `displacement_bound` was given)
   double displacement_bound = 0; ///< the largest distance a vertex was allowed to move (given or automatic)
-  double rms_displacement_bound = 0; ///< the largest root mean square distance of the vertices from their input positions (given), or of their moves along the normals (automatic)
+  double rms_displacement_bound = 0; ///< the largest root mean square distance of the vertices from their input positions, given or automatic (with `rms_bound_along_normals`, automatic: of their moves along the normals)
   /// faces of the input folded against their neighbours (counted when `fold_untangling` > 0)
   std::size_t folded_faces = 0;
   /// the noise level estimated on the result, which the residual-noise correction took for
@@ -120,6 +120,8 @@ enum residual_correlation_stop_t { residual_correlation_stop /**< the tag's only
 enum curved_surface_sigma_factor_t { curved_surface_sigma_factor /**< the tag's only value */ };
 /// tag of the named parameter `curved_surface_low_pass`
 enum curved_surface_low_pass_t { curved_surface_low_pass /**< the tag's only value */ };
+/// tag of the named parameter `rms_bound_along_normals`
+enum rms_bound_along_normals_t { rms_bound_along_normals /**< the tag's only value */ };
 /// tag of the named parameter `displacement_bound`
 enum displacement_bound_t { displacement_bound /**< the tag's only value */ };
 /// tag of the named parameter `rms_displacement_bound`
@@ -154,6 +156,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
   X(CGAL::Polygon_mesh_processing::denoising_np::residual_correlation_stop_t, residual_correlation_stop) \
   X(CGAL::Polygon_mesh_processing::denoising_np::curved_surface_sigma_factor_t, curved_surface_sigma_factor) \
   X(CGAL::Polygon_mesh_processing::denoising_np::curved_surface_low_pass_t, curved_surface_low_pass) \
+  X(CGAL::Polygon_mesh_processing::denoising_np::rms_bound_along_normals_t, rms_bound_along_normals) \
   X(CGAL::Polygon_mesh_processing::denoising_np::face_feature_measure_map_t,             \
     face_feature_measure_map)
 
@@ -179,7 +182,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 /// `convergence_tolerance()`, `normal_filter_iterations()`, `spatial_sigma()`,
 /// `range_sigma()`, `tangential_smoothing()`, `fold_untangling()`, `displacement_bound()`,
 /// `rms_displacement_bound()`, `count_untangling_in_bounds()`, `residual_noise_correction()`, `clean_surface_reading_factor()`,
-/// `residual_correlation_stop()`, `curved_surface_sigma_factor()`, `curved_surface_low_pass()` and
+/// `residual_correlation_stop()`, `curved_surface_sigma_factor()`, `curved_surface_low_pass()`, `rms_bound_along_normals()` and
 /// `face_feature_measure_map()`, and CGAL's
 /// `number_of_iterations()`, `vertex_point_map()`, `geom_traits()`,
 /// `vertex_is_constrained_map()`, `edge_is_constrained_map()`, `face_index_map()`,

@@ -46,9 +46,8 @@ namespace Polygon_mesh_processing {
 /// 2011 and the guided filter of Zhang et al. 2015 among them, are chosen with `normal_filter`.
 /// No vertex moves farther from its input position than `displacement_bound`, by default
 /// four times the noise level estimated from the input, and the loop stops once the root
-/// mean square of the vertices' moves from their input positions reaches
-/// `rms_displacement_bound`, by default 1.5 times that level, the moves then measured along
-/// the vertex normals as the estimate reads the noise: a mesh without noise comes
+/// mean square distance of the vertices from their input positions reaches
+/// `rms_displacement_bound`, by default 1.5 times that level: a mesh without noise comes
 /// back as it went in (with `iterations` 0), a noisy one is smoothed only as far as its
 /// noise explains, that level corrected afterwards by what the estimate still reads on
 /// the result (`residual_noise_correction`); the loop also stops once what it took away stops
@@ -154,13 +153,9 @@ namespace Polygon_mesh_processing {
 ///                           result is not moved farther from the input than its noise explains)}
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{automatic: 1.5 times the estimated noise level, when `displacement_bound` is
-///                       automatic too, and then measured along the normals (the estimate reads the
-///                       noise along them; the tangential part of noise in random directions, which
-///                       the loop also evens out, moves no vertex off the surface): each vertex's move
-///                       along the area-weighted mean of its faces' filtered normals in the loop, along
-///                       the result's vertex normals in the residual-noise correction; none when
-///                       `displacement_bound` is given and this is not;
-///                       `std::numeric_limits<double>::infinity()`: none}
+///                       automatic too (against the moves along the normals with
+///                       `rms_bound_along_normals`); none when `displacement_bound` is given and this
+///                       is not; `std::numeric_limits<double>::infinity()`: none}
 ///     \cgalParamExtra{the per-iteration cost is one pass over the vertices}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{count_untangling_in_bounds}
@@ -240,6 +235,19 @@ namespace Polygon_mesh_processing {
 ///                       rerun ran}
 ///     \cgalParamExtra{costs one more run of the rerun (its response to the probe) and the filter's steps,
 ///                     each two umbrella passes over the vertices for the positions and two for the probe}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{rms_bound_along_normals}
+///     \cgalParamDescription{whether the automatic root mean square bound measures the moves along the
+///                           normals instead of as distances: each free vertex's move from its input
+///                           position (less its untangling sum) along the area-weighted mean of its faces'
+///                           filtered normals in the loop, along the result's vertex normals in the
+///                           residual-noise correction. The noise estimate the bound comes from reads the
+///                           noise along the normals, and the tangential part of noise in random
+///                           directions, which the loop also evens out, moves no vertex off a closed surface}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`false` (doc/results.md, "The root mean square bound along the normals": in random
+///                       directions 7% less error, but clean open patches move more); only with the
+///                       automatic bounds}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_update_iterations}
 ///     \cgalParamDescription{Jacobi vertex-update steps per normal-filter pass, with the same target normals}

@@ -49,6 +49,11 @@ constexpr double default_curved_surface_sigma_factor = 2.0;
 // result by the generalised cross-validation (doc/algorithm.md, "The low-pass candidate").
 constexpr bool default_curved_surface_low_pass = true;
 
+// Whether the default call measures the moves along the vertex normals against the
+// automatic root mean square bound (doc/algorithm.md, "Along the normals": not yet, as it
+// moves clean open patches more).
+constexpr bool default_rms_bound_along_normals = false;
+
 // Whether the displacement bounds of the default call count the fold untangling's
 // moves (doc/algorithm.md, "Fold untangling": they are left out, up to the vertex bound).
 constexpr bool default_count_untangling_in_bounds = false;
@@ -88,6 +93,8 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
                                                      default_curved_surface_sigma_factor);
   settings.curved_surface_low_pass = parameter_or(get_parameter(np, denoising_np::curved_surface_low_pass),
                                                   default_curved_surface_low_pass);
+  settings.rms_bound_along_normals = parameter_or(get_parameter(np, denoising_np::rms_bound_along_normals),
+                                                  default_rms_bound_along_normals);
   settings.tolerance = parameter_or(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
   settings.want_measures =
     !parameters::is_default_parameter<NamedParameters, denoising_np::face_feature_measure_map_t>::value;

@@ -47,6 +47,7 @@ struct Smoothing_settings
                                                                      // loop (infinity: none)
   double curved_surface_sigma_factor = 1;  // sigma multiple of the curved-surface rerun (1: no rerun)
   bool curved_surface_low_pass = false;     // the rerun weighs the low-pass filter against its result
+  bool rms_bound_along_normals = false;     // the automatic rms bound measures the moves along the normals
   double tolerance = 0;                     // relative to the mean edge length; 0: run every iteration
   bool want_measures = false;
   std::function<bool(double)> callback; // told the fraction done after each iteration; false stops
@@ -263,13 +264,14 @@ void filter_normals(const Smoothing_settings& settings, const std::vector<Triang
 // estimator reads on the clean surface (the curvature of a coarse mesh); on the result,
 // whose noise is gone, the estimate e1 reads only that. The two add in quadrature, so the
 // noise is sqrt(e0^2 - e1^2): the bound becomes the factor times that, and the result's
-// displacements from `anchors` are scaled onto it when farther, measured along the
-// vertex normals of the result, as the loop measures them against the automatic bound. The loop flattens the
-// clean surface too, so the result reads less of it than the clean surface would: the
-// clean surface's reading is taken as `reading_factor` x e1. `rounds` times, each
-// reading the result the one before left. Records e1 of the last round and the bound.
+// displacements from `anchors` are scaled onto it when farther (measured along the
+// vertex normals of the result when `along_normals`, as the loop then measures them).
+// The loop flattens the clean surface too, so the result reads less of it than the clean
+// surface would: the clean surface's reading is taken as `reading_factor` x e1. `rounds`
+// times, each reading the result the one before left. Records e1 of the last round and
+// the bound.
 template <typename ConcurrencyTag>
-void correct_for_residual_noise(unsigned int rounds, double reading_factor, Working_arrays& wm,
+void correct_for_residual_noise(unsigned int rounds, double reading_factor, bool along_normals, Working_arrays& wm,
                                 const Compressed_rows& neighbors, const Anchors& anchors,
                                 Iteration_buffers& buffers, Feature_preserving_smoothing_result& outcome)
 {
@@ -284,9 +286,11 @@ void correct_for_residual_noise(unsigned int rounds, double reading_factor, Work
     outcome.rms_displacement_bound = (std::min)(
       outcome.rms_displacement_bound,
       automatic_rms_displacement_bound_factor * std::sqrt((std::max)(0.0, e0 * e0 - surface_reading * surface_reading)));
-    const double rms = rms_normal_displacement(
-      wm.positions, anchors, buffers.untangling_moves,
-      vertex_normals<ConcurrencyTag>(wm.triangles, wm.vertex_faces, wm.positions), wm.is_fixed);
+    const double rms =
+      along_normals ? rms_normal_displacement(wm.positions, anchors, buffers.untangling_moves,
+                                              vertex_normals<ConcurrencyTag>(wm.triangles, wm.vertex_faces, wm.positions),
+                                              wm.is_fixed)
+                    : rms_displacement(wm.positions, anchors, buffers.untangling_moves, wm.is_fixed);
     if(!(rms > outcome.rms_displacement_bound))
       break;
     scale_displacements_and_untangling_moves<ConcurrencyTag>(wm.positions, anchors, buffers.untangling_moves,
@@ -378,10 +382,10 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
     }
     const Tangential_weights weights{settings.tangential, settings.fold_untangling,
                                      untangle ? &buffers.folded : nullptr};
-    // the automatic bound is the noise estimate's, which reads along the normals: the
-    // moves are measured along the vertices' fitted normals against it
-    const bool along_normals =
-      automatic_bound && limit.anchors.points && std::isfinite(outcome.rms_displacement_bound);
+    // the automatic bound is the noise estimate's, which reads along the normals: with
+    // rms_bound_along_normals the moves are measured along the vertices' fitted normals
+    const bool along_normals = settings.rms_bound_along_normals && automatic_bound && limit.anchors.points &&
+                               std::isfinite(outcome.rms_displacement_bound);
     Normal_moves normal_moves;
     double largest_move = 0;
     for(unsigned int step = 0; step < settings.vertex_steps; ++step)
@@ -421,8 +425,9 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
   }
   buffers.release_iteration_arrays();
   if(automatic_bound && outcome.iterations > 0 && outcome.noise_level > 0.0)
-    correct_for_residual_noise<ConcurrencyTag>(settings.noise_corrections, settings.clean_surface_reading, wm,
-                                               neighbors, anchors, buffers, outcome);
+    correct_for_residual_noise<ConcurrencyTag>(settings.noise_corrections, settings.clean_surface_reading,
+                                               settings.rms_bound_along_normals, wm, neighbors, anchors, buffers,
+                                               outcome);
   return outcome;
 }
 
