@@ -23,11 +23,12 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Feature_preserving_smoothing {
 
-// Calls `chunk(begin, end)` over disjoint sub-ranges covering [0, n): in parallel with
-// TBB for `Parallel_tag`, as one call otherwise. Every caller writes only the elements
-// of its own sub-range, so the result does not depend on the split.
+// Calls `chunk(begin, end)` over disjoint sub-ranges covering [0, n), none shorter than
+// `grain` unless [0, n) is: in parallel with TBB for `Parallel_tag`, as one call
+// otherwise. Every caller writes only the elements of its own sub-range, so the result
+// does not depend on the split.
 template <typename ConcurrencyTag, typename Chunk>
-void parallel_for(std::size_t n, const Chunk& chunk)
+void parallel_for(std::size_t n, const Chunk& chunk, std::size_t grain = 1024)
 {
 #ifndef CGAL_LINKED_WITH_TBB
   static_assert(!std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value,
@@ -35,7 +36,7 @@ void parallel_for(std::size_t n, const Chunk& chunk)
 #else
   if constexpr(std::is_convertible<ConcurrencyTag, CGAL::Parallel_tag>::value)
   {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1024),
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain),
                       [&](const tbb::blocked_range<std::size_t>& r) { chunk(r.begin(), r.end()); });
     return;
   }
@@ -45,7 +46,8 @@ void parallel_for(std::size_t n, const Chunk& chunk)
 
 // `block_value(begin, end)` of every fixed block of `fixed_block_size` indices of [0, n)
 // (the last one shorter), in block order, computed in parallel with TBB for
-// `Parallel_tag`: a reduction over them in that order does not depend on the threads.
+// `Parallel_tag` a block at a time: a reduction over them in that order does not depend
+// on the threads.
 constexpr std::size_t fixed_block_size = 4096;
 
 template <typename ConcurrencyTag, typename Value, typename BlockValue>
@@ -53,10 +55,13 @@ std::vector<Value> values_of_fixed_blocks(std::size_t n, const BlockValue& block
 {
   const std::size_t blocks = (n + fixed_block_size - 1) / fixed_block_size;
   std::vector<Value> values(blocks);
-  parallel_for<ConcurrencyTag>(blocks, [&](std::size_t first, std::size_t last) {
-    for(std::size_t b = first; b < last; ++b)
-      values[b] = block_value(b * fixed_block_size, (std::min)(n, (b + 1) * fixed_block_size));
-  });
+  parallel_for<ConcurrencyTag>(
+    blocks,
+    [&](std::size_t first, std::size_t last) {
+      for(std::size_t b = first; b < last; ++b)
+        values[b] = block_value(b * fixed_block_size, (std::min)(n, (b + 1) * fixed_block_size));
+    },
+    1);
   return values;
 }
 
