@@ -860,11 +860,34 @@ TEST(VertexUpdateEq4Eq5Eq6, DegenerateFacesTakeNoPart)
     EXPECT_TRUE(std::isfinite(mesh.point(v).z()));
 }
 
+// The vertices on a border (border_vertices()): those on an edge of one face only. The
+// rim of an open fan, not its centre; none of a closed tetrahedron; the three pages of a
+// book bound along one edge: the spine's two ends are on their pages' free edges, the
+// spine itself (three faces) is no border.
+TEST(VertexUpdateEq4Eq5Eq6, BorderVerticesAreThoseOnAnEdgeOfOneFace)
+{
+  const Flat_soup fan(Soup{{{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}, {5, 5, 5}},
+                           {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}}});
+  const auto border_of = [](const Flat_soup& soup) {
+    return fps::border_vertices<CGAL::Sequential_tag>(
+      soup.triangles, fps::incident_faces(soup.triangles, soup.positions.size()));
+  };
+  EXPECT_EQ(border_of(fan), (std::vector<unsigned char>{1, 1, 1, 1, 1, 0})); // 0 is on the open side
+  const Flat_soup closed_fan(Soup{{{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}},
+                                  {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}}});
+  EXPECT_EQ(border_of(closed_fan), (std::vector<unsigned char>{0, 1, 1, 1, 1}));
+  EXPECT_EQ(border_of(Flat_soup(tetrahedron())), (std::vector<unsigned char>(4, 0)));
+  const Flat_soup book(Soup{{{0, 0, 0}, {0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}},
+                            {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}}});
+  EXPECT_EQ(border_of(book), (std::vector<unsigned char>(5, 1)));
+}
+
 // The automatic root mean square bound's measure (fit_vertices_to_targets(), its
 // Normal_moves): the squares of the free vertices' moves from their anchors along their
-// fitted normals, the area-weighted means of their faces' targets. With every target
-// (0, 0, 1) the rim vertices of a raised fan move up to the centroids' height and
-// sideways by the tangential relaxation: the squares read the moves up only.
+// fitted normals, the area-weighted means of their faces' targets; a border vertex's
+// whole move. With every target (0, 0, 1) the rim vertices of a raised fan move up to
+// the centroids' height and sideways by the tangential relaxation: without the border
+// the squares read the moves up only, with it the rim's whole moves.
 TEST(VertexUpdateEq4Eq5Eq6, NormalMovesReadTheMovesAlongTheFittedNormalsOnly)
 {
   Soup fan{{{0, 0, 1}, {1, 0, 0}, {0, 1.5, 0}, {-1, 0, 0}, {0, -1, 0}, {5, 5, 5}},
@@ -894,8 +917,20 @@ TEST(VertexUpdateEq4Eq5Eq6, NormalMovesReadTheMovesAlongTheFittedNormalsOnly)
   EXPECT_NEAR(moves.sum_of_squares, up_squares, 1e-15);
   EXPECT_NEAR(moves.rms(), std::sqrt(up_squares / 5), 1e-15);
   EXPECT_GT(move_squares, up_squares + 1e-4); // the sideways moves, left out
+  // a border vertex's whole move counts: here the free rim vertices 1 to 3
+  const std::vector<unsigned char> on_border = fps::border_vertices<CGAL::Sequential_tag>(flat.triangles, vertex_faces);
+  fps::Normal_moves with_border{&on_border};
+  fps::fit_vertices_to_targets<CGAL::Sequential_tag>(flat.triangles, flat.positions, is_fixed, vertex_faces, geometry,
+                                                    targets, moved, weights, limit, &with_border);
+  const double centre_up = moved[0].z - flat.positions[0].z;
+  double expected = centre_up * centre_up;
+  for(std::size_t v : {1, 2, 3})
+    expected += fps::squared_length(moved[v] - flat.positions[v]);
+  EXPECT_NEAR(with_border.sum_of_squares, expected, 1e-15);
+  EXPECT_GT(with_border.sum_of_squares, up_squares + 1e-4);
+  EXPECT_EQ(with_border.free_vertices, 5.0);
   // without a limit there is no anchor to measure from: nothing is written
-  fps::Normal_moves untouched{-1.0, -1.0};
+  fps::Normal_moves untouched{nullptr, -1.0, -1.0};
   fps::fit_vertices_to_targets<CGAL::Sequential_tag>(flat.triangles, flat.positions, is_fixed, vertex_faces, geometry,
                                                     targets, moved, weights, fps::Displacement_limit{}, &untouched);
   EXPECT_EQ(untouched.sum_of_squares, -1.0);

@@ -200,6 +200,22 @@ TEST(DoNoHarm, TheRmsBoundAlongTheNormalsLetsTheLoopEvenOutTangentialNoise)
   EXPECT_LT(error, 0.9 * error_as_distances) << error << " against " << error_as_distances;
 }
 
+// A border vertex's tangential move changes the shape, so the bound along the normals
+// counts its whole move (doc/algorithm.md, "Along the normals"). CGAL's clean patch-13
+// is a nearly flat open patch, a third of its vertices on its rim: measured along the
+// normals alone, the rim slid inwards by 1.2% of the diagonal; with the whole moves of
+// the rim the patch stays within the goal of do no harm.
+TEST(DoNoHarm, TheRmsBoundAlongTheNormalsCountsTheBorderVerticesWholeMoves)
+{
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/patch-13.off");
+  fpsmooth::Mesh mesh = clean;
+  const auto result = PMP::feature_preserving_smoothing(mesh, dp::rms_bound_along_normals(true));
+  EXPECT_GT(result.noise_level, 0.0);
+  const fpsmooth::Comparison change = fpsmooth::compare_meshes(clean, mesh);
+  EXPECT_LE(change.hausdorff_per_diagonal, 0.001);
+  EXPECT_LE(change.mean_normal_angle_degrees, 0.5);
+}
+
 // The residual correlation stop (doc/algorithm.md): on a coarse organic mesh the loop
 // stops at the first iteration whose residual correlation reaches 0, long before the root
 // mean square bound, with less error than it has when it runs on; on a regular CAD mesh,

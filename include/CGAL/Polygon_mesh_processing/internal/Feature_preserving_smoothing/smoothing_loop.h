@@ -83,6 +83,7 @@ struct Iteration_buffers
   std::vector<unsigned char> folded;  // per face, whether it is folded (fold untangling)
   std::vector<Untangling_move> untangling_moves; // per vertex, the sum of its untangling moves, which
                                                  // the bounds leave out (from the first folded face on)
+  std::vector<unsigned char> on_border; // per vertex, when the rms bound measures along the normals
 
   // Frees what only the iterations use, so that the residual-noise correction after
   // them (its estimate's own arrays) does not raise the peak memory.
@@ -142,13 +143,18 @@ double rms_over_free_vertices(const std::vector<unsigned char>& is_fixed, const 
 }
 
 // The root mean square of the free vertices' displacements from their bound_reference()
-// along the unit `normals` (one per vertex).
+// along the unit `normals` (one per vertex), the whole displacement of a vertex that
+// `on_border` flags (border_vertices()): the measure of Normal_moves.
 inline double rms_normal_displacement(const std::vector<Vec3>& positions, const Anchors& anchors,
                                       const std::vector<Untangling_move>& untangling_moves,
-                                      const std::vector<Vec3>& normals, const std::vector<unsigned char>& is_fixed)
+                                      const std::vector<Vec3>& normals, const std::vector<unsigned char>& on_border,
+                                      const std::vector<unsigned char>& is_fixed)
 {
   return rms_over_free_vertices(is_fixed, [&](std::size_t v) {
-    const double d = dot(normals[v], positions[v] - bound_reference(anchors, untangling_moves, v));
+    const Vec3 move = positions[v] - bound_reference(anchors, untangling_moves, v);
+    if(on_border[v])
+      return squared_length(move);
+    const double d = dot(normals[v], move);
     return d * d;
   });
 }
@@ -265,7 +271,8 @@ void filter_normals(const Smoothing_settings& settings, const std::vector<Triang
 // whose noise is gone, the estimate e1 reads only that. The two add in quadrature, so the
 // noise is sqrt(e0^2 - e1^2): the bound becomes the factor times that, and the result's
 // displacements from `anchors` are scaled onto it when farther (measured along the
-// vertex normals of the result when `along_normals`, as the loop then measures them).
+// vertex normals of the result when `along_normals`, a border vertex's whole move, as the
+// loop then measures them).
 // The loop flattens the clean surface too, so the result reads less of it than the clean
 // surface would: the clean surface's reading is taken as `reading_factor` x e1. `rounds`
 // times, each reading the result the one before left. Records e1 of the last round and
@@ -289,7 +296,7 @@ void correct_for_residual_noise(unsigned int rounds, double reading_factor, bool
     const double rms =
       along_normals ? rms_normal_displacement(wm.positions, anchors, buffers.untangling_moves,
                                               vertex_normals<ConcurrencyTag>(wm.triangles, wm.vertex_faces, wm.positions),
-                                              wm.is_fixed)
+                                              buffers.on_border, wm.is_fixed)
                     : rms_displacement(wm.positions, anchors, buffers.untangling_moves, wm.is_fixed);
     if(!(rms > outcome.rms_displacement_bound))
       break;
@@ -325,6 +332,8 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
   bool correlation_stop = false; // with the automatic bounds on a noisy input (known after the first estimate)
 
   Iteration_buffers buffers;
+  if(settings.rms_bound_along_normals && automatic_bound)
+    buffers.on_border = border_vertices<ConcurrencyTag>(wm.triangles, wm.vertex_faces);
   Anchors anchors; // none until a bound is known
   Displacement_limit limit; // none until the bound is known
   Face_geometry& geometry = buffers.geometry;
@@ -383,10 +392,11 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
     const Tangential_weights weights{settings.tangential, settings.fold_untangling,
                                      untangle ? &buffers.folded : nullptr};
     // the automatic bound is the noise estimate's, which reads along the normals: with
-    // rms_bound_along_normals the moves are measured along the vertices' fitted normals
+    // rms_bound_along_normals the moves are measured along the vertices' fitted normals,
+    // a border vertex's whole (its tangential move changes the shape)
     const bool along_normals = settings.rms_bound_along_normals && automatic_bound && limit.anchors.points &&
                                std::isfinite(outcome.rms_displacement_bound);
-    Normal_moves normal_moves;
+    Normal_moves normal_moves{&buffers.on_border};
     double largest_move = 0;
     for(unsigned int step = 0; step < settings.vertex_steps; ++step)
     {
@@ -506,7 +516,8 @@ void weigh_low_pass_against_rerun(Working_arrays& wm, const Compressed_rows& nei
     return;
   }
   outcome.low_pass_steps = low_pass.steps;
-  const double rms = rms_normal_displacement(wm.positions, anchors, {}, normals, wm.is_fixed);
+  const double rms = rms_normal_displacement(wm.positions, anchors, {}, normals,
+                                             border_vertices<ConcurrencyTag>(wm.triangles, wm.vertex_faces), wm.is_fixed);
   if(rms > outcome.rms_displacement_bound)
     scale_displacements<ConcurrencyTag>(wm.positions, anchors, {}, outcome.rms_displacement_bound / rms);
 }

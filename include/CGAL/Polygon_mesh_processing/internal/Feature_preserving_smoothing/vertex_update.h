@@ -132,10 +132,11 @@ inline Vec3 within_bound(const Vec3& p, const Vec3& anchor, double bound)
 
 // The moves of a vertex update along the vertices' fitted normals (fitted_position()),
 // from the points a Displacement_limit measures from (the anchors plus the untangling
-// sums): the automatic root mean square bound's measure (doc/algorithm.md, "Along the
-// normals").
+// sums), the whole move of a vertex on a border: the automatic root mean square bound's
+// measure (doc/algorithm.md, "Along the normals").
 struct Normal_moves
 {
+  const std::vector<unsigned char>* on_border = nullptr; // per vertex (border_vertices()); none if null
   double sum_of_squares = 0; // over the free vertices
   double free_vertices = 0;
 
@@ -156,7 +157,8 @@ struct Block_moves
 // their position. The areas of `geometry` are those of `positions`. With a limit and
 // `normal_moves` given, the squares of the free vertices' moves along their fitted
 // normals go into `*normal_moves`, summed in fixed blocks of vertices added in order (the
-// same on any number of threads). Returns the largest distance a vertex moved.
+// same on any number of threads); the whole moves of the vertices its `on_border` flags.
+// Returns the largest distance a vertex moved.
 template <typename ConcurrencyTag>
 double fit_vertices_to_targets(const std::vector<Triangle>& triangles, const std::vector<Vec3>& positions,
                                const std::vector<unsigned char>& is_fixed,
@@ -190,8 +192,10 @@ double fit_vertices_to_targets(const std::vector<Triangle>& triangles, const std
           new_positions[v] = within_bound(new_positions[v], anchor, limit.bound);
           if(measure && !is_fixed[v])
           {
-            const double along = dot(normal, new_positions[v] - anchor);
-            block.normal_moves.sum_of_squares += along * along;
+            const Vec3 move = new_positions[v] - anchor;
+            const double along = dot(normal, move);
+            block.normal_moves.sum_of_squares +=
+              normal_moves->on_border && (*normal_moves->on_border)[v] ? squared_length(move) : along * along;
             block.normal_moves.free_vertices += 1;
           }
         }
@@ -201,15 +205,18 @@ double fit_vertices_to_targets(const std::vector<Triangle>& triangles, const std
       return block;
     });
   double largest_squared_move = 0;
-  Normal_moves sums;
+  double sum_of_squares = 0, free_vertices = 0;
   for(const Block_moves& block : blocks)
   {
     largest_squared_move = (std::max)(largest_squared_move, block.largest_squared_move);
-    sums.sum_of_squares += block.normal_moves.sum_of_squares;
-    sums.free_vertices += block.normal_moves.free_vertices;
+    sum_of_squares += block.normal_moves.sum_of_squares;
+    free_vertices += block.normal_moves.free_vertices;
   }
   if(measure)
-    *normal_moves = sums;
+  {
+    normal_moves->sum_of_squares = sum_of_squares;
+    normal_moves->free_vertices = free_vertices;
+  }
   return std::sqrt(largest_squared_move);
 }
 
