@@ -111,8 +111,8 @@ METHODS = {
                                 fpsmooth_args("--curved-sigma-factor", "1"), None),
     "default_no_low_pass": ("the default without its low-pass candidate (the curved-surface rerun's result "
                             "always)", fpsmooth_args("--no-low-pass"), None),
-    "default_rms_along_normals": ("the default with its automatic root mean square bound against the moves "
-                                  "along the normals", fpsmooth_args("--rms-along-normals"), None),
+    "default_rms_as_distances": ("the default with its automatic root mean square bound against the whole "
+                                 "moves, not along the normals", fpsmooth_args("--rms-as-distances"), None),
     "default_no_noise_correction": ("the default without its residual-noise correction",
                                     fpsmooth_args("--noise-corrections", "0"), None),
     "default_surface_reading_1": ("the default with its residual-noise correction as before: 2 rounds, the "

@@ -352,7 +352,7 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     std::string encoding;
     bool in_place = false, triangulate = false, unbounded = false, rms_unbounded = false, count_untangling = false,
          no_correlation_stop = false, no_low_pass = false,
-         rms_along_normals = false;
+         rms_as_distances = false;
   };
   auto a = std::make_shared<Arguments>();
   Smooth_options& so = a->options;
@@ -401,10 +401,10 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
   smooth->add_flag("--no-low-pass", a->no_low_pass,
                    "in that rerun, do not weigh the low-pass filter (Taubin's lambda|mu, its steps chosen by "
                    "generalised cross-validation) against the rerun's result");
-  smooth->add_flag("--rms-along-normals", a->rms_along_normals,
-                   "the automatic root mean square bound measures the vertices' moves along their normals, as "
-                   "the noise estimate reads the noise (less error under noise in random directions; clean open "
-                   "patches move more)");
+  smooth->add_flag("--rms-as-distances", a->rms_as_distances,
+                   "the automatic root mean square bound measures the vertices' whole moves, not their moves "
+                   "along the normals as the noise estimate reads the noise (more error under noise in random "
+                   "directions)");
   smooth->add_option("--untangle", sr.fold_untangling,
                      "tangential smoothing at faces folded against their neighbours, whose targets become their "
                      "neighbours' (default 0.25; 0: none, the paper's update)")
@@ -474,8 +474,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
       a->options.request.correlation_stop = std::numeric_limits<double>::infinity();
     if(a->no_low_pass)
       a->options.request.curved_surface_low_pass = false;
-    if(a->rms_along_normals)
-      a->options.request.rms_bound_along_normals = true;
+    if(a->rms_as_distances)
+      a->options.request.rms_bound_along_normals = false;
     if(!a->encoding.empty())
       a->options.encoding = a->encoding == "ascii" ? Output_encoding::ascii : Output_encoding::binary;
     command = [a] { return run_smooth(a->in, a->out, a->in_place, a->triangulate, a->options); };

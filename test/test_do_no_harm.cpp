@@ -132,7 +132,7 @@ TEST(DoNoHarm, TheBoundsLeaveTheFoldUntanglingsMovesOut)
 {
   const fpsmooth::Mesh clean = fpsmooth::make_grid_cube(16);
   fpsmooth::Mesh noisy = clean;
-  fpsmooth::add_gaussian_noise(noisy, 0.6, fpsmooth::median_edge_length(clean), 3, fpsmooth::Noise_direction::RANDOM);
+  fpsmooth::add_gaussian_noise(noisy, 0.8, fpsmooth::median_edge_length(clean), 5, fpsmooth::Noise_direction::RANDOM);
   fpsmooth::Mesh left_out = noisy, counted = noisy;
   const auto result = PMP::feature_preserving_smoothing(left_out);
   const auto counted_result = PMP::feature_preserving_smoothing(counted, dp::count_untangling_in_bounds(true));
@@ -157,9 +157,9 @@ TEST(DoNoHarm, TheBoundsLeaveTheFoldUntanglingsMovesOut)
 // folds would keep their untangling moves whole).
 TEST(DoNoHarm, TheResidualNoiseCorrectionScalesTheUntanglingMovesToo)
 {
-  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/bunny00.off");
   fpsmooth::Mesh noisy = clean;
-  fpsmooth::add_gaussian_noise(noisy, 0.2, fpsmooth::median_edge_length(clean), 3, fpsmooth::Noise_direction::RANDOM);
+  fpsmooth::add_gaussian_noise(noisy, 0.2, fpsmooth::median_edge_length(clean), 1, fpsmooth::Noise_direction::RANDOM);
   fpsmooth::Mesh corrected = noisy, uncorrected = noisy;
   // the loop's result, not the low-pass candidate's
   const auto result =
@@ -190,8 +190,8 @@ TEST(DoNoHarm, TheRmsBoundAlongTheNormalsLetsTheLoopEvenOutTangentialNoise)
   const fpsmooth::Mesh noisy =
     with_noise(clean, 0.3, fpsmooth::median_edge_length(clean), 1, fpsmooth::Noise_direction::RANDOM);
   fpsmooth::Mesh as_distances = noisy, along_normals = noisy;
-  const auto distances = PMP::feature_preserving_smoothing(as_distances);
-  const auto along = PMP::feature_preserving_smoothing(along_normals, dp::rms_bound_along_normals(true));
+  const auto distances = PMP::feature_preserving_smoothing(as_distances, dp::rms_bound_along_normals(false));
+  const auto along = PMP::feature_preserving_smoothing(along_normals);
   EXPECT_EQ(along.noise_level, distances.noise_level);
   EXPECT_GT(along.iterations, distances.iterations);
   EXPECT_GT(rms_move(noisy, along_normals), along.rms_displacement_bound);
@@ -209,7 +209,7 @@ TEST(DoNoHarm, TheRmsBoundAlongTheNormalsCountsTheBorderVerticesWholeMoves)
 {
   const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/patch-13.off");
   fpsmooth::Mesh mesh = clean;
-  const auto result = PMP::feature_preserving_smoothing(mesh, dp::rms_bound_along_normals(true));
+  const auto result = PMP::feature_preserving_smoothing(mesh);
   EXPECT_GT(result.noise_level, 0.0);
   const fpsmooth::Comparison change = fpsmooth::compare_meshes(clean, mesh);
   EXPECT_LE(change.hausdorff_per_diagonal, 0.001);

@@ -94,8 +94,9 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
         steps chosen by generalised cross-validation) against its own result and returns
         the one that scores better (default True)
     rms_along_normals : bool, whether the automatic root mean square bound measures the
-        vertices' moves along their normals, as the noise estimate reads the noise (less
-        error under noise in random directions; clean open patches move more; default False)
+        vertices' moves along their normals, as the noise estimate reads the noise, and a
+        border vertex's whole move (default True; False: their distances, more error under
+        noise in random directions)
 
     Returns
     -------

@@ -243,11 +243,12 @@ namespace Polygon_mesh_processing {
 ///                           filtered normals in the loop, along the result's vertex normals in the
 ///                           residual-noise correction. The noise estimate the bound comes from reads the
 ///                           noise along the normals, and the tangential part of noise in random
-///                           directions, which the loop also evens out, moves no vertex off a closed surface}
+///                           directions, which the loop also evens out, moves no vertex off a closed surface.
+///                           A vertex on a border (on an edge of one face only) counts its whole move: its
+///                           tangential move changes the shape of an open surface}
 ///     \cgalParamType{bool}
-///     \cgalParamDefault{`false` (doc/results.md, "The root mean square bound along the normals": in random
-///                       directions 7% less error, but clean open patches move more); only with the
-///                       automatic bounds}
+///     \cgalParamDefault{`true` (doc/results.md, "The root mean square bound along the normals": in random
+///                       directions 6% less error than as distances); only with the automatic bounds}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_update_iterations}
 ///     \cgalParamDescription{Jacobi vertex-update steps per normal-filter pass, with the same target normals}

@@ -50,9 +50,8 @@ constexpr double default_curved_surface_sigma_factor = 2.0;
 constexpr bool default_curved_surface_low_pass = true;
 
 // Whether the default call measures the moves along the vertex normals against the
-// automatic root mean square bound (doc/algorithm.md, "Along the normals": not yet, as it
-// moves clean open patches more).
-constexpr bool default_rms_bound_along_normals = false;
+// automatic root mean square bound (doc/algorithm.md, "Along the normals").
+constexpr bool default_rms_bound_along_normals = true;
 
 // Whether the displacement bounds of the default call count the fold untangling's
 // moves (doc/algorithm.md, "Fold untangling": they are left out, up to the vertex bound).
