@@ -83,7 +83,6 @@ struct Iteration_buffers
   std::vector<unsigned char> folded;  // per face, whether it is folded (fold untangling)
   std::vector<Untangling_move> untangling_moves; // per vertex, the sum of its untangling moves, which
                                                  // the bounds leave out (from the first folded face on)
-  std::vector<unsigned char> on_border; // per vertex, when the rms bound measures along the normals
 
   // Frees what only the iterations use, so that the residual-noise correction after
   // them (its estimate's own arrays) does not raise the peak memory.
@@ -279,8 +278,9 @@ void filter_normals(const Smoothing_settings& settings, const std::vector<Triang
 // the bound.
 template <typename ConcurrencyTag>
 void correct_for_residual_noise(unsigned int rounds, double reading_factor, bool along_normals, Working_arrays& wm,
-                                const Compressed_rows& neighbors, const Anchors& anchors,
-                                Iteration_buffers& buffers, Feature_preserving_smoothing_result& outcome)
+                                const Compressed_rows& neighbors, const std::vector<unsigned char>& on_border,
+                                const Anchors& anchors, Iteration_buffers& buffers,
+                                Feature_preserving_smoothing_result& outcome)
 {
   const double e0 = outcome.noise_level;
   for(unsigned int round = 0; round < rounds; ++round)
@@ -296,7 +296,7 @@ void correct_for_residual_noise(unsigned int rounds, double reading_factor, bool
     const double rms =
       along_normals ? rms_normal_displacement(wm.positions, anchors, buffers.untangling_moves,
                                               vertex_normals<ConcurrencyTag>(wm.triangles, wm.vertex_faces, wm.positions),
-                                              buffers.on_border, wm.is_fixed)
+                                              on_border, wm.is_fixed)
                     : rms_displacement(wm.positions, anchors, buffers.untangling_moves, wm.is_fixed);
     if(!(rms > outcome.rms_displacement_bound))
       break;
@@ -311,10 +311,12 @@ void correct_for_residual_noise(unsigned int rounds, double reading_factor, bool
 // The automatic sigma is chosen once, from the feature measures of the input. A
 // callback that returns false stops the loop after a complete iteration. The bounds
 // measure the moves from `given_anchors` (the input positions) when not null, else
-// from a copy of the positions the loop takes. `stopped_by_correlation` tells whether
-// the residual correlation stop ended the loop.
+// from a copy of the positions the loop takes. `on_border` (border_vertices()) is read
+// with the automatic bounds only. `stopped_by_correlation` tells whether the residual
+// correlation stop ended the loop.
 template <typename ConcurrencyTag>
 Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const Compressed_rows& neighbors,
+                                                       const std::vector<unsigned char>& on_border,
                                                        const Smoothing_settings& settings, std::vector<double>& measures,
                                                        const Anchors* given_anchors, bool& stopped_by_correlation)
 {
@@ -332,8 +334,6 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
   bool correlation_stop = false; // with the automatic bounds on a noisy input (known after the first estimate)
 
   Iteration_buffers buffers;
-  if(settings.rms_bound_along_normals && automatic_bound)
-    buffers.on_border = border_vertices<ConcurrencyTag>(wm.triangles, wm.vertex_faces);
   Anchors anchors; // none until a bound is known
   Displacement_limit limit; // none until the bound is known
   Face_geometry& geometry = buffers.geometry;
@@ -396,7 +396,7 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
     // a border vertex's whole (its tangential move changes the shape)
     const bool along_normals = settings.rms_bound_along_normals && automatic_bound && limit.anchors.points &&
                                std::isfinite(outcome.rms_displacement_bound);
-    Normal_moves normal_moves{&buffers.on_border};
+    Normal_moves normal_moves{&on_border};
     double largest_move = 0;
     for(unsigned int step = 0; step < settings.vertex_steps; ++step)
     {
@@ -436,8 +436,8 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
   buffers.release_iteration_arrays();
   if(automatic_bound && outcome.iterations > 0 && outcome.noise_level > 0.0)
     correct_for_residual_noise<ConcurrencyTag>(settings.noise_corrections, settings.clean_surface_reading,
-                                               settings.rms_bound_along_normals, wm, neighbors, anchors, buffers,
-                                               outcome);
+                                               settings.rms_bound_along_normals, wm, neighbors, on_border, anchors,
+                                               buffers, outcome);
   return outcome;
 }
 
@@ -478,8 +478,8 @@ constexpr unsigned int low_pass_patience = 10;
 // low-pass result held within the rerun's root mean square bound along the normals.
 template <typename ConcurrencyTag>
 void weigh_low_pass_against_rerun(Working_arrays& wm, const Compressed_rows& neighbors,
-                                  const Smoothing_settings& rerun, const Anchors& anchors,
-                                  Feature_preserving_smoothing_result& outcome)
+                                  const std::vector<unsigned char>& on_border, const Smoothing_settings& rerun,
+                                  const Anchors& anchors, Feature_preserving_smoothing_result& outcome)
 {
   const std::size_t n = wm.positions.size();
   const double scale = low_pass_probe_scale * outcome.noise_level;
@@ -502,7 +502,8 @@ void weigh_low_pass_against_rerun(Working_arrays& wm, const Compressed_rows& nei
     std::vector<double> no_measures;
     bool stopped_by_correlation = false;
     const Anchors probed_anchors{probed.data(), Vec3{}};
-    run_smoothing_once<ConcurrencyTag>(wm, neighbors, probe_run, no_measures, &probed_anchors, stopped_by_correlation);
+    run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, probe_run, no_measures, &probed_anchors,
+                                       stopped_by_correlation);
     std::vector<Vec3>& response = probed; // the probed input is read no more
     for(std::size_t v = 0; v < n; ++v)
       response[v] = (1.0 / scale) * (wm.positions[v] - result[v]);
@@ -516,8 +517,7 @@ void weigh_low_pass_against_rerun(Working_arrays& wm, const Compressed_rows& nei
     return;
   }
   outcome.low_pass_steps = low_pass.steps;
-  const double rms = rms_normal_displacement(wm.positions, anchors, {}, normals,
-                                             border_vertices<ConcurrencyTag>(wm.triangles, wm.vertex_faces), wm.is_fixed);
+  const double rms = rms_normal_displacement(wm.positions, anchors, {}, normals, on_border, wm.is_fixed);
   if(rms > outcome.rms_displacement_bound)
     scale_displacements<ConcurrencyTag>(wm.positions, anchors, {}, outcome.rms_displacement_bound / rms);
 }
@@ -541,6 +541,13 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
   const bool may_rerun = settings.filter == Normal_filter::FEATURE_WEIGHTED && !settings.sigma &&
                          std::isfinite(factor) && factor > 0.0 && factor != 1.0 && !settings.displacement_bound &&
                          !settings.rms_displacement_bound && std::isfinite(settings.correlation_stop);
+  // the measure along the normals reads them: the loop's with the automatic bounds, and
+  // the low-pass candidate's hold
+  const bool reads_border = (settings.rms_bound_along_normals && !settings.displacement_bound &&
+                             !settings.rms_displacement_bound) ||
+                            (may_rerun && settings.curved_surface_low_pass);
+  const std::vector<unsigned char> on_border =
+    reads_border ? border_vertices<ConcurrencyTag>(wm.triangles, wm.vertex_faces) : std::vector<unsigned char>{};
   std::vector<Vec3> input_positions;
   std::optional<Anchors> anchors;
   if(input_points)
@@ -552,7 +559,7 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
   }
   bool stopped_by_correlation = false;
   Feature_preserving_smoothing_result outcome = run_smoothing_once<ConcurrencyTag>(
-    wm, neighbors, settings, measures, anchors ? &*anchors : nullptr, stopped_by_correlation);
+    wm, neighbors, on_border, settings, measures, anchors ? &*anchors : nullptr, stopped_by_correlation);
   if(!(may_rerun && stopped_by_correlation))
     return outcome;
   const double tail_ratio = feature_tail_ratio_of<ConcurrencyTag>(wm, neighbors);
@@ -564,11 +571,12 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
     wm.positions[v] = (*anchors)[v];
   Smoothing_settings rerun = settings;
   rerun.sigma = factor * outcome.sigma;
-  outcome = run_smoothing_once<ConcurrencyTag>(wm, neighbors, rerun, measures, &*anchors, stopped_by_correlation);
+  outcome =
+    run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, rerun, measures, &*anchors, stopped_by_correlation);
   outcome.feature_tail_ratio = tail_ratio;
   outcome.curved_surface_rerun = true;
   if(settings.curved_surface_low_pass)
-    weigh_low_pass_against_rerun<ConcurrencyTag>(wm, neighbors, rerun, *anchors, outcome);
+    weigh_low_pass_against_rerun<ConcurrencyTag>(wm, neighbors, on_border, rerun, *anchors, outcome);
   return outcome;
 }
 

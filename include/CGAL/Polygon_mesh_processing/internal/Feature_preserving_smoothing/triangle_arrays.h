@@ -30,6 +30,8 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Feature_preserving_smoothing {
 
+constexpr Index no_face = (std::numeric_limits<Index>::max)();
+
 // The triangles to smooth, as the numbers of their corners among `points`.
 struct Triangle_input
 {
@@ -116,6 +118,25 @@ Compressed_rows vertex_sharing_neighbors(const std::vector<Triangle>& triangles,
     }
   });
   return rows;
+}
+
+// The face other than `t` around both `a` and `b` (the one across their edge), or
+// `no_face` on a border.
+inline Index face_across(const Compressed_rows& vertex_faces, Index a, Index b, Index t)
+{
+  const Index_row ra = vertex_faces.row(a), rb = vertex_faces.row(b);
+  for(std::size_t i = 0, j = 0; i < ra.size() && j < rb.size();)
+  {
+    if(ra[i] < rb[j])
+      ++i;
+    else if(rb[j] < ra[i])
+      ++j;
+    else if(ra[i] == t)
+      ++i, ++j;
+    else
+      return ra[i];
+  }
+  return no_face;
 }
 
 // The mean length of the distinct edges, each counted from the face with the smaller

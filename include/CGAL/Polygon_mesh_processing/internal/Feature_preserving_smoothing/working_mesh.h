@@ -13,7 +13,6 @@
 #include <CGAL/boost/graph/iterator.h>
 
 #include <algorithm>
-#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -60,40 +59,32 @@ inline Compressed_rows incident_faces(const std::vector<Triangle>& triangles, st
   return Compressed_rows(std::move(offsets), std::move(items));
 }
 
-constexpr Index no_face = (std::numeric_limits<Index>::max)();
-
-// The face other than `t` around both `a` and `b` (the one across their edge), or
-// `no_face` on a border.
-inline Index face_across(const Compressed_rows& vertex_faces, Index a, Index b, Index t)
-{
-  const Index_row ra = vertex_faces.row(a), rb = vertex_faces.row(b);
-  for(std::size_t i = 0, j = 0; i < ra.size() && j < rb.size();)
-  {
-    if(ra[i] < rb[j])
-      ++i;
-    else if(rb[j] < ra[i])
-      ++j;
-    else if(ra[i] == t)
-      ++i, ++j;
-    else
-      return ra[i];
-  }
-  return no_face;
-}
-
-// Per vertex, 1 when it lies on a border: on an edge of `triangles` that only one of
-// them has (face_across() finds no other), the rim of an open patch or a hole. An edge
-// of three or more faces is no border.
+// Per vertex, 1 when it lies on a border: on an edge that only one of `triangles` has
+// (the rim of an open patch, a hole). Such an edge (v, w) makes w a corner of one face
+// around v only; an inner edge makes it a corner of two, a non-manifold one of three or
+// more (no border).
 template <typename ConcurrencyTag>
 std::vector<unsigned char> border_vertices(const std::vector<Triangle>& triangles, const Compressed_rows& vertex_faces)
 {
   std::vector<unsigned char> on_border(vertex_faces.number_of_rows(), 0);
   parallel_for<ConcurrencyTag>(on_border.size(), [&](std::size_t first, std::size_t last) {
+    std::vector<Index> corners;
     for(std::size_t v = first; v < last; ++v)
+    {
+      corners.clear();
       for(Index t : vertex_faces.row(v))
         for(Index w : triangles[t])
-          if(w != Index(v) && face_across(vertex_faces, Index(v), w, t) == no_face)
-            on_border[v] = 1;
+          if(w != Index(v))
+            corners.push_back(w);
+      std::sort(corners.begin(), corners.end());
+      for(std::size_t k = 0; k < corners.size() && !on_border[v];)
+      {
+        const std::size_t run = std::size_t(std::upper_bound(corners.begin() + k, corners.end(), corners[k]) -
+                                            (corners.begin() + k));
+        on_border[v] = run == 1 ? 1 : 0;
+        k += run;
+      }
+    }
   });
   return on_border;
 }
