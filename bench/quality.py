@@ -94,9 +94,12 @@ def meshsdfilter_args(tools, noisy, out):
 # name -> (label, command maker, peer needed); the package's methods first
 METHODS = {
     "default": ("this package, default call", fpsmooth_args(), None),
-    "paper": ("the paper's method (feature-weighted, 1 pass, no tangential relaxation or fold untangling, no "
-              "displacement bound)", fpsmooth_args("--filter", "feature", "--normal-passes", "1", "--tangential", "0",
-                                                   "--untangle", "0", "--unbounded"), None),
+    "paper": ("the paper's method (feature-weighted with the nearest normal, 1 pass, no tangential relaxation or "
+              "fold untangling, no displacement bound)",
+              fpsmooth_args("--filter", "feature", "--normal-passes", "1", "--tangential", "0", "--untangle", "0",
+                            "--unbounded", "--nearest-normal"), None),
+    "default_nearest_normal": ("the default with the paper's nearest normal instead of the near mean",
+                               fpsmooth_args("--nearest-normal"), None),
     "default_unbounded": ("the default without its displacement bounds", fpsmooth_args("--unbounded"), None),
     "default_rms_unbounded": ("the default without its root mean square displacement bound",
                               fpsmooth_args("--rms-unbounded"), None),

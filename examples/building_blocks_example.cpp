@@ -62,14 +62,15 @@ int main(int argc, char** argv)
   }
 
   // the library call runs the same loop: the paper's method, one filter pass per vertex
-  // update, no tangential relaxation or fold untangling and no displacement bound (the
-  // default runs two passes, a second feature-weighted pass over `targets`, relaxes the
-  // vertices tangentially, untangles folded faces and bounds their moves by the
-  // estimated noise level)
+  // update with the nearest normal, no tangential relaxation or fold untangling and no
+  // displacement bound (the default runs two passes, a second feature-weighted pass over
+  // `targets`, blends the mean with the near mean, relaxes the vertices tangentially,
+  // untangles folded faces and bounds their moves by the estimated noise level)
   const auto result = PMP::feature_preserving_smoothing(
     reference, PMP::denoising_parameters::number_of_iterations(iterations).normal_filter_iterations(1)
                  .tangential_smoothing(0.0)
                  .fold_untangling(0.0)
+                 .near_mean(false)
                  .displacement_bound(std::numeric_limits<double>::infinity()));
 
   double largest_difference = 0;

@@ -187,6 +187,8 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
     const auto filter = o.request.filter.value_or(PMP::Normal_filter::FEATURE_WEIGHTED);
     if(filter == PMP::Normal_filter::FEATURE_WEIGHTED)
       std::cerr << ", sigma " << std::setprecision(17) << result.sigma;
+    if(result.nearest_normal_rerun)
+      std::cerr << ", the correlation stop ended the near mean's loop (rerun from the input with the nearest normal)";
     if(result.feature_tail_ratio > 0)
       std::cerr << ", feature tail ratio " << std::setprecision(3) << result.feature_tail_ratio
                 << (result.curved_surface_rerun ? " (a smoothly curved surface: rerun from the input at the curved-surface sigma)"
@@ -352,7 +354,7 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     std::string encoding;
     bool in_place = false, triangulate = false, unbounded = false, rms_unbounded = false, count_untangling = false,
          no_correlation_stop = false, no_low_pass = false,
-         rms_as_distances = false;
+         rms_as_distances = false, nearest_normal = false;
   };
   auto a = std::make_shared<Arguments>();
   Smooth_options& so = a->options;
@@ -401,6 +403,10 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
   smooth->add_flag("--no-low-pass", a->no_low_pass,
                    "in that rerun, do not weigh the low-pass filter (Taubin's lambda|mu, its steps chosen by "
                    "generalised cross-validation) against the rerun's result");
+  smooth->add_flag("--nearest-normal", a->nearest_normal,
+                   "blend the mean with the paper's nearest normal (eq. 9), not the near mean (the mean normal of "
+                   "the nearest third of the neighbourhood; where the correlation stop ends its loop, the call "
+                   "runs again from the input with the nearest normal)");
   smooth->add_flag("--rms-as-distances", a->rms_as_distances,
                    "the automatic root mean square bound measures the vertices' whole moves, not their moves "
                    "along the normals as the noise estimate reads the noise (more error under noise in random "
@@ -476,6 +482,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
       a->options.request.curved_surface_low_pass = false;
     if(a->rms_as_distances)
       a->options.request.rms_bound_along_normals = false;
+    if(a->nearest_normal)
+      a->options.request.near_mean = false;
     if(!a->encoding.empty())
       a->options.encoding = a->encoding == "ascii" ? Output_encoding::ascii : Output_encoding::binary;
     command = [a] { return run_smooth(a->in, a->out, a->in_place, a->triangulate, a->options); };

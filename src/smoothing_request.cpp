@@ -54,6 +54,7 @@ auto named_parameters(const Smoothing_request& r)
     .curved_surface_sigma_factor(r.curved_surface_sigma_factor)
     .curved_surface_low_pass(r.curved_surface_low_pass)
     .rms_bound_along_normals(r.rms_bound_along_normals)
+    .near_mean(r.near_mean)
     .callback(r.callback);
 }
 

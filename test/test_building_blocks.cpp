@@ -368,8 +368,9 @@ TEST(FoldUntangling, FlagsTheFacesTurnedOverInTheTangentPlane)
     const std::size_t count = fps::flag_folded_faces<CGAL::Sequential_tag>(n.rows(), geometry, folded);
     std::vector<fps::Vec3> targets;
     fps::filter_face_normals_pass<CGAL::Sequential_tag>(PMP::Normal_filter::FEATURE_WEIGHTED, n.rows(), geometry,
-                                                        PMP::Feature_preserving_smoothing_result{0, 0.1}, nullptr,
-                                                        &folded_by_the_pass, targets);
+                                                        PMP::Feature_preserving_smoothing_result{0, 0.1},
+                                                        fps::Feature_side::NEAR_MEAN, nullptr, &folded_by_the_pass,
+                                                        targets);
     EXPECT_EQ(folded_by_the_pass, folded);
     std::size_t down = 0;
     for(std::size_t t = 0; t < folded.size(); ++t)
@@ -773,6 +774,51 @@ TEST(FeatureWeightedFilterEq10Eq11, BlendsByTheGaussianWeight)
   expect_vector_near(out[face_descriptor(0)], Vector(0, 0, 1));
   expect_vector_near(out[face_descriptor(1)], unit(Vector(1 - w, 0, w)));
   expect_vector_near(out[face_descriptor(2)], Vector(1, 0, 0));
+}
+
+// The near mean (doc/algorithm.md, "The near mean"): of the 12 neighbours, the nearest third
+// by normal distance, ranks 0 to (12 - 1) / 3 = 3, and T itself, area-weighted and
+// normalised; the nearest normal of eq. 9 without it. A degenerate neighbour takes no part.
+TEST(FeatureWeightedFilterEq10Eq11, NearMeanAveragesTheNearestThirdOfTheNeighbourhood)
+{
+  namespace fps = PMP::internal::Feature_preserving_smoothing;
+  EXPECT_EQ(fps::near_mean_rank(1), 0u);
+  EXPECT_EQ(fps::near_mean_rank(3), 0u);
+  EXPECT_EQ(fps::near_mean_rank(4), 1u);
+  EXPECT_EQ(fps::near_mean_rank(12), 3u);
+  EXPECT_EQ(fps::near_mean_rank(13), 4u);
+  // face 0 points up; neighbour k leans by an angle growing with k, in a direction of its own
+  std::vector<fps::Vec3> normals{{0, 0, 1}};
+  std::vector<double> areas{1.0};
+  for(int k = 1; k <= 13; ++k)
+  {
+    const double lean = 0.05 * k, turn = 2.0 * k;
+    normals.push_back({std::sin(lean) * std::cos(turn), std::sin(lean) * std::sin(turn), std::cos(lean)});
+    areas.push_back(1.0 + 0.1 * k);
+  }
+  normals.push_back(fps::Vec3{}); // a degenerate neighbour
+  areas.push_back(0.0);
+  // the row lists the neighbours out of order, the degenerate one among them
+  const std::vector<fps::Index> row{7, 3, 12, 1, 14, 9, 4, 11, 2, 6, 10, 8, 5};
+  fps::Compressed_rows rows;
+  rows.push_row(row.begin(), row.end());
+  std::vector<double> overflow;
+  const fps::Face_statistics near =
+    fps::face_statistics(0, rows.row(0), normals, areas, overflow, fps::Feature_side::NEAR_MEAN);
+  const fps::Face_statistics nearest = fps::face_statistics(0, rows.row(0), normals, areas, overflow);
+  // 12 usable neighbours: the four nearest are 1 to 4
+  fps::Vec3 sum = areas[0] * normals[0];
+  for(int k = 1; k <= 4; ++k)
+    sum += areas[k] * normals[k];
+  const fps::Vec3 expected = (1.0 / fps::length(sum)) * sum;
+  EXPECT_NEAR(near.nearest.x, expected.x, 1e-15);
+  EXPECT_NEAR(near.nearest.y, expected.y, 1e-15);
+  EXPECT_NEAR(near.nearest.z, expected.z, 1e-15);
+  EXPECT_EQ(nearest.nearest.x, normals[1].x); // eq. 9
+  EXPECT_EQ(nearest.nearest.y, normals[1].y);
+  // the mean and the measure do not depend on the feature side
+  EXPECT_EQ(near.mean.x, nearest.mean.x);
+  EXPECT_EQ(near.measure, nearest.measure);
 }
 
 TEST(FeatureWeightedFilterEq10Eq11, VanishingBlendFallsBackToTheNearestNormal)

@@ -271,7 +271,9 @@ TEST(CurvedSurfaceRerun, RerunsACurvedMeshAtTwiceTheSigma)
   EXPECT_LT(result.feature_tail_ratio, 12.0);
   EXPECT_EQ(first.feature_tail_ratio, 0.0); // measured only where a rerun may follow
   EXPECT_EQ(result.sigma, 2 * first.sigma);
-  const auto with_sigma = PMP::feature_preserving_smoothing(given, dp::sigma(2 * first.sigma));
+  // the correlation stop ended the near mean's loop first: the rerun has the nearest normal
+  EXPECT_TRUE(result.nearest_normal_rerun);
+  const auto with_sigma = PMP::feature_preserving_smoothing(given, dp::sigma(2 * first.sigma).near_mean(false));
   EXPECT_FALSE(with_sigma.curved_surface_rerun); // a given sigma never reruns
   EXPECT_EQ(with_sigma.feature_tail_ratio, 0.0);
   EXPECT_EQ(positions(rerun), positions(given));
@@ -281,14 +283,46 @@ TEST(CurvedSurfaceRerun, RerunsACurvedMeshAtTwiceTheSigma)
   EXPECT_LT(error, 0.95 * error_once) << error << " against " << error_once;
 }
 
-// Where the correlation stop ends the loop on `noisy` and the result's feature tail
-// ratio lies in [lowest, highest], outside the curved-surface band, the call keeps it.
+// The near mean (doc/algorithm.md, "The near mean"): on a noisy cube, whose loop the
+// correlation stop does not end, the near mean's result is the call's, with less error
+// than the nearest normal's; on the noisy elephant the stop ends the near mean's loop,
+// and the call's result is, bit for bit, that of the call with the nearest normal.
+TEST(NearMean, TheCorrelationStopSendsTheCallBackToTheNearestNormal)
+{
+  const fpsmooth::Mesh clean_cube = fpsmooth::make_grid_cube(16), noisy_cube = noisy_grid_cube(0.3);
+  fpsmooth::Mesh near = noisy_cube, nearest = noisy_cube;
+  const auto near_result = PMP::feature_preserving_smoothing(near);
+  PMP::feature_preserving_smoothing(nearest, dp::near_mean(false));
+  EXPECT_FALSE(near_result.nearest_normal_rerun);
+  const double near_error = fpsmooth::compare_meshes(clean_cube, near).mean_normal_angle_degrees;
+  const double nearest_error = fpsmooth::compare_meshes(clean_cube, nearest).mean_normal_angle_degrees;
+  EXPECT_LT(near_error, 0.9 * nearest_error) << near_error << " against " << nearest_error;
+
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");
+  const fpsmooth::Mesh noisy =
+    with_noise(clean, 0.2, fpsmooth::mean_edge_length(clean), 1, fpsmooth::Noise_direction::NORMAL);
+  fpsmooth::Mesh by_default = noisy, with_nearest = noisy, near_alone = noisy;
+  const auto result = PMP::feature_preserving_smoothing(by_default);
+  const auto with_nearest_result = PMP::feature_preserving_smoothing(with_nearest, dp::near_mean(false));
+  EXPECT_TRUE(result.nearest_normal_rerun);
+  EXPECT_FALSE(with_nearest_result.nearest_normal_rerun);
+  EXPECT_EQ(positions(by_default), positions(with_nearest));
+  EXPECT_EQ(result.iterations, with_nearest_result.iterations);
+  // the near mean's loop alone, without the stop, flattens the elephant more
+  PMP::feature_preserving_smoothing(near_alone, dp::residual_correlation_stop(std::numeric_limits<double>::infinity()));
+  EXPECT_LT(fpsmooth::compare_meshes(clean, by_default).mean_normal_angle_degrees,
+            fpsmooth::compare_meshes(clean, near_alone).mean_normal_angle_degrees);
+}
+
+// Where the correlation stop ends the nearest normal's loop on `noisy` (the loop that runs
+// where it ended the near mean's) and the result's feature tail ratio lies in [lowest,
+// highest], outside the curved-surface band, the call keeps it.
 namespace {
 void expect_first_result_kept(const fpsmooth::Mesh& noisy, double lowest, double highest)
 {
   fpsmooth::Mesh mesh = noisy, once = noisy;
-  const auto result = PMP::feature_preserving_smoothing(mesh);
-  PMP::feature_preserving_smoothing(once, dp::curved_surface_sigma_factor(1.0));
+  const auto result = PMP::feature_preserving_smoothing(mesh, dp::near_mean(false));
+  PMP::feature_preserving_smoothing(once, dp::curved_surface_sigma_factor(1.0).near_mean(false));
   EXPECT_GE(result.residual_correlation, 0.0); // the stop ended the loop
   EXPECT_LT(result.iterations, 30u);
   EXPECT_GE(result.feature_tail_ratio, lowest);
@@ -406,8 +440,10 @@ TEST(DoNoHarm, TheResidualNoiseCorrectionTakesTheResultsReadingForTheCleanSurfac
 {
   const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");
   fpsmooth::Mesh corrected = clean, uncorrected = clean, read_as_it_is = clean;
-  // the correction alone: the residual correlation stop also ends the loop early here
-  const auto no_stop = dp::residual_correlation_stop(std::numeric_limits<double>::infinity());
+  // the correction alone: the residual correlation stop also ends the loop early here; with
+  // the nearest normal, which leaves more of the elephant's curvature for the correction
+  // to take back than the near mean (whose loop the correction returns as it went in)
+  const auto no_stop = dp::residual_correlation_stop(std::numeric_limits<double>::infinity()).near_mean(false);
   const auto result = PMP::feature_preserving_smoothing(corrected, no_stop);
   const auto plain = PMP::feature_preserving_smoothing(uncorrected, no_stop.residual_noise_correction(0u));
   const auto factor_1 = PMP::feature_preserving_smoothing(

@@ -46,22 +46,28 @@ TEST(FeatureMeasureEq7Eq8, FaceStatisticsBlockEqualsFaceStatisticsBitForBit)
   std::vector<double> overflow;
   fps::Face_statistics block[fps::statistics_lanes];
   auto same_bits = [](const auto& a, const auto& b) { return std::memcmp(&a, &b, sizeof(a)) == 0; };
-  std::size_t folded = 0;
-  for(std::size_t first = 0; first < faces; first += fps::statistics_lanes)
-  {
-    fps::face_statistics_block(first, rows, normals, areas, overflow, block);
-    for(std::size_t l = 0; l < fps::statistics_lanes; ++l)
+  std::size_t folded = 0, near_means = 0;
+  for(const fps::Feature_side side : {fps::Feature_side::NEAREST_NORMAL, fps::Feature_side::NEAR_MEAN})
+    for(std::size_t first = 0; first < faces; first += fps::statistics_lanes)
     {
-      const fps::Face_statistics one = fps::face_statistics(first + l, rows.row(first + l), normals, areas, overflow);
-      EXPECT_TRUE(same_bits(block[l].mean, one.mean)) << first + l;
-      EXPECT_TRUE(same_bits(block[l].nearest, one.nearest)) << first + l;
-      EXPECT_TRUE(same_bits(block[l].measure, one.measure)) << first + l;
-      EXPECT_EQ(block[l].folded, one.folded) << first + l;
-      folded += one.folded;
+      fps::face_statistics_block(first, rows, normals, areas, overflow, side, block);
+      for(std::size_t l = 0; l < fps::statistics_lanes; ++l)
+      {
+        const fps::Face_statistics one =
+          fps::face_statistics(first + l, rows.row(first + l), normals, areas, overflow, side);
+        EXPECT_TRUE(same_bits(block[l].mean, one.mean)) << first + l;
+        EXPECT_TRUE(same_bits(block[l].nearest, one.nearest)) << first + l;
+        EXPECT_TRUE(same_bits(block[l].measure, one.measure)) << first + l;
+        EXPECT_EQ(block[l].folded, one.folded) << first + l;
+        folded += one.folded;
+        const fps::Vec3 e = fps::face_statistics(first + l, rows.row(first + l), normals, areas, overflow).nearest;
+        near_means += side == fps::Feature_side::NEAR_MEAN && !same_bits(one.nearest, e);
+      }
     }
-  }
   // the random normals turn some faces against their neighbourhoods, not all
   EXPECT_GT(folded, 0u);
-  EXPECT_LT(folded, faces / 2);
+  EXPECT_LT(folded, faces);
+  // the near mean differs from the nearest normal wherever the nearest third holds more than one
+  EXPECT_GT(near_means, faces / 2);
 }
 

@@ -180,7 +180,9 @@ TEST(Robustness, ScalingAndTranslationCommuteWithSmoothing)
   PMP::feature_preserving_smoothing(reference);
   const double edge = fpsmooth::mean_edge_length(noisy);
   struct Case { double scale; Vector shift; double tolerance; };
-  for(const Case& c : {Case{1e6, CGAL::NULL_VECTOR, 1e-9}, Case{1e-6, CGAL::NULL_VECTOR, 1e-9},
+  // rank-based choices (the nearest normal, the near mean's cut) may go the other way
+  // between two distances equal to rounding, which moves a vertex by more than rounding
+  for(const Case& c : {Case{1e6, CGAL::NULL_VECTOR, 1e-8}, Case{1e-6, CGAL::NULL_VECTOR, 1e-8},
                        Case{1.0, Vector(1e6, -2e6, 3e6), 1e-6},
                        // 1e3 away, a mesh of edges 1.7e-7 long is itself rounded to 7e-7 edge lengths
                        Case{1e-6, Vector(1e3, 1e3, 0), 2e-6}})

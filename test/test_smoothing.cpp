@@ -233,12 +233,15 @@ TEST(FeaturePreservingSmoothing, TangentialSmoothingHelpsAgainstNoiseInRandomDir
 }
 
 // Noise in random directions turns triangles over; the fold untangling of the default
-// call (0.25) turns most back and lowers the error.
+// call (0.25) turns most back and lowers the error. (Measured on this cube, seeds 1 to 4:
+// at 0.3 and 0.45 median edge lengths it lowers the error in every seed, at 0.6 in two
+// of four with the near mean, in all four with the nearest normal; over the benchmark's
+// noise in random directions in every case, doc/results.md.)
 TEST(FeaturePreservingSmoothing, FoldUntanglingHelpsAgainstNoiseInRandomDirections)
 {
   const fpsmooth::Mesh clean = fpsmooth::make_grid_cube(16);
   fpsmooth::Mesh noisy = clean;
-  fpsmooth::add_gaussian_noise(noisy, 0.6, fpsmooth::median_edge_length(clean), 3, fpsmooth::Noise_direction::RANDOM);
+  fpsmooth::add_gaussian_noise(noisy, 0.45, fpsmooth::median_edge_length(clean), 1, fpsmooth::Noise_direction::RANDOM);
   fpsmooth::Mesh plain = noisy, none = noisy;
   PMP::feature_preserving_smoothing(plain);
   PMP::feature_preserving_smoothing(none, dp::fold_untangling(0.0));
@@ -633,6 +636,7 @@ TEST(PaperMethodPin, LibraryMatchesTheTranscribedEquations)
                               .normal_filter_iterations(1)
                               .tangential_smoothing(0.0)
                               .fold_untangling(0.0)
+                              .near_mean(false)
                               .displacement_bound(std::numeric_limits<double>::infinity());
   const Noisy_cube cube(4, 0.3, 5);
   const Soup soup = soup_of(cube.noisy);

@@ -22,7 +22,8 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
            vertex_steps=None, tolerance=None, constrained=None, sharp_angle=None, faces=None, threads=1,
            spatial_sigma=None, range_sigma=None, displacement_bound=None, rms_displacement_bound=None,
            untangle=None, noise_corrections=None, surface_reading=None, count_untangling_in_bounds=None,
-           correlation_stop=None, curved_sigma_factor=None, low_pass=None, rms_along_normals=None):
+           correlation_stop=None, curved_sigma_factor=None, low_pass=None, rms_along_normals=None,
+           near_mean=None):
     """Smooth a triangle mesh, keeping its sharp edges and corners.
 
     Filters the face normals over 1-ring face neighbourhoods and moves the vertices to fit
@@ -97,6 +98,10 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
         vertices' moves along their normals, as the noise estimate reads the noise, and a
         border vertex's whole move (default True; False: their distances, more error under
         noise in random directions)
+    near_mean : bool, whether the "feature" filter blends the mean with the near mean, the
+        mean normal of the nearest third of the neighbourhood (default True; where the
+        correlation stop ends its loop, the call runs again from the input with the
+        nearest normal), or with the paper's nearest normal (False)
 
     Returns
     -------
@@ -110,7 +115,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
                    noise_corrections=noise_corrections, surface_reading=surface_reading,
                    count_untangling_in_bounds=count_untangling_in_bounds, correlation_stop=correlation_stop,
                    curved_sigma_factor=curved_sigma_factor, low_pass=low_pass,
-                   rms_along_normals=rms_along_normals)
+                   rms_along_normals=rms_along_normals, near_mean=near_mean)
 
 
 def feature_measure(V, F):

@@ -81,6 +81,9 @@ struct Feature_preserving_smoothing_result
   /// result, or no rerun), the generalised cross-validation having scored them better
   /// (`curved_surface_low_pass`)
   unsigned int low_pass_steps = 0;
+  /// whether the residual correlation stop ended the loop of the near mean (`near_mean`) and the call
+  /// ran again from the input with the nearest normal of eq. 9 (the other fields are that run's)
+  bool nearest_normal_rerun = false;
 
   /// \brief whether the call moved any vertex.
   /// \return `true` when an iteration ran and the root mean square bound let the vertices
@@ -122,6 +125,8 @@ enum curved_surface_sigma_factor_t { curved_surface_sigma_factor /**< the tag's 
 enum curved_surface_low_pass_t { curved_surface_low_pass /**< the tag's only value */ };
 /// tag of the named parameter `rms_bound_along_normals`
 enum rms_bound_along_normals_t { rms_bound_along_normals /**< the tag's only value */ };
+/// tag of the named parameter `near_mean`
+enum near_mean_t { near_mean /**< the tag's only value */ };
 /// tag of the named parameter `displacement_bound`
 enum displacement_bound_t { displacement_bound /**< the tag's only value */ };
 /// tag of the named parameter `rms_displacement_bound`
@@ -157,6 +162,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
   X(CGAL::Polygon_mesh_processing::denoising_np::curved_surface_sigma_factor_t, curved_surface_sigma_factor) \
   X(CGAL::Polygon_mesh_processing::denoising_np::curved_surface_low_pass_t, curved_surface_low_pass) \
   X(CGAL::Polygon_mesh_processing::denoising_np::rms_bound_along_normals_t, rms_bound_along_normals) \
+  X(CGAL::Polygon_mesh_processing::denoising_np::near_mean_t, near_mean)                 \
   X(CGAL::Polygon_mesh_processing::denoising_np::face_feature_measure_map_t,             \
     face_feature_measure_map)
 
@@ -182,8 +188,8 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 /// `convergence_tolerance()`, `normal_filter_iterations()`, `spatial_sigma()`,
 /// `range_sigma()`, `tangential_smoothing()`, `fold_untangling()`, `displacement_bound()`,
 /// `rms_displacement_bound()`, `count_untangling_in_bounds()`, `residual_noise_correction()`, `clean_surface_reading_factor()`,
-/// `residual_correlation_stop()`, `curved_surface_sigma_factor()`, `curved_surface_low_pass()`, `rms_bound_along_normals()` and
-/// `face_feature_measure_map()`, and CGAL's
+/// `residual_correlation_stop()`, `curved_surface_sigma_factor()`, `curved_surface_low_pass()`, `rms_bound_along_normals()`,
+/// `near_mean()` and `face_feature_measure_map()`, and CGAL's
 /// `number_of_iterations()`, `vertex_point_map()`, `geom_traits()`,
 /// `vertex_is_constrained_map()`, `edge_is_constrained_map()`, `face_index_map()`,
 /// `vertex_index_map()` and `callback()`; `feature_preserving_smoothing()` documents

@@ -40,6 +40,8 @@ namespace Polygon_mesh_processing {
 /// nearest to its own e(T) (eq. 9) and the feature measure s(T) (eqs. 7-8), blends them
 /// with the Gaussian weight W(s) (eqs. 10-11), and then moves every vertex to fit the
 /// filtered normals of its faces (eqs. 4-6, a Jacobi update). Connectivity never changes.
+/// By default the blend takes the near mean, the mean normal of the nearest third of the
+/// neighbourhood, in place of e(T) (`near_mean`).
 /// By default the feature-weighted filter runs twice before each vertex update, the second
 /// time over the normals the first left (`normal_filter_iterations`); the paper's method exactly is
 /// `normal_filter_iterations(1)`. Other filters, the bilateral filter of Zheng et al.
@@ -59,7 +61,7 @@ namespace Polygon_mesh_processing {
 /// Faces folded over by the noise are turned
 /// back (`fold_untangling`). The paper's method lets vertices move freely
 /// (`displacement_bound(infinity)`) and has neither `tangential_smoothing` nor
-/// `fold_untangling`.
+/// `fold_untangling`, nor the `near_mean`.
 /// Only vertices move whose faces all belong to `faces` and that are not constrained;
 /// border vertices move too (along face normals only, so a border never shrinks inward).
 ///
@@ -92,6 +94,24 @@ namespace Polygon_mesh_processing {
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{automatic: 0.75 times the median feature measure s of the input's faces}
 ///     \cgalParamExtra{read by the feature-weighted filter only; larger values smooth more}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{near_mean}
+///     \cgalParamDescription{whether the feature-weighted filter blends the mean m(T) with the near mean
+///                           instead of the nearest normal e(T) of eq. 9: the area-weighted mean of n(T) and
+///                           of the normals of the nearest third of its neighbours (those at most the
+///                           distance ||n(T) - n(U)|| of rank (N - 1) / 3 from it, counting from 0), which
+///                           lie on T's side of a sharp edge and average its noise out where the nearest
+///                           normal keeps one noisy neighbour's. Where the call may run again (the
+///                           automatic sigma and bounds, the residual correlation stop), the residual
+///                           correlation stop ending the near mean's loop sends the call back to the input
+///                           with the nearest normal (the result's `nearest_normal_rerun`), its
+///                           curved-surface rerun as before: the stop reads a surface whose curvature the
+///                           loop began to flatten}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`true` (doc/results.md, "The near mean": 14% less error on the regular CAD models
+///                       and the published inputs); `false`: e(T), as in the paper}
+///     \cgalParamExtra{read by the feature-weighted filter only; the rerun costs the near mean's iterations
+///                     again, only where the stop fired}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{normal_filter_iterations}
 ///     \cgalParamDescription{normal-filter passes before each vertex update, each filtering the normals

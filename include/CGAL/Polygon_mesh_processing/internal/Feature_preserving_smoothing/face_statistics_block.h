@@ -7,6 +7,9 @@
 // the deviation sum, with no branch and no dependence between lanes. Only the loads of
 // the neighbours' normals and areas stay scalar, lane by lane.
 //
+// With the near mean (Feature_side::NEAR_MEAN), a second loop over the slots sums the
+// neighbours the walk gathered within each lane's cut.
+//
 // Every lane performs the operations of face_statistics() in the same order on the same
 // values, so the results are the same bit for bit (tested): where a face skips a
 // degenerate neighbour, a lane keeps its sums by a select instead of adding zero, and
@@ -116,7 +119,9 @@ struct Lane_sums
   Block sx, sy, sz, total_area; // eqs. 2-3
   Block best, nearest_slot;     // eq. 9: the least squared distance so far, at which slot (-1: T)
   Block count;                  // usable neighbours
-  Block distance[width];        // eq. 8, +inf past the usable ones
+  Block distance[width];        // eq. 8, +inf past the usable ones (sorted by median_deviations())
+  Block slot_distance[width];   // the same, slot by slot, for the near mean
+  Gathered_neighbor neighbor[width]; // the neighbours of each slot, for the near mean
 };
 
 // The faces of one block, lane by lane: their rows, their own normals and areas.
@@ -187,6 +192,8 @@ Lane_sums<width> walk_neighborhoods(std::size_t first, const Block_faces& b, con
     sums.best = closer ? d : sums.best;
     sums.nearest_slot = closer ? broadcast(double(k)) : sums.nearest_slot;
     sums.distance[k] = g.usable ? square_root(d) : infinity;
+    sums.slot_distance[k] = sums.distance[k];
+    sums.neighbor[k] = g;
     sums.count = g.usable ? sums.count + 1.0 : sums.count;
   }
   for(std::size_t k = b.longest; k < width; ++k)
@@ -215,11 +222,43 @@ Block median_deviations(Lane_sums<width>& sums, std::size_t longest)
   return deviation;
 }
 
-// Step 3, the write-out: m(T), e(T), s(T) and the fold flag of every lane, as
-// face_statistics() gives them.
+// The near mean's sums (near_mean_normal()), lane by lane: T and the usable neighbours
+// within the distance of rank near_mean_rank() of their lane (after median_deviations()
+// sorted the distances), in slot order.
+struct Near_sums
+{
+  Block sx, sy, sz, total_area;
+};
+
+template <std::size_t width>
+Near_sums near_mean_sums(const Block_faces& b, const Lane_sums<width>& sums)
+{
+  Block cut;
+  for(std::size_t l = 0; l < statistics_lanes; ++l)
+  {
+    const std::size_t count = std::size_t(sums.count[l]);
+    cut[l] = count == 0 ? -1.0 : sums.distance[near_mean_rank(count)][l];
+  }
+  Near_sums near;
+  near.sx = b.area * b.nx, near.sy = b.area * b.ny, near.sz = b.area * b.nz;
+  near.total_area = b.area;
+  for(std::size_t k = 0; k < b.longest; ++k)
+  {
+    const Gathered_neighbor& g = sums.neighbor[k];
+    const Block_mask within = g.usable & (sums.slot_distance[k] <= cut);
+    near.sx = within ? near.sx + g.area * g.x : near.sx;
+    near.sy = within ? near.sy + g.area * g.y : near.sy;
+    near.sz = within ? near.sz + g.area * g.z : near.sz;
+    near.total_area = within ? near.total_area + g.area : near.total_area;
+  }
+  return near;
+}
+
+// Step 3, the write-out: m(T), e(T) (or the near mean, from `near` when not null),
+// s(T) and the fold flag of every lane, as face_statistics() gives them.
 template <std::size_t width>
 void write_statistics(std::size_t first, const Block_faces& b, const Lane_sums<width>& sums, Block deviation,
-                      const std::vector<Vec3>& normals, Face_statistics* out)
+                      const Near_sums* near, const std::vector<Vec3>& normals, Face_statistics* out)
 {
   for(std::size_t l = 0; l < statistics_lanes; ++l)
   {
@@ -233,6 +272,12 @@ void write_statistics(std::size_t first, const Block_faces& b, const Lane_sums<w
     out[l].mean = is_zero(m) ? ni : m;
     const double slot = sums.nearest_slot[l];
     out[l].nearest = slot < 0 ? ni : normals[b.rows[l][std::size_t(slot)]];
+    if(near && sums.count[l] > 0)
+    {
+      const Vec3 e = normalized_or_zero(Vec3{near->sx[l], near->sy[l], near->sz[l]},
+                                        min_normal_length * near->total_area[l]);
+      out[l].nearest = is_zero(e) ? out[l].nearest : e;
+    }
     out[l].measure = sums.count[l] == 0 ? 0.0 : deviation[l] / sums.count[l];
     out[l].folded = is_folded_against(ni, b.area[l], Vec3{sums.sx[l], sums.sy[l], sums.sz[l]});
   }
@@ -240,12 +285,18 @@ void write_statistics(std::size_t first, const Block_faces& b, const Lane_sums<w
 
 template <std::size_t width>
 void block_statistics(std::size_t first, const Compressed_rows& neighbors, const std::vector<Vec3>& normals,
-                      const std::vector<double>& areas, Face_statistics* out)
+                      const std::vector<double>& areas, Feature_side side, Face_statistics* out)
 {
   const Block_faces b = load_block(first, neighbors, normals, areas);
   Lane_sums<width> sums = walk_neighborhoods<width>(first, b, normals, areas);
   const Block deviation = median_deviations(sums, b.longest);
-  write_statistics(first, b, sums, deviation, normals, out);
+  if(side == Feature_side::NEAR_MEAN)
+  {
+    const Near_sums near = near_mean_sums(b, sums);
+    write_statistics(first, b, sums, deviation, &near, normals, out);
+  }
+  else
+    write_statistics(first, b, sums, deviation, nullptr, normals, out);
 }
 
 #pragma GCC diagnostic pop
@@ -256,19 +307,19 @@ void block_statistics(std::size_t first, const Compressed_rows& neighbors, const
 // faces sends the block through face_statistics(), with `overflow` as its scratch.
 inline void face_statistics_block(std::size_t first, const Compressed_rows& neighbors,
                                   const std::vector<Vec3>& normals, const std::vector<double>& areas,
-                                  std::vector<double>& overflow, Face_statistics* out)
+                                  std::vector<double>& overflow, Feature_side side, Face_statistics* out)
 {
 #if defined(CGAL_FPS_HAS_BLOCK_STATISTICS)
   std::size_t longest = 0;
   for(std::size_t l = 0; l < statistics_lanes; ++l)
     longest = (std::max)(longest, neighbors.row(first + l).size());
   if(longest <= 16)
-    return block_statistics<16>(first, neighbors, normals, areas, out);
+    return block_statistics<16>(first, neighbors, normals, areas, side, out);
   if(longest <= max_network_input)
-    return block_statistics<max_network_input>(first, neighbors, normals, areas, out);
+    return block_statistics<max_network_input>(first, neighbors, normals, areas, side, out);
 #endif
   for(std::size_t l = 0; l < statistics_lanes; ++l)
-    out[l] = face_statistics(first + l, neighbors.row(first + l), normals, areas, overflow);
+    out[l] = face_statistics(first + l, neighbors.row(first + l), normals, areas, overflow, side);
 }
 
 } // namespace Feature_preserving_smoothing

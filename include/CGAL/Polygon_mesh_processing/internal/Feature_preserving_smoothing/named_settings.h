@@ -53,6 +53,10 @@ constexpr bool default_curved_surface_low_pass = true;
 // automatic root mean square bound (doc/algorithm.md, "Along the normals").
 constexpr bool default_rms_bound_along_normals = true;
 
+// Whether the default call's feature-weighted filter blends the mean with the near mean
+// instead of eq. 9's nearest normal (doc/algorithm.md, "The near mean").
+constexpr bool default_near_mean = true;
+
 // Whether the displacement bounds of the default call count the fold untangling's
 // moves (doc/algorithm.md, "Fold untangling": they are left out, up to the vertex bound).
 constexpr bool default_count_untangling_in_bounds = false;
@@ -94,6 +98,7 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
                                                   default_curved_surface_low_pass);
   settings.rms_bound_along_normals = parameter_or(get_parameter(np, denoising_np::rms_bound_along_normals),
                                                   default_rms_bound_along_normals);
+  settings.near_mean = parameter_or(get_parameter(np, denoising_np::near_mean), default_near_mean);
   settings.tolerance = parameter_or(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
   settings.want_measures =
     !parameters::is_default_parameter<NamedParameters, denoising_np::face_feature_measure_map_t>::value;

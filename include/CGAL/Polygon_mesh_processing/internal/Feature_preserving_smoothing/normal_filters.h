@@ -143,15 +143,59 @@ inline double feature_measure(std::size_t i, Index_row neighbors,
   return median_deviation(distances, n);
 }
 
+// The near mean (doc/algorithm.md, "The near mean"): of the n usable neighbours of T, those
+// whose normal distance d_j = ||n_i - n_j|| is at most the distance of rank (n - 1) / 3
+// (counting from 0 in increasing order), the nearest third, and T itself. This is that rank.
+inline std::size_t near_mean_rank(std::size_t n) { return (n - 1) / 3; }
+
+// The distance of rank near_mean_rank(n) among the n distances of median_deviation(),
+// which has sorted them (up to max_network_input) or moved only their median into place.
+inline double near_mean_cut(double* distances, std::size_t n)
+{
+  const std::size_t k = near_mean_rank(n);
+  if(n > max_network_input)
+    std::nth_element(distances, distances + k, distances + n);
+  return distances[k];
+}
+
+// The near mean of face i: the area-weighted mean of n(T) and of the normals of the
+// usable neighbours with ||n_i - n_j|| <= `cut`, normalised; zero when it (nearly)
+// vanishes. Sums in row order, T first.
+inline Vec3 near_mean_normal(std::size_t i, Index_row neighbors, const std::vector<Vec3>& normals,
+                             const std::vector<double>& areas, double cut)
+{
+  const Vec3& ni = normals[i];
+  Vec3 sum = areas[i] * ni;
+  double total_area = areas[i];
+  for(Index j : neighbors)
+  {
+    const Vec3& nj = normals[j];
+    if(is_zero(nj) || !(std::sqrt(squared_length(ni - nj)) <= cut))
+      continue;
+    sum += areas[j] * nj;
+    total_area += areas[j];
+  }
+  return normalized_or_zero(sum, min_normal_length * total_area);
+}
+
 // What the feature-weighted filter needs of face i, from one walk over N(T): the mean
-// m (eqs. 2-3), the nearest normal e (eq. 9) and the feature measure s (eqs. 7-8),
-// each bit for bit what mean_normal(), nearest_normal() and feature_measure() give (a
-// degenerate neighbour has a zero area and normal: skipping it changes no sum).
+// m (eqs. 2-3), the feature side of the blend of eq. 10 and the feature measure s (eqs.
+// 7-8), each bit for bit what mean_normal(), nearest_normal() (or near_mean_normal())
+// and feature_measure() give (a degenerate neighbour has a zero area and normal:
+// skipping it changes no sum).
 struct Face_statistics
 {
-  Vec3 mean, nearest;
+  Vec3 mean;
+  Vec3 nearest; // eq. 9's nearest normal e(T); with the near mean, that mean (e(T) if it vanishes)
   double measure = 0;
   bool folded = false; // is_folded_against(): fold untangling, step 1
+};
+
+// Which normal the feature side of eq. 10 takes.
+enum class Feature_side
+{
+  NEAREST_NORMAL, // eq. 9, as in the paper
+  NEAR_MEAN       // near_mean_normal()
 };
 
 // Fold untangling, step 1 (doc/algorithm.md, "Fold untangling"): face T, of normal `n`
@@ -165,7 +209,8 @@ inline bool is_folded_against(const Vec3& n, double area, const Vec3& sum)
 }
 
 inline Face_statistics face_statistics(std::size_t i, Index_row neighbors, const std::vector<Vec3>& normals,
-                                       const std::vector<double>& areas, std::vector<double>& overflow)
+                                       const std::vector<double>& areas, std::vector<double>& overflow,
+                                       Feature_side side = Feature_side::NEAREST_NORMAL)
 {
   const Vec3& ni = normals[i];
   Face_statistics result;
@@ -196,6 +241,11 @@ inline Face_statistics face_statistics(std::size_t i, Index_row neighbors, const
   result.mean = is_zero(m) ? ni : m;
   result.nearest = normals[nearest];
   result.measure = median_deviation(distances, n);
+  if(side == Feature_side::NEAR_MEAN && n > 0)
+  {
+    const Vec3 near = near_mean_normal(i, neighbors, normals, areas, near_mean_cut(distances, n));
+    result.nearest = is_zero(near) ? result.nearest : near;
+  }
   result.folded = is_folded_against(ni, areas[i], sum);
   return result;
 }

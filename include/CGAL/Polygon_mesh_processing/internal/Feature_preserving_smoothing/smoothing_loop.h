@@ -48,6 +48,7 @@ struct Smoothing_settings
   double curved_surface_sigma_factor = 1;  // sigma multiple of the curved-surface rerun (1: no rerun)
   bool curved_surface_low_pass = false;     // the rerun weighs the low-pass filter against its result
   bool rms_bound_along_normals = false;     // the automatic rms bound measures the moves along the normals
+  bool near_mean = false;                   // the feature-weighted filter's feature side is the near mean
   double tolerance = 0;                     // relative to the mean edge length; 0: run every iteration
   bool want_measures = false;
   std::function<bool(double)> callback; // told the fraction done after each iteration; false stops
@@ -253,8 +254,10 @@ void filter_normals(const Smoothing_settings& settings, const std::vector<Triang
       guided_filter_pass<ConcurrencyTag>(triangles, neighbors, geometry, sigmas.spatial_sigma, sigmas.range_sigma,
                                          buffers.guidance, buffers.targets);
     else
-      filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, sigmas, pass_measures,
-                                               pass_folded, buffers.targets);
+      filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, sigmas,
+                                               settings.near_mean ? Feature_side::NEAR_MEAN
+                                                                  : Feature_side::NEAREST_NORMAL,
+                                               pass_measures, pass_folded, buffers.targets);
   };
   pass(measures, folded);
   for(unsigned int p = 1; p < settings.normal_passes; ++p)
@@ -522,25 +525,73 @@ void weigh_low_pass_against_rerun(Working_arrays& wm, const Compressed_rows& nei
     scale_displacements<ConcurrencyTag>(wm.positions, anchors, {}, outcome.rms_displacement_bound / rms);
 }
 
+// Whether the call may run the loop again from the input: with the feature-weighted filter,
+// the automatic sigma and bounds, and the residual correlation stop, which ends the loops
+// such a rerun follows.
+inline bool may_run_again(const Smoothing_settings& settings)
+{
+  return settings.filter == Normal_filter::FEATURE_WEIGHTED && !settings.sigma && !settings.displacement_bound &&
+         !settings.rms_displacement_bound && std::isfinite(settings.correlation_stop);
+}
+
+// Whether the call may run the curved-surface rerun (below).
+inline bool may_rerun_curved_surface(const Smoothing_settings& settings)
+{
+  const double factor = settings.curved_surface_sigma_factor;
+  return may_run_again(settings) && std::isfinite(factor) && factor > 0.0 && factor != 1.0;
+}
+
 // run_smoothing_once(), and the curved-surface rerun (doc/algorithm.md, "The curved-
 // surface rerun"): when the feature-weighted filter ran with the automatic sigma and
 // bounds and the residual correlation stop ended it, a result whose feature tail ratio
 // reads a smoothly curved surface (between `curved_surface_least_tail_ratio` and
 // `curved_surface_greatest_tail_ratio`) is taken back and the
-// loop runs again from the input positions with `curved_surface_sigma_factor` times
-// that sigma; its result is the call's. The bounds measure the moves from
-// `input_points` (by local vertex, the points the positions were made of: positions[v]
-// = input_points[v] - origin) when given, else from a copy of the positions, taken
-// before the loop when a rerun may need it and by the loop when its bounds do.
+// loop runs again from the input positions (`anchors`, needed then) with
+// `curved_surface_sigma_factor` times that sigma; its result is the call's.
+template <typename ConcurrencyTag>
+Feature_preserving_smoothing_result
+run_with_curved_surface_rerun(Working_arrays& wm, const Compressed_rows& neighbors,
+                              const std::vector<unsigned char>& on_border, const Smoothing_settings& settings,
+                              std::vector<double>& measures, const Anchors* anchors)
+{
+  bool stopped_by_correlation = false;
+  Feature_preserving_smoothing_result outcome =
+    run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, anchors, stopped_by_correlation);
+  if(!(may_rerun_curved_surface(settings) && stopped_by_correlation))
+    return outcome;
+  const double tail_ratio = feature_tail_ratio_of<ConcurrencyTag>(wm, neighbors);
+  outcome.feature_tail_ratio = tail_ratio;
+  if(!(tail_ratio > curved_surface_least_tail_ratio && tail_ratio < curved_surface_greatest_tail_ratio &&
+       outcome.sigma > 0.0))
+    return outcome;
+  for(std::size_t v = 0; v < wm.positions.size(); ++v)
+    wm.positions[v] = (*anchors)[v];
+  Smoothing_settings rerun = settings;
+  rerun.sigma = settings.curved_surface_sigma_factor * outcome.sigma;
+  outcome =
+    run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, rerun, measures, anchors, stopped_by_correlation);
+  outcome.feature_tail_ratio = tail_ratio;
+  outcome.curved_surface_rerun = true;
+  if(settings.curved_surface_low_pass)
+    weigh_low_pass_against_rerun<ConcurrencyTag>(wm, neighbors, on_border, rerun, *anchors, outcome);
+  return outcome;
+}
+
+// The call: run_with_curved_surface_rerun(), after the near mean's loop (doc/algorithm.md,
+// "The near mean"): where the call may run again (may_run_again()) with the near mean,
+// its loop runs first, and its result is the call's unless the residual correlation stop
+// ended it; then the call runs again from the input with eq. 9's nearest normal, its
+// curved-surface rerun as before. The bounds measure the moves from `input_points` (by
+// local vertex, the points the positions were made of: positions[v] = input_points[v] -
+// origin) when given, else from a copy of the positions, taken before the loop when a
+// rerun may need it and by the loop when its bounds do.
 template <typename ConcurrencyTag>
 Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Compressed_rows& neighbors,
                                                   const Smoothing_settings& settings, std::vector<double>& measures,
                                                   const std::vector<Vec3>* input_points = nullptr)
 {
-  const double factor = settings.curved_surface_sigma_factor;
-  const bool may_rerun = settings.filter == Normal_filter::FEATURE_WEIGHTED && !settings.sigma &&
-                         std::isfinite(factor) && factor > 0.0 && factor != 1.0 && !settings.displacement_bound &&
-                         !settings.rms_displacement_bound && std::isfinite(settings.correlation_stop);
+  const bool may_rerun = may_rerun_curved_surface(settings);
+  const bool near_mean_first = may_run_again(settings) && settings.near_mean;
   // the measure along the normals reads them: the loop's with the automatic bounds, and
   // the low-pass candidate's hold
   const bool reads_border = (settings.rms_bound_along_normals && !settings.displacement_bound &&
@@ -552,31 +603,26 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
   std::optional<Anchors> anchors;
   if(input_points)
     anchors = Anchors{input_points->data(), wm.origin};
-  else if(may_rerun)
+  else if(may_rerun || near_mean_first)
   {
     input_positions = wm.positions;
     anchors = Anchors{input_positions.data(), Vec3{}};
   }
+  if(!near_mean_first)
+    return run_with_curved_surface_rerun<ConcurrencyTag>(wm, neighbors, on_border, settings, measures,
+                                                         anchors ? &*anchors : nullptr);
   bool stopped_by_correlation = false;
-  Feature_preserving_smoothing_result outcome = run_smoothing_once<ConcurrencyTag>(
-    wm, neighbors, on_border, settings, measures, anchors ? &*anchors : nullptr, stopped_by_correlation);
-  if(!(may_rerun && stopped_by_correlation))
-    return outcome;
-  const double tail_ratio = feature_tail_ratio_of<ConcurrencyTag>(wm, neighbors);
-  outcome.feature_tail_ratio = tail_ratio;
-  if(!(tail_ratio > curved_surface_least_tail_ratio && tail_ratio < curved_surface_greatest_tail_ratio &&
-       outcome.sigma > 0.0))
-    return outcome;
+  const Feature_preserving_smoothing_result near_mean_outcome =
+    run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, &*anchors, stopped_by_correlation);
+  if(!stopped_by_correlation)
+    return near_mean_outcome;
   for(std::size_t v = 0; v < wm.positions.size(); ++v)
     wm.positions[v] = (*anchors)[v];
-  Smoothing_settings rerun = settings;
-  rerun.sigma = factor * outcome.sigma;
-  outcome =
-    run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, rerun, measures, &*anchors, stopped_by_correlation);
-  outcome.feature_tail_ratio = tail_ratio;
-  outcome.curved_surface_rerun = true;
-  if(settings.curved_surface_low_pass)
-    weigh_low_pass_against_rerun<ConcurrencyTag>(wm, neighbors, on_border, rerun, *anchors, outcome);
+  Smoothing_settings nearest_normal = settings;
+  nearest_normal.near_mean = false;
+  Feature_preserving_smoothing_result outcome =
+    run_with_curved_surface_rerun<ConcurrencyTag>(wm, neighbors, on_border, nearest_normal, measures, &*anchors);
+  outcome.nearest_normal_rerun = true;
   return outcome;
 }
 
