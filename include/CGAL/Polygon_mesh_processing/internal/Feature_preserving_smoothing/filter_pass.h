@@ -120,9 +120,10 @@ inline double median_nearest_normal_distance(const Compressed_rows& neighbors, c
 
 // eqs. 10-11 for the faces of blocks [first_block, last_block) of statistics_lanes faces:
 // face_statistics() a block at a time (face_statistics_block()), the last, partial block
-// face by face, then the blend face by face, its feature side by `side`. Which faces go through a block depends on
-// their numbers only, never on how the range was split between threads. The measures
-// go into `measures` and the fold flags into `folded` when they are not null.
+// face by face, then the blend face by face, its feature side by `side`. Which faces go
+// through a block depends on their numbers only, never on how the range was split
+// between threads. The measures go into `measures` and the fold flags into `folded` when
+// they are not null.
 inline void feature_weighted_normals(std::size_t first_block, std::size_t last_block,
                                      const Compressed_rows& neighbors, const Face_geometry& geometry,
                                      double sigma, Feature_side side, std::vector<double>* measures,
@@ -154,11 +155,12 @@ inline void feature_weighted_normals(std::size_t first_block, std::size_t last_b
 }
 
 // The filtered normal of every face by `filter`, with the sigmas of `sigmas` (eq. 11's
-// `sigma`, the bilateral filter's `spatial_sigma` and `range_sigma`). The feature-weighted filter reads
-// `sigmas.sigma` and blends with `side` on the feature side of eq. 10, and writes the feature measure of every face into `measures` (when not
-// null) as it goes: one walk over each neighbourhood gives m, e and s (face_statistics()),
-// and the flags of flag_folded_faces() into `folded` (when not null; the other filters
-// leave it alone). Degenerate faces get a zero target.
+// `sigma`, the bilateral filter's `spatial_sigma` and `range_sigma`). The feature-weighted
+// filter reads `sigmas.sigma`, blends with `side` on the feature side of eq. 10, and
+// writes the feature measure of every face into `measures` (when not null) as it goes:
+// one walk over each neighbourhood gives m, e and s (face_statistics()), and the flags
+// of flag_folded_faces() into `folded` (when not null; the other filters leave it
+// alone). Degenerate faces get a zero target.
 template <typename ConcurrencyTag>
 void filter_face_normals_pass(Normal_filter filter, const Compressed_rows& neighbors,
                               const Face_geometry& geometry, const Feature_preserving_smoothing_result& sigmas,
