@@ -72,7 +72,7 @@ struct Iteration_state
     sigma = fps::automatic_sigma(measures, geometry.normals);
     fps::filter_face_normals_pass<CGAL::Sequential_tag>(PMP::Normal_filter::FEATURE_WEIGHTED, neighborhoods.rows(),
                                                         geometry, PMP::Feature_preserving_smoothing_result{0, sigma},
-                                                        &measures, nullptr, targets);
+                                                        fps::Feature_side::NEAR_MEAN, &measures, nullptr, targets);
   }
   double sigma = 0;
 };
@@ -116,7 +116,10 @@ void BM_normal_filter(benchmark::State& state)
 {
   Iteration_state s(int(state.range(0)));
   for(auto _ : state)
-    fps::filter_face_normals_pass<Tag>(filter, s.neighborhoods.rows(), s.geometry, PMP::Feature_preserving_smoothing_result{0, s.sigma}, &s.measures, nullptr, s.targets);
+    fps::filter_face_normals_pass<Tag>(filter, s.neighborhoods.rows(), s.geometry,
+                                       PMP::Feature_preserving_smoothing_result{0, s.sigma},
+                                       fps::Feature_side::NEAR_MEAN, // the default's feature side
+                                       &s.measures, nullptr, s.targets);
   set_counters(state, s.wm.triangles.size());
 }
 
