@@ -120,8 +120,8 @@ struct Lane_sums
   Block best, nearest_slot;     // eq. 9: the least squared distance so far, at which slot (-1: T)
   Block count;                  // usable neighbours
   Block distance[width];        // eq. 8, +inf past the usable ones (sorted by median_deviations())
-  Block slot_distance[width];   // the same, slot by slot, for the near mean
-  Gathered_neighbor neighbor[width]; // the neighbours of each slot, for the near mean
+  Block slot_distance[width];   // the same, slot by slot, for the near mean (+inf: unusable)
+  Block slot_x[width], slot_y[width], slot_z[width], slot_area[width]; // each slot's neighbours, likewise
 };
 
 // The faces of one block, lane by lane: their rows, their own normals and areas.
@@ -193,7 +193,7 @@ Lane_sums<width> walk_neighborhoods(std::size_t first, const Block_faces& b, con
     sums.nearest_slot = closer ? broadcast(double(k)) : sums.nearest_slot;
     sums.distance[k] = g.usable ? square_root(d) : infinity;
     sums.slot_distance[k] = sums.distance[k];
-    sums.neighbor[k] = g;
+    sums.slot_x[k] = g.x, sums.slot_y[k] = g.y, sums.slot_z[k] = g.z, sums.slot_area[k] = g.area;
     sums.count = g.usable ? sums.count + 1.0 : sums.count;
   }
   for(std::size_t k = b.longest; k < width; ++k)
@@ -224,7 +224,8 @@ Block median_deviations(Lane_sums<width>& sums, std::size_t longest)
 
 // The near mean's sums (near_mean_normal()), lane by lane: T and the usable neighbours
 // within the distance of rank near_mean_rank() of their lane (after median_deviations()
-// sorted the distances), in slot order.
+// sorted the distances), in slot order; an unusable slot's distance is +inf, past every
+// cut.
 struct Near_sums
 {
   Block sx, sy, sz, total_area;
@@ -244,12 +245,12 @@ Near_sums near_mean_sums(const Block_faces& b, const Lane_sums<width>& sums)
   near.total_area = b.area;
   for(std::size_t k = 0; k < b.longest; ++k)
   {
-    const Gathered_neighbor& g = sums.neighbor[k];
-    const Block_mask within = g.usable & (sums.slot_distance[k] <= cut);
-    near.sx = within ? near.sx + g.area * g.x : near.sx;
-    near.sy = within ? near.sy + g.area * g.y : near.sy;
-    near.sz = within ? near.sz + g.area * g.z : near.sz;
-    near.total_area = within ? near.total_area + g.area : near.total_area;
+    const Block_mask within = sums.slot_distance[k] <= cut;
+    const Block area = sums.slot_area[k];
+    near.sx = within ? near.sx + area * sums.slot_x[k] : near.sx;
+    near.sy = within ? near.sy + area * sums.slot_y[k] : near.sy;
+    near.sz = within ? near.sz + area * sums.slot_z[k] : near.sz;
+    near.total_area = within ? near.total_area + area : near.total_area;
   }
   return near;
 }

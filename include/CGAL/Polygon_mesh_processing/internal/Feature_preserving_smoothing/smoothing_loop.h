@@ -488,9 +488,7 @@ void weigh_low_pass_against_rerun(Working_arrays& wm, const Compressed_rows& nei
   const double scale = low_pass_probe_scale * outcome.noise_level;
   if(!(scale > 0.0) || !outcome.moved_vertices())
     return;
-  std::vector<Vec3> input(n);
-  for(std::size_t v = 0; v < n; ++v)
-    input[v] = anchors[v];
+  const std::vector<Vec3> input = anchors.positions(n);
   const std::vector<Vec3> result = wm.positions;
   const std::vector<Vec3> normals = vertex_normals<ConcurrencyTag>(wm.triangles, wm.vertex_faces, result);
   double rerun_score = 0;
@@ -564,8 +562,7 @@ run_with_curved_surface_rerun(Working_arrays& wm, const Compressed_rows& neighbo
   if(!(tail_ratio > curved_surface_least_tail_ratio && tail_ratio < curved_surface_greatest_tail_ratio &&
        outcome.sigma > 0.0))
     return outcome;
-  for(std::size_t v = 0; v < wm.positions.size(); ++v)
-    wm.positions[v] = (*anchors)[v];
+  wm.positions = anchors->positions(wm.positions.size());
   Smoothing_settings rerun = settings;
   rerun.sigma = settings.curved_surface_sigma_factor * outcome.sigma;
   outcome =
@@ -616,8 +613,7 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
     run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, &*anchors, stopped_by_correlation);
   if(!stopped_by_correlation)
     return near_mean_outcome;
-  for(std::size_t v = 0; v < wm.positions.size(); ++v)
-    wm.positions[v] = (*anchors)[v];
+  wm.positions = anchors->positions(wm.positions.size());
   Smoothing_settings nearest_normal = settings;
   nearest_normal.near_mean = false;
   Feature_preserving_smoothing_result outcome =

@@ -97,6 +97,15 @@ struct Anchors
   Vec3 origin;
 
   Vec3 operator[](std::size_t v) const { return points[v] - origin; }
+
+  // the first n anchors, the positions the smoothing began from
+  std::vector<Vec3> positions(std::size_t n) const
+  {
+    std::vector<Vec3> result(n);
+    for(std::size_t v = 0; v < n; ++v)
+      result[v] = (*this)[v];
+    return result;
+  }
 };
 
 // The sum of a vertex's fold-untangling moves, which the displacement bounds leave out,
