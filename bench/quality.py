@@ -105,6 +105,9 @@ METHODS = {
                               fpsmooth_args("--rms-unbounded"), None),
     "feature_3": ("feature-weighted, 3 passes", fpsmooth_args("--filter", "feature", "--normal-passes", "3"), None),
     "default_no_tangential": ("the default without its tangential relaxation", fpsmooth_args("--tangential", "0"), None),
+    "default_tangential_along_features": ("the default with its tangential relaxation along the features "
+                                          "(beside a crease along it, not across)",
+                                          fpsmooth_args("--tangential-along-features"), None),
     "default_no_untangling": ("the default without its fold untangling", fpsmooth_args("--untangle", "0"), None),
     "default_untangling_in_bounds": ("the default with its fold untangling's moves counted in the displacement "
                                      "bounds", fpsmooth_args("--count-untangling-in-bounds"), None),

@@ -160,7 +160,8 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
                            std::optional<double> noise_corrections, std::optional<double> surface_reading,
                            std::optional<bool> count_untangling_in_bounds, std::optional<double> correlation_stop,
                            std::optional<double> curved_sigma_factor, std::optional<bool> low_pass,
-                           std::optional<bool> rms_along_normals, std::optional<bool> near_mean)
+                           std::optional<bool> rms_along_normals, std::optional<bool> near_mean,
+                           std::optional<bool> tangential_along_features)
 {
   Mesh mesh = checked_mesh(v, f);
   fpsmooth::Smoothing_request a;
@@ -195,6 +196,7 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
   a.curved_surface_low_pass = low_pass;
   a.rms_bound_along_normals = rms_along_normals;
   a.near_mean = near_mean;
+  a.tangential_along_features = tangential_along_features;
   if(filter)
   {
     const auto named = fpsmooth::filter_names().find(*filter);
@@ -282,7 +284,7 @@ PYBIND11_MODULE(_fpsmooth, m)
         py::arg("surface_reading") = py::none(), py::arg("count_untangling_in_bounds") = py::none(),
         py::arg("correlation_stop") = py::none(), py::arg("curved_sigma_factor") = py::none(),
         py::arg("low_pass") = py::none(), py::arg("rms_along_normals") = py::none(),
-        py::arg("near_mean") = py::none());
+        py::arg("near_mean") = py::none(), py::arg("tangential_along_features") = py::none());
   m.def("feature_measure", &feature_measure, py::arg("V"), py::arg("F"));
   m.def("add_noise", &add_noise, py::arg("V"), py::arg("F"), py::arg("level"), py::arg("seed") = 1,
         py::arg("direction") = "normal");

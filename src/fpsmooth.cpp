@@ -354,7 +354,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     std::string encoding;
     bool in_place = false, triangulate = false, unbounded = false, rms_unbounded = false, count_untangling = false,
          no_correlation_stop = false, no_low_pass = false,
-         rms_as_distances = false, nearest_normal = false;
+         rms_as_distances = false, nearest_normal = false,
+         tangential_along_features = false;
   };
   auto a = std::make_shared<Arguments>();
   Smooth_options& so = a->options;
@@ -403,6 +404,10 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
   smooth->add_flag("--no-low-pass", a->no_low_pass,
                    "in that rerun, do not weigh the low-pass filter (Taubin's lambda|mu, its steps chosen by "
                    "generalised cross-validation) against the rerun's result");
+  smooth->add_flag("--tangential-along-features", a->tangential_along_features,
+                   "the tangential smoothing keeps to the features: a vertex beside a crease moves along it "
+                   "rather than across it, a corner hardly moves (by default it moves anywhere orthogonal to the "
+                   "mean normal; less error, but more faces folded near creases)");
   smooth->add_flag("--nearest-normal", a->nearest_normal,
                    "blend the mean with the paper's nearest normal (eq. 9), not the near mean (the mean normal of "
                    "the nearest third of the neighbourhood; where the correlation stop ends its loop, the call "
@@ -484,6 +489,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
       a->options.request.rms_bound_along_normals = false;
     if(a->nearest_normal)
       a->options.request.near_mean = false;
+    if(a->tangential_along_features)
+      a->options.request.tangential_along_features = true;
     if(!a->encoding.empty())
       a->options.encoding = a->encoding == "ascii" ? Output_encoding::ascii : Output_encoding::binary;
     command = [a] { return run_smooth(a->in, a->out, a->in_place, a->triangulate, a->options); };

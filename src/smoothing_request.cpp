@@ -55,6 +55,7 @@ auto named_parameters(const Smoothing_request& r)
     .curved_surface_low_pass(r.curved_surface_low_pass)
     .rms_bound_along_normals(r.rms_bound_along_normals)
     .near_mean(r.near_mean)
+    .tangential_along_features(r.tangential_along_features)
     .callback(r.callback);
 }
 

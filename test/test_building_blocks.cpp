@@ -983,6 +983,110 @@ TEST(VertexUpdateEq4Eq5Eq6, NormalMovesReadTheMovesAlongTheFittedNormalsOnly)
   EXPECT_EQ(fps::Normal_moves{}.rms(), 0.0);
 }
 
+// The tangential relaxation along the features: known answers of along_features() on a
+// flat patch, beside a crease and at a corner, and solve_identity_plus() against a
+// product it undoes.
+TEST(TangentialRelaxationAlongFeatures, KeepsTheMoveAlongACreaseAndStopsItAtACorner)
+{
+  const double spread = 0.1;
+  const fps::Vec3 up{0, 0, 1}, move{0.3, -0.2, 0};
+  // flat: every target normal is n, so S = 0 and the move stays
+  fps::Symmetric3 flat;
+  flat.add(2.0, up);
+  const fps::Vec3 kept = fps::along_features(move, up, flat, 2.0, spread);
+  EXPECT_NEAR(kept.x, move.x, 1e-15);
+  EXPECT_NEAR(kept.y, move.y, 1e-15);
+  EXPECT_NEAR(kept.z, 0.0, 1e-15);
+  // a crease along y: sides tilted by +-h about it, areas 1 and 1; S has sin^2 h across it
+  const double h = 25.0 * CGAL_PI / 180.0;
+  fps::Symmetric3 crease;
+  crease.add(1.0, fps::Vec3{std::sin(h), 0, std::cos(h)});
+  crease.add(1.0, fps::Vec3{-std::sin(h), 0, std::cos(h)});
+  const fps::Vec3 along = fps::along_features(move, up, crease, 2.0, spread);
+  EXPECT_NEAR(along.x, move.x / (1 + std::sin(h) * std::sin(h) / spread), 1e-15);
+  EXPECT_NEAR(along.y, move.y, 1e-15);
+  EXPECT_NEAR(along.z, 0.0, 1e-15);
+  // unequal areas tilt the mean normal, not the crease: the move along it still stays
+  fps::Symmetric3 lopsided;
+  const fps::Vec3 a{std::sin(h), 0, std::cos(h)}, b{-std::sin(h), 0, std::cos(h)};
+  lopsided.add(3.0, a);
+  lopsided.add(1.0, b);
+  const fps::Vec3 n = fps::normalized_or_zero(3.0 * a + b, 0.0);
+  const fps::Vec3 t{n.z, 0, -n.x}; // across the crease, orthogonal to n: S's eigenvector
+  const double across = (3.0 * fps::dot(t, a) * fps::dot(t, a) + fps::dot(t, b) * fps::dot(t, b)) / 4.0;
+  const fps::Vec3 lopsided_move = fps::along_features(fps::Vec3{0, 1, 0} + (-2.0) * t, n, lopsided, 4.0, spread);
+  EXPECT_NEAR(lopsided_move.y, 1.0, 1e-14);
+  EXPECT_NEAR(fps::dot(lopsided_move, t), -2.0 / (1 + across / spread), 1e-14);
+  EXPECT_NEAR(fps::dot(lopsided_move, n), 0.0, 1e-14);
+  // a cube corner seen along its diagonal: both tangential directions shrink, by
+  // 1 + (1/3 * 2/3 * 3/2) / spread = 1 + (1/3) / spread (S's two equal eigenvalues)
+  const fps::Vec3 diagonal = fps::normalized_or_zero(fps::Vec3{1, 1, 1}, 0.0);
+  fps::Symmetric3 corner;
+  for(const fps::Vec3& m : {fps::Vec3{1, 0, 0}, fps::Vec3{0, 1, 0}, fps::Vec3{0, 0, 1}})
+    corner.add(1.0, m);
+  const fps::Vec3 tangent{1 / std::sqrt(2.0), -1 / std::sqrt(2.0), 0};
+  const fps::Vec3 stopped = fps::along_features(tangent, diagonal, corner, 3.0, spread);
+  const double factor = 1 / (1 + (1.0 / 3.0) / spread);
+  EXPECT_NEAR(stopped.x, factor * tangent.x, 1e-15);
+  EXPECT_NEAR(stopped.y, factor * tangent.y, 1e-15);
+  EXPECT_NEAR(stopped.z, 0.0, 1e-15);
+  // solve_identity_plus undoes (I + s S) for an S with off-diagonal entries
+  fps::Symmetric3 S;
+  S.add(0.7, fps::Vec3{0.2, -0.5, 0.8});
+  S.add(1.3, fps::Vec3{0.9, 0.1, -0.3});
+  const fps::Vec3 x{0.4, -1.1, 2.5};
+  const fps::Vec3 b_of_x = x + 3.0 * (S * x);
+  const fps::Vec3 solved = fps::solve_identity_plus(S, 3.0, b_of_x);
+  EXPECT_NEAR(solved.x, x.x, 1e-13);
+  EXPECT_NEAR(solved.y, x.y, 1e-13);
+  EXPECT_NEAR(solved.z, x.z, 1e-13);
+}
+
+// One vertex update at the middle vertex of a 90-degree ridge along y whose right side has
+// the larger faces: the area-weighted centroid pulls the vertex off the ridge, to the
+// right. Across the ridge the move along the features is 1 + S / spread times shorter than
+// the isotropic one, along it (y) the same. The two sides' normals are orthogonal, so with
+// area shares w and 1 - w the spread across the ridge is S = w (1 - w) / (w^2 + (1 - w)^2).
+TEST(TangentialRelaxationAlongFeatures, AVertexUpdateKeepsARidgeVertexOnTheRidge)
+{
+  Soup roof{{{0, -1, 1}, {0, 0.2, 1}, {0, 1, 1}, {-1, -1, 0}, {-1, 0, 0}, {-1, 1, 0},
+             {2, 1, -1}, {2, 0, -1}, {2, -1, -1}},
+            {{1, 0, 3}, {1, 3, 4}, {1, 4, 5}, {1, 5, 2}, {1, 2, 6}, {1, 6, 7}, {1, 7, 8}, {1, 8, 0}}};
+  const Flat_soup flat(roof);
+  const fps::Compressed_rows vertex_faces = fps::incident_faces(flat.triangles, flat.positions.size());
+  std::vector<unsigned char> is_fixed(flat.positions.size(), 1);
+  is_fixed[1] = 0;
+  fps::Face_geometry geometry;
+  fps::compute_face_geometry<CGAL::Sequential_tag>(flat.triangles, flat.positions, geometry, false);
+  const double r = 1 / std::sqrt(2.0);
+  std::vector<fps::Vec3> targets(8, fps::Vec3{-r, 0, r});
+  for(std::size_t t = 4; t < 8; ++t)
+    targets[t] = fps::Vec3{r, 0, r};
+  auto moved = [&](double spread) {
+    std::vector<fps::Vec3> result;
+    fps::fit_vertices_to_targets<CGAL::Sequential_tag>(flat.triangles, flat.positions, is_fixed, vertex_faces,
+                                                      geometry, targets, result,
+                                                      fps::Tangential_weights{0.5, 0, nullptr, spread});
+    return result[1] - flat.positions[1];
+  };
+  double left = 0, total = 0;
+  for(std::size_t t = 0; t < 8; ++t)
+  {
+    left += t < 4 ? geometry.areas[t] : 0.0;
+    total += geometry.areas[t];
+  }
+  const double w = left / total, across = w * (1 - w) / (w * w + (1 - w) * (1 - w));
+  EXPECT_LT(w, 0.4);
+  const double spread = 0.1;
+  const fps::Vec3 isotropic = moved(0.0), along = moved(spread);
+  // the targets hold the vertex on both planes (eq. 5 moves it nowhere): the move is the relaxation
+  EXPECT_GT(isotropic.x, 0.05);
+  EXPECT_NEAR(along.x, isotropic.x / (1 + across / spread), 1e-12);
+  EXPECT_NEAR(along.z, isotropic.z / (1 + across / spread), 1e-12);
+  EXPECT_LT(isotropic.y, -0.01);
+  EXPECT_NEAR(along.y, isotropic.y, 1e-15);
+}
+
 // The clean cube corner: three mutually orthogonal planes, so two face normals are either
 // equal (distance 0) or a sqrt 2 apart. With a faces of its own plane and b of the
 // others among N neighbours, the lower median is 0 when a > (N - 1) / 2, and then

@@ -23,7 +23,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
            spatial_sigma=None, range_sigma=None, displacement_bound=None, rms_displacement_bound=None,
            untangle=None, noise_corrections=None, surface_reading=None, count_untangling_in_bounds=None,
            correlation_stop=None, curved_sigma_factor=None, low_pass=None, rms_along_normals=None,
-           near_mean=None):
+           near_mean=None, tangential_along_features=None):
     """Smooth a triangle mesh, keeping its sharp edges and corners.
 
     Filters the face normals over 1-ring face neighbourhoods and moves the vertices to fit
@@ -102,6 +102,10 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
         mean normal of the nearest third of the neighbourhood (default True; where the
         correlation stop ends its loop, the call runs again from the input with the
         nearest normal), or with the paper's nearest normal (False)
+    tangential_along_features : bool, whether the tangential relaxation keeps to the
+        features: a vertex beside a crease moves along it rather than across it, a corner
+        hardly moves (default False: anywhere orthogonal to the mean normal; True has less
+        error but folds more faces near creases)
 
     Returns
     -------
@@ -115,7 +119,8 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
                    noise_corrections=noise_corrections, surface_reading=surface_reading,
                    count_untangling_in_bounds=count_untangling_in_bounds, correlation_stop=correlation_stop,
                    curved_sigma_factor=curved_sigma_factor, low_pass=low_pass,
-                   rms_along_normals=rms_along_normals, near_mean=near_mean)
+                   rms_along_normals=rms_along_normals, near_mean=near_mean,
+                   tangential_along_features=tangential_along_features)
 
 
 def feature_measure(V, F):

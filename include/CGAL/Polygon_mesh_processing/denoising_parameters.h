@@ -111,6 +111,8 @@ enum spatial_sigma_t { spatial_sigma /**< the tag's only value */ };
 enum range_sigma_t { range_sigma /**< the tag's only value */ };
 /// tag of the named parameter `tangential_smoothing`
 enum tangential_smoothing_t { tangential_smoothing /**< the tag's only value */ };
+/// tag of the named parameter `tangential_along_features`
+enum tangential_along_features_t { tangential_along_features /**< the tag's only value */ };
 /// tag of the named parameter `fold_untangling`
 enum fold_untangling_t { fold_untangling /**< the tag's only value */ };
 /// tag of the named parameter `residual_noise_correction`
@@ -151,6 +153,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
   X(CGAL::Polygon_mesh_processing::denoising_np::spatial_sigma_t, spatial_sigma)         \
   X(CGAL::Polygon_mesh_processing::denoising_np::range_sigma_t, range_sigma)             \
   X(CGAL::Polygon_mesh_processing::denoising_np::tangential_smoothing_t, tangential_smoothing) \
+  X(CGAL::Polygon_mesh_processing::denoising_np::tangential_along_features_t, tangential_along_features) \
   X(CGAL::Polygon_mesh_processing::denoising_np::fold_untangling_t, fold_untangling)     \
   X(CGAL::Polygon_mesh_processing::denoising_np::displacement_bound_t, displacement_bound) \
   X(CGAL::Polygon_mesh_processing::denoising_np::rms_displacement_bound_t, rms_displacement_bound) \
@@ -186,7 +189,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 /// Its members, each taking the parameter's value and returning the longer chain, are
 /// the package's `sigma()`, `normal_filter()`, `vertex_update_iterations()`,
 /// `convergence_tolerance()`, `normal_filter_iterations()`, `spatial_sigma()`,
-/// `range_sigma()`, `tangential_smoothing()`, `fold_untangling()`, `displacement_bound()`,
+/// `range_sigma()`, `tangential_smoothing()`, `tangential_along_features()`, `fold_untangling()`, `displacement_bound()`,
 /// `rms_displacement_bound()`, `count_untangling_in_bounds()`, `residual_noise_correction()`, `clean_surface_reading_factor()`,
 /// `residual_correlation_stop()`, `curved_surface_sigma_factor()`, `curved_surface_low_pass()`, `rms_bound_along_normals()`,
 /// `near_mean()` and `face_feature_measure_map()`, and CGAL's

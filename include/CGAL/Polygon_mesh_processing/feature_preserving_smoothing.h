@@ -146,6 +146,21 @@ namespace Polygon_mesh_processing {
 ///                       far fewer faces folded over); `0` is the paper's vertex update}
 ///     \cgalParamExtra{larger values round sharp edges}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{tangential_along_features}
+///     \cgalParamDescription{whether that tangential move keeps to the features: it is mapped by
+///                           (I + S / sin^2(20 degrees))^-1, S the spread of the vertex's faces' filtered
+///                           normals across its tangent plane (their area-weighted mean of m m^T seen in that
+///                           plane), so that a vertex beside a crease moves along it rather than across it
+///                           (where the sides' normals are 40 degrees apart the move across is halved,
+///                           further apart more) and a corner hardly moves, while on flat and gently curved
+///                           parts the move is as before; the fold untangling's moves stay whole}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`false`: the move orthogonal to the mean normal only. `true` has 1.3% less error
+///                       over the benchmark (up to 20% on a CAD model of many short creases) but folds
+///                       more faces near creases (measured in doc/results.md, "Tangential relaxation
+///                       along the features")}
+///     \cgalParamExtra{read only when `tangential_smoothing` is above 0}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{fold_untangling}
 ///     \cgalParamDescription{the tangential relaxation weight, instead of `tangential_smoothing` when larger,
 ///                           of the vertices of faces folded against their neighbours (whose normal points

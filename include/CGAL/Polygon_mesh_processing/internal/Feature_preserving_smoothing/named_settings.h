@@ -22,6 +22,16 @@ namespace Feature_preserving_smoothing {
 // (doc/results.md, "Tangential relaxation by default").
 constexpr double default_tangential_smoothing = 0.02;
 
+// The spread of the tangential relaxation along the features (`fps::along_features`):
+// sin^2(20 degrees), so that the move across a crease whose sides' normals are 40 degrees
+// apart is halved (doc/algorithm.md, "Tangential relaxation along the features").
+constexpr double tangential_feature_spread = 0.116977778440511;
+
+// Whether the default call's tangential relaxation keeps to the features: not yet, as it
+// folds more faces near creases (doc/results.md, "Tangential relaxation along the
+// features").
+constexpr bool default_tangential_along_features = false;
+
 // The tangential relaxation of the default call at folded faces (doc/results.md, "Fold
 // untangling").
 constexpr double default_fold_untangling = 0.25;
@@ -81,6 +91,10 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
     parameter_or(get_parameter(np, denoising_np::tangential_smoothing), default_tangential_smoothing);
   settings.fold_untangling =
     parameter_or(get_parameter(np, denoising_np::fold_untangling), default_fold_untangling);
+  settings.tangential_feature_spread =
+    parameter_or(get_parameter(np, denoising_np::tangential_along_features), default_tangential_along_features)
+      ? tangential_feature_spread
+      : 0.0;
   settings.range_sigma = optional_parameter(get_parameter(np, denoising_np::range_sigma));
   settings.displacement_bound = optional_parameter(get_parameter(np, denoising_np::displacement_bound));
   settings.rms_displacement_bound = optional_parameter(get_parameter(np, denoising_np::rms_displacement_bound));

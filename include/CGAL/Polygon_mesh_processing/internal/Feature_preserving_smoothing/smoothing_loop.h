@@ -49,6 +49,7 @@ struct Smoothing_settings
   bool curved_surface_low_pass = false;     // the rerun weighs the low-pass filter against its result
   bool rms_bound_along_normals = false;     // the automatic rms bound measures the moves along the normals
   bool near_mean = false;                   // the feature-weighted filter's feature side is the near mean
+  double tangential_feature_spread = 0;     // > 0: the tangential relaxation along the features
   double tolerance = 0;                     // relative to the mean edge length; 0: run every iteration
   bool want_measures = false;
   std::function<bool(double)> callback; // told the fraction done after each iteration; false stops
@@ -393,7 +394,7 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
       limit.untangling_moves = &buffers.untangling_moves;
     }
     const Tangential_weights weights{settings.tangential, settings.fold_untangling,
-                                     untangle ? &buffers.folded : nullptr};
+                                     untangle ? &buffers.folded : nullptr, settings.tangential_feature_spread};
     // the automatic bound is the noise estimate's, which reads along the normals: with
     // rms_bound_along_normals the moves are measured along the vertices' fitted normals,
     // a border vertex's whole (its tangential move changes the shape)

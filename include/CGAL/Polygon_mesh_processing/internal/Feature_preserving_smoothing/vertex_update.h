@@ -32,6 +32,66 @@ inline Vec3 tangential_relaxation(const Vec3& p, const Vec3& weighted_centroids,
   return lambda * (d - dot(d, n) * n);
 }
 
+// A symmetric 3 x 3 matrix: here the area-weighted sum of m m^T over a vertex's faces.
+struct Symmetric3
+{
+  double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
+
+  // adds weight * m m^T
+  void add(double weight, const Vec3& m)
+  {
+    xx += weight * m.x * m.x;
+    xy += weight * m.x * m.y;
+    xz += weight * m.x * m.z;
+    yy += weight * m.y * m.y;
+    yz += weight * m.y * m.z;
+    zz += weight * m.z * m.z;
+  }
+
+  Vec3 operator*(const Vec3& v) const
+  {
+    return {xx * v.x + xy * v.y + xz * v.z, xy * v.x + yy * v.y + yz * v.z, xz * v.x + yz * v.y + zz * v.z};
+  }
+};
+
+// x with (I + s S) x = b for a positive semi-definite S and s >= 0, by the adjugate:
+// det(I + s S) >= 1, so there is no division by a vanishing determinant.
+inline Vec3 solve_identity_plus(const Symmetric3& S, double s, const Vec3& b)
+{
+  const double a00 = 1 + s * S.xx, a01 = s * S.xy, a02 = s * S.xz;
+  const double a11 = 1 + s * S.yy, a12 = s * S.yz, a22 = 1 + s * S.zz;
+  const double c00 = a11 * a22 - a12 * a12, c01 = a02 * a12 - a01 * a22, c02 = a01 * a12 - a02 * a11;
+  const double c11 = a00 * a22 - a02 * a02, c12 = a01 * a02 - a00 * a12, c22 = a00 * a11 - a01 * a01;
+  const double inverse_det = 1.0 / (a00 * c00 + a01 * c01 + a02 * c02);
+  return inverse_det * Vec3{c00 * b.x + c01 * b.y + c02 * b.z, c01 * b.x + c11 * b.y + c12 * b.z,
+                            c02 * b.x + c12 * b.y + c22 * b.z};
+}
+
+// The tangential relaxation along the features (doc/algorithm.md, "Tangential
+// relaxation along the features"):
+// `move`, orthogonal to the unit normal n, becomes (I + S / spread)^-1 move, where
+// S = P M P is the spread of the target normals across the tangent plane (M = the sum
+// `normal_tensor` of A(T) m m^T over the faces, divided by their total area; P = I - n n^T).
+// On a flat patch S is about 0 and the move stays; beside a crease whose two sides' normals
+// are each half its dihedral angle theta from n, S has the eigenvalue sin^2(theta / 2)
+// across the crease, and the move across it is divided by 1 + sin^2(theta / 2) / spread
+// while the move along it stays; at a corner every direction is divided. A zero n (no
+// usable normal) leaves S = M.
+inline Vec3 along_features(const Vec3& move, const Vec3& n, const Symmetric3& normal_tensor, double total_area,
+                           double spread)
+{
+  const double w = 1.0 / total_area;
+  const Symmetric3 m{w * normal_tensor.xx, w * normal_tensor.xy, w * normal_tensor.xz,
+                     w * normal_tensor.yy, w * normal_tensor.yz, w * normal_tensor.zz};
+  const Vec3 v = m * n;
+  const double c = dot(n, v);
+  // S = M - n v^T - v n^T + c n n^T
+  const Symmetric3 across{m.xx - 2 * n.x * v.x + c * n.x * n.x, m.xy - n.x * v.y - v.x * n.y + c * n.x * n.y,
+                          m.xz - n.x * v.z - v.x * n.z + c * n.x * n.z, m.yy - 2 * n.y * v.y + c * n.y * n.y,
+                          m.yz - n.y * v.z - v.y * n.z + c * n.y * n.z, m.zz - 2 * n.z * v.z + c * n.z * n.z};
+  return solve_identity_plus(across, 1.0 / spread, move);
+}
+
 // The weights of the tangential relaxation in a vertex update: `everywhere` for every
 // vertex, and `at_folds` instead when it is larger for the vertices of the faces flagged
 // in `folded` (fold untangling, step 3; no flags: none).
@@ -40,6 +100,7 @@ struct Tangential_weights
   double everywhere = 0;
   double at_folds = 0;
   const std::vector<unsigned char>* folded = nullptr;
+  double feature_spread = 0; // > 0: `everywhere` along the features (along_features())
 };
 
 // eqs. 4-5 for one vertex P: P' = P + (1 / sum A(T)) sum_T A(T) [PC . m(T)] m(T) over
@@ -57,6 +118,8 @@ inline Vec3 fitted_position(const Vec3& p, Index_row incident_faces, const std::
                             Vec3* untangling_move = nullptr, Vec3* fitted_normal = nullptr)
 {
   Vec3 displacement, weighted_centroids, weighted_normals;
+  Symmetric3 normal_tensor;
+  const bool spread = weights.feature_spread > 0.0 && weights.everywhere > 0.0;
   double total_area = 0.0;
   bool at_fold = false;
   for(Index t : incident_faces)
@@ -71,6 +134,8 @@ inline Vec3 fitted_position(const Vec3& p, Index_row incident_faces, const std::
     displacement += (area * dot(c - p, m)) * m; // eq. 5
     weighted_centroids += area * c;
     weighted_normals += area * m;
+    if(spread)
+      normal_tensor.add(area, m);
     total_area += area;
   }
   if(!(total_area > 0.0))
@@ -85,6 +150,9 @@ inline Vec3 fitted_position(const Vec3& p, Index_row incident_faces, const std::
   const Vec3 relaxation = tangential_relaxation(p, weighted_centroids, weighted_normals, total_area, lambda);
   if(untangling && untangling_move)
     *untangling_move += relaxation;
+  if(spread && !untangling)
+    return fitted + along_features(relaxation, normalized_or_zero(weighted_normals, min_normal_length * total_area),
+                                   normal_tensor, total_area, weights.feature_spread);
   return fitted + relaxation;
 }
 
