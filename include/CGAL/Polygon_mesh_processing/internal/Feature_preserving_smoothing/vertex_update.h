@@ -19,15 +19,14 @@ namespace internal {
 namespace Feature_preserving_smoothing {
 
 // The tangential relaxation of P: `lambda` times the part of (the area-weighted mean of
-// the centroids of its faces - P) orthogonal to the area-weighted mean of their target
-// normals, from the sums `weighted_centroids` (of A(T) C(T)) and `weighted_normals` (of
-// A(T) m(T)) over faces of total area `total_area` > 0. It evens out the triangles (noise
-// in random directions has a tangential part that eqs. 4-5, which move P along normals
-// only, never remove) without moving P off the surface to first order.
-inline Vec3 tangential_relaxation(const Vec3& p, const Vec3& weighted_centroids, const Vec3& weighted_normals,
-                                  double total_area, double lambda)
+// the centroids of its faces - P) orthogonal to `n`, the unit area-weighted mean of their
+// target normals (zero when it vanishes), from the sum `weighted_centroids` of A(T) C(T)
+// over faces of total area `total_area` > 0. It evens out the triangles (noise in random
+// directions has a tangential part that eqs. 4-5, which move P along normals only, never
+// remove) without moving P off the surface to first order.
+inline Vec3 tangential_relaxation(const Vec3& p, const Vec3& weighted_centroids, const Vec3& n, double total_area,
+                                  double lambda)
 {
-  const Vec3 n = normalized_or_zero(weighted_normals, min_normal_length * total_area);
   const Vec3 d = (1.0 / total_area) * weighted_centroids - p;
   return lambda * (d - dot(d, n) * n);
 }
@@ -140,19 +139,21 @@ inline Vec3 fitted_position(const Vec3& p, Index_row incident_faces, const std::
   }
   if(!(total_area > 0.0))
     return p;
-  if(fitted_normal)
-    *fitted_normal = normalized_or_zero(weighted_normals, min_normal_length * total_area);
   const Vec3 fitted = p + (1.0 / total_area) * displacement; // eq. 4
   const bool untangling = at_fold && weights.at_folds > weights.everywhere;
   const double lambda = untangling ? weights.at_folds : weights.everywhere;
+  if(!fitted_normal && !(lambda > 0.0))
+    return fitted;
+  const Vec3 n = normalized_or_zero(weighted_normals, min_normal_length * total_area);
+  if(fitted_normal)
+    *fitted_normal = n;
   if(!(lambda > 0.0))
     return fitted;
-  const Vec3 relaxation = tangential_relaxation(p, weighted_centroids, weighted_normals, total_area, lambda);
+  const Vec3 relaxation = tangential_relaxation(p, weighted_centroids, n, total_area, lambda);
   if(untangling && untangling_move)
     *untangling_move += relaxation;
   if(spread && !untangling)
-    return fitted + along_features(relaxation, normalized_or_zero(weighted_normals, min_normal_length * total_area),
-                                   normal_tensor, total_area, weights.feature_spread);
+    return fitted + along_features(relaxation, n, normal_tensor, total_area, weights.feature_spread);
   return fitted + relaxation;
 }
 
