@@ -407,7 +407,7 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
   smooth->add_flag("--tangential-along-features", a->tangential_along_features,
                    "the tangential smoothing keeps to the features: a vertex beside a crease moves along it "
                    "rather than across it, a corner hardly moves (by default it moves anywhere orthogonal to the "
-                   "mean normal; less error, but more faces folded near creases)");
+                   "mean normal; less error, but a few more faces folded near creases)");
   smooth->add_flag("--nearest-normal", a->nearest_normal,
                    "blend the mean with the paper's nearest normal (eq. 9), not the near mean (the mean normal of "
                    "the nearest third of the neighbourhood; where the correlation stop ends its loop, the call "

@@ -1042,10 +1042,36 @@ TEST(TangentialRelaxationAlongFeatures, KeepsTheMoveAlongACreaseAndStopsItAtACor
   EXPECT_NEAR(solved.z, x.z, 1e-13);
 }
 
+// Small faces beside the features: along_features_strength() is 0 up to the small-face
+// share of the mean area, 1 from twice it, linear between; along_features() with
+// strength 0 leaves the move whole, with strength k it is (I + k S / spread)^-1.
+TEST(TangentialRelaxationAlongFeatures, SmallFacesGetTheIsotropicRelaxation)
+{
+  const double share = fps::along_features_small_face_share;
+  EXPECT_EQ(fps::along_features_strength(1.0, 4, 4.0), 1.0);            // equal faces
+  EXPECT_EQ(fps::along_features_strength(2.0 * share, 5, 5.0), 1.0);    // at twice the share
+  EXPECT_NEAR(fps::along_features_strength(1.5 * share, 6, 6.0), 0.5, 1e-15);
+  EXPECT_EQ(fps::along_features_strength(share, 3, 3.0), 0.0);          // at the share
+  EXPECT_EQ(fps::along_features_strength(0.01, 6, 6.0), 0.0);           // a sliver
+  const double h = 30.0 * CGAL_PI / 180.0, spread = 0.1;
+  fps::Symmetric3 crease;
+  crease.add(1.0, fps::Vec3{std::sin(h), 0, std::cos(h)});
+  crease.add(1.0, fps::Vec3{-std::sin(h), 0, std::cos(h)});
+  const fps::Vec3 up{0, 0, 1}, move{0.3, -0.2, 0};
+  const fps::Vec3 whole = fps::along_features(move, up, crease, 2.0, spread, 0.0);
+  EXPECT_EQ(whole.x, move.x);
+  EXPECT_EQ(whole.y, move.y);
+  EXPECT_EQ(whole.z, move.z);
+  const fps::Vec3 half = fps::along_features(move, up, crease, 2.0, spread, 0.5);
+  EXPECT_NEAR(half.x, move.x / (1 + 0.5 * std::sin(h) * std::sin(h) / spread), 1e-15);
+  EXPECT_NEAR(half.y, move.y, 1e-15);
+}
+
 // One vertex update at the middle vertex of a 90-degree ridge along y whose right side has
 // the larger faces: the area-weighted centroid pulls the vertex off the ridge, to the
-// right. Across the ridge the move along the features is 1 + S / spread times shorter than
-// the isotropic one, along it (y) the same. The two sides' normals are orthogonal, so with
+// right. Across the ridge the move along the features is 1 + k S / spread times shorter
+// than the isotropic one, k the strength its smallest face gives (between 0 and 1 here),
+// along it (y) the same. The two sides' normals are orthogonal, so with
 // area shares w and 1 - w the spread across the ridge is S = w (1 - w) / (w^2 + (1 - w)^2).
 TEST(TangentialRelaxationAlongFeatures, AVertexUpdateKeepsARidgeVertexOnTheRidge)
 {
@@ -1077,12 +1103,17 @@ TEST(TangentialRelaxationAlongFeatures, AVertexUpdateKeepsARidgeVertexOnTheRidge
   }
   const double w = left / total, across = w * (1 - w) / (w * w + (1 - w) * (1 - w));
   EXPECT_LT(w, 0.4);
-  const double spread = 0.1;
+  // the smallest face's share of the mean area sets the strength (along_features_strength)
+  const double smallest = *std::min_element(geometry.areas.begin(), geometry.areas.end());
+  const double strength = 8 * smallest / total / fps::along_features_small_face_share - 1;
+  ASSERT_GT(strength, 0.1);
+  ASSERT_LT(strength, 0.9);
+  const double spread = 0.1, shorter = 1 + strength * across / spread;
   const fps::Vec3 isotropic = moved(0.0), along = moved(spread);
   // the targets hold the vertex on both planes (eq. 5 moves it nowhere): the move is the relaxation
   EXPECT_GT(isotropic.x, 0.05);
-  EXPECT_NEAR(along.x, isotropic.x / (1 + across / spread), 1e-12);
-  EXPECT_NEAR(along.z, isotropic.z / (1 + across / spread), 1e-12);
+  EXPECT_NEAR(along.x, isotropic.x / shorter, 1e-12);
+  EXPECT_NEAR(along.z, isotropic.z / shorter, 1e-12);
   EXPECT_LT(isotropic.y, -0.01);
   EXPECT_NEAR(along.y, isotropic.y, 1e-15);
 }

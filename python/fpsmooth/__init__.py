@@ -105,7 +105,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
     tangential_along_features : bool, whether the tangential relaxation keeps to the
         features: a vertex beside a crease moves along it rather than across it, a corner
         hardly moves (default False: anywhere orthogonal to the mean normal; True has less
-        error but folds more faces near creases)
+        error but folds a few more faces near creases)
 
     Returns
     -------

@@ -153,12 +153,14 @@ namespace Polygon_mesh_processing {
 ///                           plane), so that a vertex beside a crease moves along it rather than across it
 ///                           (where the sides' normals are 40 degrees apart the move across is halved,
 ///                           further apart more) and a corner hardly moves, while on flat and gently curved
-///                           parts the move is as before; the fold untangling's moves stay whole}
+///                           parts the move is as before; where the vertex's smallest face has less than
+///                           0.7 of its faces' mean area the map weakens, and from 0.35 down the move is
+///                           as before (the move grows small faces); the fold untangling's moves stay whole}
 ///     \cgalParamType{bool}
-///     \cgalParamDefault{`false`: the move orthogonal to the mean normal only. `true` has 1.3% less error
-///                       over the benchmark (up to 20% on a CAD model of many short creases) but folds
-///                       more faces near creases (measured in doc/results.md, "Tangential relaxation
-///                       along the features")}
+///     \cgalParamDefault{`false`: the move orthogonal to the mean normal only. `true` has 0.7% less error
+///                       over the benchmark (up to 12% on a CAD model of many short creases) but folds
+///                       a few more faces near creases (measured in doc/results.md, "Tangential
+///                       relaxation along the features")}
 ///     \cgalParamExtra{read only when `tangential_smoothing` is above 0}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{fold_untangling}

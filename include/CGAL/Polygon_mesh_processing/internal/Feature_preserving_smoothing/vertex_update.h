@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -75,9 +76,10 @@ inline Vec3 solve_identity_plus(const Symmetric3& S, double s, const Vec3& b)
 // are each half its dihedral angle theta from n, S has the eigenvalue sin^2(theta / 2)
 // across the crease, and the move across it is divided by 1 + sin^2(theta / 2) / spread
 // while the move along it stays; at a corner every direction is divided. A zero n (no
-// usable normal) leaves S = M.
+// usable normal) leaves S = M. With a `strength` below 1 the map is (I + strength S /
+// spread)^-1: strength 0 leaves the move whole.
 inline Vec3 along_features(const Vec3& move, const Vec3& n, const Symmetric3& normal_tensor, double total_area,
-                           double spread)
+                           double spread, double strength = 1.0)
 {
   const double w = 1.0 / total_area;
   const Symmetric3 m{w * normal_tensor.xx, w * normal_tensor.xy, w * normal_tensor.xz,
@@ -88,7 +90,22 @@ inline Vec3 along_features(const Vec3& move, const Vec3& n, const Symmetric3& no
   const Symmetric3 across{m.xx - 2 * n.x * v.x + c * n.x * n.x, m.xy - n.x * v.y - v.x * n.y + c * n.x * n.y,
                           m.xz - n.x * v.z - v.x * n.z + c * n.x * n.z, m.yy - 2 * n.y * v.y + c * n.y * n.y,
                           m.yz - n.y * v.z - v.y * n.z + c * n.y * n.z, m.zz - 2 * n.z * v.z + c * n.z * n.z};
-  return solve_identity_plus(across, 1.0 / spread, move);
+  return solve_identity_plus(across, strength / spread, move);
+}
+
+// Below this share of its faces' mean area, a vertex's smallest face gives it the
+// isotropic relaxation (along_features_strength()).
+constexpr double along_features_small_face_share = 0.35;
+
+// The strength of the relaxation along the features at a vertex (doc/algorithm.md, "Small
+// faces beside the features"): with r its smallest face's area over its `faces` faces'
+// mean (`total_area` / `faces`), 0 up to r = along_features_small_face_share, rising
+// linearly to 1 at twice that, so that where a face is small the isotropic relaxation
+// grows it, as without the option, rather than holding its vertices beside a crease.
+inline double along_features_strength(double smallest_area, std::size_t faces, double total_area)
+{
+  const double r = smallest_area * double(faces) / total_area;
+  return (std::min)(1.0, (std::max)(0.0, r / along_features_small_face_share - 1.0));
 }
 
 // The weights of the tangential relaxation in a vertex update: `everywhere` for every
@@ -119,7 +136,8 @@ inline Vec3 fitted_position(const Vec3& p, Index_row incident_faces, const std::
   Vec3 displacement, weighted_centroids, weighted_normals;
   Symmetric3 normal_tensor;
   const bool spread = weights.feature_spread > 0.0 && weights.everywhere > 0.0;
-  double total_area = 0.0;
+  double total_area = 0.0, smallest_area = std::numeric_limits<double>::infinity();
+  std::size_t faces = 0;
   bool at_fold = false;
   for(Index t : incident_faces)
   {
@@ -134,7 +152,11 @@ inline Vec3 fitted_position(const Vec3& p, Index_row incident_faces, const std::
     weighted_centroids += area * c;
     weighted_normals += area * m;
     if(spread)
+    {
       normal_tensor.add(area, m);
+      smallest_area = (std::min)(smallest_area, area);
+      ++faces;
+    }
     total_area += area;
   }
   if(!(total_area > 0.0))
@@ -153,7 +175,8 @@ inline Vec3 fitted_position(const Vec3& p, Index_row incident_faces, const std::
   if(untangling && untangling_move)
     *untangling_move += relaxation;
   if(spread && !untangling)
-    return fitted + along_features(relaxation, n, normal_tensor, total_area, weights.feature_spread);
+    return fitted + along_features(relaxation, n, normal_tensor, total_area, weights.feature_spread,
+                                   along_features_strength(smallest_area, faces, total_area));
   return fitted + relaxation;
 }
 
