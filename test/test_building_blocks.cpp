@@ -531,9 +531,7 @@ TEST(FeatureMeasureEq7Eq8, SortingNetworksKeepOnlyTheExchangesBelowTheirCount)
   EXPECT_EQ(fps::sorting_network(32).size, 191u);
   EXPECT_EQ(fps::sorting_network(1).size, 0u);
 }
-// face_statistics_block(): the SIMD lanes give face_statistics() bit for bit, for rows
-// of every length (none, up to 16, up to 32, and beyond, which go through the scalar
-// path) and with degenerate faces and neighbours. Without AVX a block is one face.
+
 // locality.h: the Morton order, and neighbourhoods numbered along it.
 TEST(FaceNeighborhood, MortonCodesInterleaveTheBitsOfTheThreeAxes)
 {

@@ -1,8 +1,8 @@
 // Copyright (c) 2026 The fpsmooth developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// The SIMD lanes of face_statistics_block() against the scalar face_statistics(), bit
-// for bit (face_statistics_block.h). Built twice: with the project's flags, and as
+// The SIMD lanes of filtered_faces_block() against the scalar filtered_face(), bit for
+// bit (face_statistics_block.h). Built twice: with the project's flags, and as
 // fpsmooth_lane_tests_contracted with -ffp-contract=fast, as a project that includes the
 // headers without the project's -ffp-contract=off would build it.
 
@@ -16,7 +16,7 @@
 
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-TEST(FeatureMeasureEq7Eq8, FaceStatisticsBlockEqualsFaceStatisticsBitForBit)
+TEST(FeatureWeightedFilterEq10Eq11, FilteredFacesBlockEqualsFilteredFaceBitForBit)
 {
   namespace fps = PMP::internal::Feature_preserving_smoothing;
   std::mt19937 engine(5);
@@ -44,30 +44,37 @@ TEST(FeatureMeasureEq7Eq8, FaceStatisticsBlockEqualsFaceStatisticsBitForBit)
     rows.push_row(row.begin(), row.end());
   }
   std::vector<double> overflow;
-  fps::Face_statistics block[fps::statistics_lanes];
+  fps::Filtered_face block[fps::statistics_lanes];
   auto same_bits = [](const auto& a, const auto& b) { return std::memcmp(&a, &b, sizeof(a)) == 0; };
-  std::size_t folded = 0, near_means = 0;
-  for(const fps::Feature_side side : {fps::Feature_side::NEAREST_NORMAL, fps::Feature_side::NEAR_MEAN})
-    for(std::size_t first = 0; first < faces; first += fps::statistics_lanes)
-    {
-      fps::face_statistics_block(first, rows, normals, areas, overflow, side, block);
-      for(std::size_t l = 0; l < fps::statistics_lanes; ++l)
+  std::size_t folded = 0, near_means = 0, blends = 0;
+  // sigma 0: eq. 11's weight is 0 or 1; 0.3: blends of the mean and the feature side; 100: the mean
+  for(const double sigma : {0.0, 0.3, 100.0})
+    for(const fps::Feature_side side : {fps::Feature_side::NEAREST_NORMAL, fps::Feature_side::NEAR_MEAN})
+      for(std::size_t first = 0; first < faces; first += fps::statistics_lanes)
       {
-        const fps::Face_statistics one =
-          fps::face_statistics(first + l, rows.row(first + l), normals, areas, overflow, side);
-        EXPECT_TRUE(same_bits(block[l].mean, one.mean)) << first + l;
-        EXPECT_TRUE(same_bits(block[l].nearest, one.nearest)) << first + l;
-        EXPECT_TRUE(same_bits(block[l].measure, one.measure)) << first + l;
-        EXPECT_EQ(block[l].folded, one.folded) << first + l;
-        folded += one.folded;
-        const fps::Vec3 e = fps::face_statistics(first + l, rows.row(first + l), normals, areas, overflow).nearest;
-        near_means += side == fps::Feature_side::NEAR_MEAN && !same_bits(one.nearest, e);
+        fps::filtered_faces_block(first, rows, normals, areas, overflow, side, sigma, block);
+        for(std::size_t l = 0; l < fps::statistics_lanes; ++l)
+        {
+          const fps::Filtered_face one =
+            fps::filtered_face(first + l, rows.row(first + l), normals, areas, overflow, side, sigma);
+          EXPECT_TRUE(same_bits(block[l].target, one.target)) << first + l;
+          EXPECT_TRUE(same_bits(block[l].measure, one.measure)) << first + l;
+          EXPECT_EQ(block[l].folded, one.folded) << first + l;
+          folded += one.folded;
+          const fps::Face_statistics parts =
+            fps::face_statistics(first + l, rows.row(first + l), normals, areas, overflow, side);
+          const fps::Vec3 e = fps::face_statistics(first + l, rows.row(first + l), normals, areas, overflow).nearest;
+          near_means += side == fps::Feature_side::NEAR_MEAN && !same_bits(parts.nearest, e);
+          blends += !same_bits(one.target, parts.mean) && !same_bits(one.target, parts.nearest);
+        }
       }
-    }
+  folded /= 6, near_means /= 3;
   // the random normals turn some faces against their neighbourhoods, not all
   EXPECT_GT(folded, 0u);
   EXPECT_LT(folded, faces);
   // the near mean differs from the nearest normal wherever the nearest third holds more than one
   EXPECT_GT(near_means, faces / 2);
+  // the blend of eq. 10 is tested, not only its two ends
+  EXPECT_GT(blends, faces / 2);
 }
 

@@ -8,7 +8,7 @@
 
 // Between BEGIN and END, every a * b + c is rounded twice, never fused into one
 // multiply-add, whatever -ffp-contract the including project uses: the SIMD lanes of
-// face_statistics_block() equal the scalar face_statistics() bit for bit only if both
+// filtered_faces_block() equal the scalar filtered_face() bit for bit only if both
 // round alike (test/test_face_statistics_lanes.cpp, built with -ffp-contract=fast too).
 #if defined(__clang__)
 #define CGAL_FPS_BEGIN_UNFUSED_ARITHMETIC _Pragma("float_control(push)") _Pragma("clang fp contract(off)")

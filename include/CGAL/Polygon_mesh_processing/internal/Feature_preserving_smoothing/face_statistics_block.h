@@ -1,16 +1,17 @@
 // Copyright (c) 2026 The fpsmooth developers.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// face_statistics() for `statistics_lanes` consecutive faces at once, one face per SIMD
+// filtered_face() for `statistics_lanes` consecutive faces at once, one face per SIMD
 // lane (GCC's and Clang's vector extensions, on a target with AVX or AVX-512): the walk
-// over N(T) of eqs. 2-3, 9 and 8, the square roots, the sorting network of eq. 7 and
-// the deviation sum, with no branch and no dependence between lanes. Only the loads of
-// the neighbours' normals and areas stay scalar, lane by lane.
+// over N(T) of eqs. 2-3, 9 and 8, the square roots, the sorting network of eq. 7, the
+// deviation sum, the normalisations and the blend of eq. 10, with no dependence between
+// lanes. The loads of the neighbours' normals and areas, the lookup of e(T) and eq.
+// 11's exp stay scalar, lane by lane.
 //
 // With the near mean (Feature_side::NEAR_MEAN), a second loop over the slots sums the
 // neighbours the walk gathered within each lane's cut.
 //
-// Every lane performs the operations of face_statistics() in the same order on the same
+// Every lane performs the operations of filtered_face() in the same order on the same
 // values, so the results are the same bit for bit (tested): where a face skips a
 // degenerate neighbour, a lane keeps its sums by a select instead of adding zero, and
 // pads its distances with +inf, which sort after every distance and are not summed.
@@ -255,38 +256,91 @@ Near_sums near_mean_sums(const Block_faces& b, const Lane_sums<width>& sums)
   return near;
 }
 
-// Step 3, the write-out: m(T), e(T) (or the near mean, from `near` when not null),
-// s(T) and the fold flag of every lane, as face_statistics() gives them.
-template <std::size_t width>
-void write_statistics(std::size_t first, const Block_faces& b, const Lane_sums<width>& sums, Block deviation,
-                      const Near_sums* near, const std::vector<Vec3>& normals, Face_statistics* out)
+// Three doubles per lane: a normal, or a sum of normals, of every face of the block.
+struct Lane_vectors
 {
+  Block x, y, z;
+};
+
+inline Block_mask is_zero(const Lane_vectors& v)
+{
+  const Block zero{};
+  return (v.x == zero) & (v.y == zero) & (v.z == zero);
+}
+
+inline Lane_vectors select(Block_mask where, const Lane_vectors& a, const Lane_vectors& b)
+{
+  return {where ? a.x : b.x, where ? a.y : b.y, where ? a.z : b.z};
+}
+
+// normalized_or_zero() lane by lane, the same bit for bit.
+inline Lane_vectors normalized_or_zero(const Lane_vectors& v, Block min_length)
+{
+  const Block l = square_root(v.x * v.x + v.y * v.y + v.z * v.z);
+  const Block_mask usable = l > min_length;
+  const Block inverse = broadcast(1.0) / (usable ? l : broadcast(1.0));
+  return select(usable, Lane_vectors{inverse * v.x, inverse * v.y, inverse * v.z}, Lane_vectors{});
+}
+
+// Step 3, the feature side of eq. 10 of every lane: e(T) by its slot, or, from `near`
+// when not null, the near mean where the lane has a usable neighbour and the mean does
+// not vanish. e(T) is looked up only in the lanes that take it.
+template <std::size_t width>
+Lane_vectors feature_side_normals(std::size_t first, const Block_faces& b, const Lane_sums<width>& sums,
+                                  const Near_sums* near, const std::vector<Vec3>& normals)
+{
+  Lane_vectors side{};
+  Block_mask takes_nearest = Block{} == Block{};
+  if(near)
+  {
+    side = normalized_or_zero(Lane_vectors{near->sx, near->sy, near->sz}, broadcast(min_normal_length) * near->total_area);
+    takes_nearest = is_zero(side) | (sums.count == Block{});
+  }
+  for(std::size_t l = 0; l < statistics_lanes; ++l)
+    if(takes_nearest[l])
+    {
+      const double slot = sums.nearest_slot[l];
+      const Vec3& e = slot < 0 ? normals[first + l] : normals[b.rows[l][std::size_t(slot)]];
+      side.x[l] = e.x, side.y[l] = e.y, side.z[l] = e.z;
+    }
+  return side;
+}
+
+// Step 4, the blend: filtered_face() of every lane, from m(T) (eqs. 2-3), the feature
+// side, s(T) (eq. 8) and the fold flag, with eq. 11's weight by std::exp lane by lane;
+// a degenerate face gets a zero target, a zero measure and no flag.
+template <std::size_t width>
+void write_filtered_faces(const Block_faces& b, const Lane_sums<width>& sums, Block deviation,
+                          const Lane_vectors& side, double sigma, Filtered_face* out)
+{
+  const Block zero{}, one = broadcast(1.0);
+  const Lane_vectors n{b.nx, b.ny, b.nz};
+  const Block_mask degenerate = is_zero(n);
+  const Lane_vectors sum{sums.sx, sums.sy, sums.sz};
+  const Lane_vectors m = normalized_or_zero(sum, broadcast(min_normal_length) * sums.total_area);
+  const Lane_vectors mean = select(is_zero(m), n, m);
+  const Block no_neighbor = sums.count == zero ? one : zero;
+  const Block measure = no_neighbor != zero ? zero : deviation / (no_neighbor != zero ? one : sums.count);
+  const Block_mask folded = (n.x * sum.x + n.y * sum.y + n.z * sum.z) < b.area * (n.x * n.x + n.y * n.y + n.z * n.z);
+  Block w;
+  for(std::size_t l = 0; l < statistics_lanes; ++l)
+    w[l] = feature_weight(measure[l], sigma);
+  const Block rest = one - w;
+  const Lane_vectors blend = normalized_or_zero(
+    Lane_vectors{w * mean.x + rest * side.x, w * mean.y + rest * side.y, w * mean.z + rest * side.z},
+    broadcast(min_normal_length));
+  const Lane_vectors target = select(degenerate, Lane_vectors{}, select(is_zero(blend), side, blend));
   for(std::size_t l = 0; l < statistics_lanes; ++l)
   {
-    const Vec3& ni = normals[first + l];
-    if(is_zero(ni))
-    {
-      out[l] = Face_statistics{};
-      continue;
-    }
-    const Vec3 m = normalized_or_zero(Vec3{sums.sx[l], sums.sy[l], sums.sz[l]}, min_normal_length * sums.total_area[l]);
-    out[l].mean = is_zero(m) ? ni : m;
-    const double slot = sums.nearest_slot[l];
-    out[l].nearest = slot < 0 ? ni : normals[b.rows[l][std::size_t(slot)]];
-    if(near && sums.count[l] > 0)
-    {
-      const Vec3 e = normalized_or_zero(Vec3{near->sx[l], near->sy[l], near->sz[l]},
-                                        min_normal_length * near->total_area[l]);
-      out[l].nearest = is_zero(e) ? out[l].nearest : e;
-    }
-    out[l].measure = sums.count[l] == 0 ? 0.0 : deviation[l] / sums.count[l];
-    out[l].folded = is_folded_against(ni, b.area[l], Vec3{sums.sx[l], sums.sy[l], sums.sz[l]});
+    out[l].target = Vec3{target.x[l], target.y[l], target.z[l]};
+    out[l].measure = degenerate[l] ? 0.0 : measure[l];
+    out[l].folded = !degenerate[l] && folded[l];
   }
 }
 
 template <std::size_t width>
-void block_statistics(std::size_t first, const Compressed_rows& neighbors, const std::vector<Vec3>& normals,
-                      const std::vector<double>& areas, Feature_side side, Face_statistics* out)
+void filtered_block(std::size_t first, const Compressed_rows& neighbors, const std::vector<Vec3>& normals,
+                    const std::vector<double>& areas, Feature_side side, double sigma, Filtered_face* out)
 {
   const Block_faces b = load_block(first, neighbors, normals, areas);
   Lane_sums<width> sums = walk_neighborhoods<width>(first, b, normals, areas);
@@ -294,33 +348,34 @@ void block_statistics(std::size_t first, const Compressed_rows& neighbors, const
   if(side == Feature_side::NEAR_MEAN)
   {
     const Near_sums near = near_mean_sums(b, sums);
-    write_statistics(first, b, sums, deviation, &near, normals, out);
+    write_filtered_faces(b, sums, deviation, feature_side_normals(first, b, sums, &near, normals), sigma, out);
   }
   else
-    write_statistics(first, b, sums, deviation, nullptr, normals, out);
+    write_filtered_faces(b, sums, deviation, feature_side_normals(first, b, sums, nullptr, normals), sigma, out);
 }
 
 #pragma GCC diagnostic pop
 #endif // CGAL_FPS_HAS_BLOCK_STATISTICS
 
-// face_statistics() of faces first .. first + statistics_lanes - 1, the same bit for bit,
-// into out[0 .. statistics_lanes - 1]. A neighbourhood of more than max_network_input
-// faces sends the block through face_statistics(), with `overflow` as its scratch.
-inline void face_statistics_block(std::size_t first, const Compressed_rows& neighbors,
-                                  const std::vector<Vec3>& normals, const std::vector<double>& areas,
-                                  std::vector<double>& overflow, Feature_side side, Face_statistics* out)
+// filtered_face() of faces first .. first + statistics_lanes - 1 with `sigma`, the same
+// bit for bit, into out[0 .. statistics_lanes - 1]. A neighbourhood of more than
+// max_network_input faces sends the block through filtered_face(), with `overflow` as
+// its scratch.
+inline void filtered_faces_block(std::size_t first, const Compressed_rows& neighbors, const std::vector<Vec3>& normals,
+                                 const std::vector<double>& areas, std::vector<double>& overflow, Feature_side side,
+                                 double sigma, Filtered_face* out)
 {
 #if defined(CGAL_FPS_HAS_BLOCK_STATISTICS)
   std::size_t longest = 0;
   for(std::size_t l = 0; l < statistics_lanes; ++l)
     longest = (std::max)(longest, neighbors.row(first + l).size());
   if(longest <= 16)
-    return block_statistics<16>(first, neighbors, normals, areas, side, out);
+    return filtered_block<16>(first, neighbors, normals, areas, side, sigma, out);
   if(longest <= max_network_input)
-    return block_statistics<max_network_input>(first, neighbors, normals, areas, side, out);
+    return filtered_block<max_network_input>(first, neighbors, normals, areas, side, sigma, out);
 #endif
   for(std::size_t l = 0; l < statistics_lanes; ++l)
-    out[l] = face_statistics(first + l, neighbors.row(first + l), normals, areas, overflow, side);
+    out[l] = filtered_face(first + l, neighbors.row(first + l), normals, areas, overflow, side, sigma);
 }
 
 } // namespace Feature_preserving_smoothing

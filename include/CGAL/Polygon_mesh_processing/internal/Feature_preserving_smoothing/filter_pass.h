@@ -119,37 +119,35 @@ inline double median_nearest_normal_distance(const Compressed_rows& neighbors, c
 }
 
 // eqs. 10-11 for the faces of blocks [first_block, last_block) of statistics_lanes faces:
-// face_statistics() a block at a time (face_statistics_block()), the last, partial block
-// face by face, then the blend face by face, its feature side by `side`. Which faces go
-// through a block depends on their numbers only, never on how the range was split
-// between threads. The measures go into `measures` and the fold flags into `folded` when
-// they are not null.
+// filtered_face() a block at a time (filtered_faces_block()), the last, partial block
+// face by face, the feature side by `side`. Which faces go through a block depends on
+// their numbers only, never on how the range was split between threads. The measures
+// go into `measures` and the fold flags into `folded` when they are not null.
 inline void feature_weighted_normals(std::size_t first_block, std::size_t last_block,
                                      const Compressed_rows& neighbors, const Face_geometry& geometry,
                                      double sigma, Feature_side side, std::vector<double>* measures,
                                      std::vector<unsigned char>* folded, std::vector<Vec3>& targets)
 {
   std::vector<double> overflow;
-  Face_statistics statistics[statistics_lanes];
+  Filtered_face filtered[statistics_lanes];
   const std::size_t faces = geometry.normals.size();
   for(std::size_t b = first_block; b < last_block; ++b)
   {
     const std::size_t first = b * statistics_lanes;
     const std::size_t block = (std::min)(statistics_lanes, faces - first);
     if(block == statistics_lanes)
-      face_statistics_block(first, neighbors, geometry.normals, geometry.areas, overflow, side, statistics);
+      filtered_faces_block(first, neighbors, geometry.normals, geometry.areas, overflow, side, sigma, filtered);
     else
       for(std::size_t l = 0; l < block; ++l)
-        statistics[l] = face_statistics(first + l, neighbors.row(first + l), geometry.normals, geometry.areas,
-                                        overflow, side);
+        filtered[l] = filtered_face(first + l, neighbors.row(first + l), geometry.normals, geometry.areas, overflow,
+                                    side, sigma);
     for(std::size_t l = 0; l < block; ++l)
     {
       if(measures)
-        (*measures)[first + l] = statistics[l].measure;
+        (*measures)[first + l] = filtered[l].measure;
       if(folded)
-        (*folded)[first + l] = statistics[l].folded ? 1 : 0;
-      targets[first + l] =
-        feature_weighted_normal(statistics[l].mean, statistics[l].nearest, statistics[l].measure, sigma);
+        (*folded)[first + l] = filtered[l].folded ? 1 : 0;
+      targets[first + l] = filtered[l].target;
     }
   }
 }

@@ -272,6 +272,24 @@ inline Vec3 feature_weighted_normal(const Vec3& mean, const Vec3& nearest, doubl
   return is_zero(blend) ? nearest : blend;
 }
 
+// What one feature-weighted pass gives face i: its filtered normal (eqs. 10-11, the
+// feature side by `side`), its feature measure s (eq. 8) and its fold flag.
+struct Filtered_face
+{
+  Vec3 target;
+  double measure = 0;
+  bool folded = false;
+};
+
+inline Filtered_face filtered_face(std::size_t i, Index_row neighbors, const std::vector<Vec3>& normals,
+                                   const std::vector<double>& areas, std::vector<double>& overflow, Feature_side side,
+                                   double sigma)
+{
+  const Face_statistics statistics = face_statistics(i, neighbors, normals, areas, overflow, side);
+  return {feature_weighted_normal(statistics.mean, statistics.nearest, statistics.measure, sigma),
+          statistics.measure, statistics.folded};
+}
+
 // The joint bilateral normal of T: the normals of T and N(T), weighted by area, by a
 // Gaussian of the distance between centroids (sigma_spatial) and by a Gaussian of the
 // distance between the range keys of T and of the neighbour (sigma_range), normalised;
