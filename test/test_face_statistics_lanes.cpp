@@ -65,16 +65,17 @@ TEST(FeatureWeightedFilterEq10Eq11, FilteredFacesBlockEqualsFilteredFaceBitForBi
             fps::face_statistics(first + l, rows.row(first + l), normals, areas, overflow, side);
           const fps::Vec3 e = fps::face_statistics(first + l, rows.row(first + l), normals, areas, overflow).nearest;
           near_means += side == fps::Feature_side::NEAR_MEAN && !same_bits(parts.nearest, e);
-          blends += !same_bits(one.target, parts.mean) && !same_bits(one.target, parts.nearest);
+          blends += sigma == 0.3 && !same_bits(one.target, parts.mean) && !same_bits(one.target, parts.nearest);
         }
       }
-  folded /= 6, near_means /= 3;
+  // each face counted once per sigma and side, or per sigma (near means), or per side (blends)
+  folded /= 6, near_means /= 3, blends /= 2;
   // the random normals turn some faces against their neighbourhoods, not all
   EXPECT_GT(folded, 0u);
   EXPECT_LT(folded, faces);
   // the near mean differs from the nearest normal wherever the nearest third holds more than one
   EXPECT_GT(near_means, faces / 2);
-  // the blend of eq. 10 is tested, not only its two ends
+  // at sigma 0.3 most faces get a true blend of eq. 10, neither of its two ends
   EXPECT_GT(blends, faces / 2);
 }
 

@@ -319,8 +319,8 @@ void write_filtered_faces(const Block_faces& b, const Lane_sums<width>& sums, Bl
   const Lane_vectors sum{sums.sx, sums.sy, sums.sz};
   const Lane_vectors m = normalized_or_zero(sum, broadcast(min_normal_length) * sums.total_area);
   const Lane_vectors mean = select(is_zero(m), n, m);
-  const Block no_neighbor = sums.count == zero ? one : zero;
-  const Block measure = no_neighbor != zero ? zero : deviation / (no_neighbor != zero ? one : sums.count);
+  const Block_mask no_neighbor = sums.count == zero;
+  const Block measure = no_neighbor ? zero : deviation / (no_neighbor ? one : sums.count);
   const Block_mask folded = (n.x * sum.x + n.y * sum.y + n.z * sum.z) < b.area * (n.x * n.x + n.y * n.y + n.z * n.z);
   Block w;
   for(std::size_t l = 0; l < statistics_lanes; ++l)
