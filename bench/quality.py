@@ -103,6 +103,8 @@ METHODS = {
     "default_unbounded": ("the default without its displacement bounds", fpsmooth_args("--unbounded"), None),
     "default_rms_unbounded": ("the default without its root mean square displacement bound",
                               fpsmooth_args("--rms-unbounded"), None),
+    "default_1_pass": ("the default with 1 filter pass per vertex update instead of 2",
+                       fpsmooth_args("--normal-passes", "1"), None),
     "feature_3": ("feature-weighted, 3 passes", fpsmooth_args("--filter", "feature", "--normal-passes", "3"), None),
     "default_no_tangential": ("the default without its tangential relaxation", fpsmooth_args("--tangential", "0"), None),
     "default_tangential_along_features": ("the default with its tangential relaxation along the features "
