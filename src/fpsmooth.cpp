@@ -402,8 +402,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
                      "2; 1: no rerun)")
     ->check(finite_number(1, 100));
   smooth->add_flag("--no-low-pass", a->no_low_pass,
-                   "in that rerun, do not weigh the low-pass filter (Taubin's lambda|mu, its steps chosen by "
-                   "generalised cross-validation) against the rerun's result");
+                   "in that rerun, do not weigh the low-pass filter (Taubin's lambda|mu, its steps chosen by an "
+                   "estimate of its normal error) against the rerun's result by generalised cross-validation");
   smooth->add_flag("--tangential-along-features", a->tangential_along_features,
                    "the tangential smoothing keeps to the features: a vertex beside a crease moves along it "
                    "rather than across it, a corner hardly moves (by default it moves anywhere orthogonal to the "

@@ -1301,24 +1301,48 @@ TEST(LowPassCandidate, KeepsAPlaneAndProbesWithFixedBalancedSigns)
   EXPECT_LT(std::abs(sum), 400.0); // 4 standard deviations of a fair sign's sum
 }
 
-// The score of gcv_score() by hand: two vertices with a normal (one without is not
-// counted), residuals along the normals 0.3 and 0.1, df = sum of probe sign x response
-// along the normal.
-TEST(LowPassCandidate, GcvScoreKnownAnswers)
+// The residuals and scores of a smoothing by hand, on two triangles 012 and 213 sharing
+// the edge 12; vertex 3 has no normal (not counted among the vertices, its residual and
+// response along its zero normal 0). Residuals along the normals 0.3, -0.1, 0.2 and
+// responses 0.25 b(v) along them (df = 0.25 per vertex with a normal).
+TEST(LowPassCandidate, SmoothingResidualsAndScoresKnownAnswers)
 {
   const fps::Vec3 up{0, 0, 1}, none{};
-  const std::vector<fps::Vec3> normals{up, up, none};
-  const std::vector<fps::Vec3> input{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}};
-  const std::vector<fps::Vec3> result{{0.5, 0, 0.3}, {1, 0, -0.1}, {2, 7, 9}};
-  std::vector<fps::Vec3> response(3);
-  for(std::size_t v = 0; v < 3; ++v)
-    response[v] = (0.25 * fps::probe_sign(v)) * fps::Vec3{0, 0, 1}; // df = 0.25 per vertex with a normal
-  const double rss = (0.3 * 0.3 + 0.1 * 0.1) / 2.0;
-  EXPECT_DOUBLE_EQ(fps::gcv_score<CGAL::Sequential_tag>(input, result, response, normals),
-                   rss / ((1 - 0.5 / 2.0) * (1 - 0.5 / 2.0)));
-  // the identity (df = n) has no score
-  for(std::size_t v = 0; v < 3; ++v)
+  const std::vector<fps::Triangle> triangles{{0, 1, 2}, {2, 1, 3}};
+  const std::vector<fps::Vec3> normals{up, up, up, none};
+  const std::vector<fps::Vec3> input{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}};
+  const std::vector<fps::Vec3> result{{0.5, 0, 0.3}, {1, 0, -0.1}, {0, 1, 0.2}, {2, 7, 9}};
+  std::vector<fps::Vec3> response(4);
+  for(std::size_t v = 0; v < 4; ++v)
+    response[v] = (0.25 * fps::probe_sign(v)) * fps::Vec3{0, 0, 1};
+  const fps::Smoothing_residuals s =
+    fps::smoothing_residuals<CGAL::Sequential_tag>(triangles, input, result, response, normals);
+  const double r[4] = {0.3, -0.1, 0.2, 0.0};
+  double b[4], q[4]; // probe signs and responses along the normals
+  for(std::size_t v = 0; v < 4; ++v)
+    b[v] = fps::probe_sign(v), q[v] = v < 3 ? 0.25 * b[v] : 0.0;
+  double dirichlet = 0, dirichlet_df = 0;
+  for(const fps::Triangle& t : triangles)
+    for(std::size_t k = 0; k < 3; ++k)
+    {
+      const std::size_t a = t[k], c = t[(k + 1) % 3];
+      dirichlet += (r[a] - r[c]) * (r[a] - r[c]);
+      dirichlet_df += (b[a] - b[c]) * (q[a] - q[c]);
+    }
+  EXPECT_DOUBLE_EQ(s.residual, 0.09 + 0.01 + 0.04);
+  EXPECT_DOUBLE_EQ(s.df, 0.75);
+  EXPECT_EQ(s.vertices, 3.0);
+  EXPECT_DOUBLE_EQ(s.dirichlet, dirichlet);
+  EXPECT_DOUBLE_EQ(s.dirichlet_df, dirichlet_df);
+  EXPECT_DOUBLE_EQ(fps::gcv_score(s), (0.14 / 3.0) / ((1 - 0.75 / 3.0) * (1 - 0.75 / 3.0)));
+  EXPECT_DOUBLE_EQ(fps::residual_noise_variance(s), 0.14 / (3.0 - 0.75));
+  EXPECT_DOUBLE_EQ(fps::normal_error_risk(s, 0.5), dirichlet + 2 * 0.5 * dirichlet_df);
+  // the identity (df = n) has no score and reads no variance
+  for(std::size_t v = 0; v < 4; ++v)
     response[v] = fps::probe_sign(v) * normals[v];
-  EXPECT_EQ(fps::gcv_score<CGAL::Sequential_tag>(input, input, response, normals),
-            std::numeric_limits<double>::infinity());
+  const fps::Smoothing_residuals identity =
+    fps::smoothing_residuals<CGAL::Sequential_tag>(triangles, input, input, response, normals);
+  EXPECT_EQ(fps::gcv_score(identity), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(fps::residual_noise_variance(identity), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(identity.dirichlet, 0.0);
 }

@@ -507,13 +507,21 @@ TEST(LowPassCandidate, ReplacesTheRerunsResultOnANoisyElephant)
   EXPECT_LT(error, 0.95 * error_rerun) << error << " against " << error_rerun;
 }
 
-// The generalised cross-validation chooses the low-pass filter's steps without knowing
-// the noise: on the elephant under three noise levels, the error of its choice is within
-// 3% of the best step's, found by trying every step against the clean mesh.
-TEST(LowPassCandidate, ChoosesStepsNearTheBestOnANoisyElephant)
+namespace {
+
+// The error of the low-pass filter's steps chosen by the normal-error risk, and the least
+// error of its first `tried_steps` steps (by trying every step against the clean mesh), on
+// `file` under Gaussian noise of `level` mean edge lengths along the normals (seed 2).
+struct Low_pass_errors
+{
+  double chosen, best;
+  unsigned int steps;
+};
+
+Low_pass_errors low_pass_errors(const std::string& file, double level, int tried_steps)
 {
   namespace fps = PMP::internal::Feature_preserving_smoothing;
-  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/" + file);
   std::vector<fps::Triangle> triangles;
   for(auto f : clean.faces())
   {
@@ -541,23 +549,45 @@ TEST(LowPassCandidate, ChoosesStepsNearTheBestOnANoisyElephant)
       sum += std::acos(std::clamp(fps::dot(geometry.normals[t], clean_geometry.normals[t]), -1.0, 1.0));
     return sum / double(triangles.size());
   };
+  fpsmooth::Mesh noisy = clean;
+  fpsmooth::add_gaussian_noise(noisy, level, fpsmooth::mean_edge_length(clean), 2, fpsmooth::Noise_direction::NORMAL);
+  const std::vector<fps::Vec3> input = points(noisy);
+  const std::vector<fps::Vec3> normals = fps::vertex_normals<CGAL::Sequential_tag>(triangles, vertex_faces, input);
+  std::vector<fps::Vec3> chosen;
+  const fps::Low_pass_choice choice = fps::least_risk_low_pass<CGAL::Sequential_tag>(
+    triangles, vertex_faces, free_vertices, input, normals, 200, 10, chosen);
+  std::vector<fps::Vec3> filtered = input, buffer;
+  double best = std::numeric_limits<double>::infinity();
+  for(int step = 1; step <= tried_steps; ++step)
+  {
+    fps::low_pass_step<CGAL::Sequential_tag>(triangles, vertex_faces, free_vertices, filtered, buffer);
+    best = std::min(best, error_of(filtered));
+  }
+  return Low_pass_errors{error_of(chosen), best, choice.steps};
+}
+
+} // namespace
+
+// The normal-error risk chooses the low-pass filter's steps without knowing the noise:
+// on the elephant under three noise levels, the error of its choice is within 3% of the
+// best step's, found by trying every step against the clean mesh.
+TEST(LowPassCandidate, ChoosesStepsNearTheBestOnANoisyElephant)
+{
   for(double level : {0.1, 0.2, 0.3})
   {
-    fpsmooth::Mesh noisy = clean;
-    fpsmooth::add_gaussian_noise(noisy, level, fpsmooth::mean_edge_length(clean), 2, fpsmooth::Noise_direction::NORMAL);
-    const std::vector<fps::Vec3> input = points(noisy);
-    const std::vector<fps::Vec3> normals = fps::vertex_normals<CGAL::Sequential_tag>(triangles, vertex_faces, input);
-    std::vector<fps::Vec3> chosen;
-    const fps::Low_pass_choice choice = fps::least_gcv_low_pass<CGAL::Sequential_tag>(
-      triangles, vertex_faces, free_vertices, input, normals, 200, 10, chosen);
-    std::vector<fps::Vec3> filtered = input, buffer;
-    double best = std::numeric_limits<double>::infinity();
-    for(int step = 1; step <= 60; ++step)
-    {
-      fps::low_pass_step<CGAL::Sequential_tag>(triangles, vertex_faces, free_vertices, filtered, buffer);
-      best = std::min(best, error_of(filtered));
-    }
-    EXPECT_GT(choice.steps, 0u) << level;
-    EXPECT_LT(error_of(chosen), 1.03 * best) << level << ": " << choice.steps << " steps";
+    const Low_pass_errors e = low_pass_errors("elephant.off", level, 60);
+    EXPECT_GT(e.steps, 0u) << level;
+    EXPECT_LT(e.chosen, 1.03 * e.best) << level << ": " << e.steps << " steps";
   }
+}
+
+// On a dense, smooth scan the best step for the normals lies far beyond the best for the
+// heights, where the generalised cross-validation stopped (bunny00 at 0.1: 15 steps and
+// 2.55 degrees against the best 36 and 2.31, doc/algorithm.md): the risk's choice is
+// within 3% of the best step's error.
+TEST(LowPassCandidate, ChoosesStepsNearTheBestOnADenseScan)
+{
+  const Low_pass_errors e = low_pass_errors("bunny00.off", 0.1, 60);
+  EXPECT_GT(e.steps, 20u);
+  EXPECT_LT(e.chosen, 1.03 * e.best) << e.steps << " steps";
 }

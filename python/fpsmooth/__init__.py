@@ -91,9 +91,9 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
         between 3 and 12 times the median: no crisp creases), run again from the input with this multiple of the automatic sigma
         (default 2; 1: no rerun). Only with the "feature" filter, the automatic sigma and
         both bounds automatic
-    low_pass : bool, whether that rerun weighs the low-pass filter (Taubin's lambda|mu, its
-        steps chosen by generalised cross-validation) against its own result and returns
-        the one that scores better (default True)
+    low_pass : bool, whether that rerun weighs the low-pass filter (Taubin's lambda|mu) against
+        its own result by generalised cross-validation and returns the one that scores
+        better, the filter's steps chosen by an estimate of its normal error (default True)
     rms_along_normals : bool, whether the automatic root mean square bound measures the
         vertices' moves along their normals, as the noise estimate reads the noise, and a
         border vertex's whole move (default True; False: their distances, more error under

@@ -78,8 +78,8 @@ struct Feature_preserving_smoothing_result
   /// sigma (`sigma` is then that multiple), the feature tail ratio having read a smoothly curved surface
   bool curved_surface_rerun = false;
   /// the steps of the low-pass filter the call returned instead of the rerun's result (0: the rerun's
-  /// result, or no rerun), the generalised cross-validation having scored them better
-  /// (`curved_surface_low_pass`)
+  /// result, or no rerun), the generalised cross-validation having scored the filter better, its steps
+  /// those of least normal-error risk (`curved_surface_low_pass`)
   unsigned int low_pass_steps = 0;
   /// whether the residual correlation stop ended the loop of the near mean (`near_mean`) and the call
   /// ran again from the input with the nearest normal of eq. 9 (the other fields are that run's)

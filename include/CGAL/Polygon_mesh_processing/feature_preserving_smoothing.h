@@ -56,8 +56,9 @@ namespace Polygon_mesh_processing {
 /// looking like noise, neighbouring vertices moving together (`residual_correlation_stop`);
 /// when that stop ends the loop on a smoothly curved surface, the call runs again from
 /// the input with a larger sigma (`curved_surface_sigma_factor`), and weighs that result
-/// against Taubin's lambda|mu low-pass filter from the input, whose steps it chooses, by
-/// generalised cross-validation (`curved_surface_low_pass`).
+/// against Taubin's lambda|mu low-pass filter from the input by generalised
+/// cross-validation, the filter's steps chosen by an estimate of its normal error
+/// (`curved_surface_low_pass`).
 /// Faces folded over by the noise are turned
 /// back (`fold_untangling`). The paper's method lets vertices move freely
 /// (`displacement_bound(infinity)`) and has neither `tangential_smoothing` nor
@@ -263,8 +264,11 @@ namespace Polygon_mesh_processing {
 ///                           normals (an estimate of the squared error against the noise-free surface, up
 ///                           to a constant, that needs no noise level: the residual over the square of one
 ///                           minus the degrees of freedom per vertex, these estimated with a fixed +-1 probe),
-///                           the filter's steps (up to 200) chosen by the least score, and the call returns
-///                           the better; the filter's result held within the rerun's root mean square bound
+///                           the filter at its least score, and the call returns the better. The filter's
+///                           steps (up to 200) are those of least normal-error risk: Stein's unbiased
+///                           estimate of the Dirichlet form of the height error (its gradient across the
+///                           faces, which is their normal error to first order) with the noise variance
+///                           read at the step of least score; the filter's result held within the rerun's root mean square bound
 ///                           along the normals. The result's `low_pass_steps` tells how many steps it
 ///                           returned (0: the rerun's result)}
 ///     \cgalParamType{bool}

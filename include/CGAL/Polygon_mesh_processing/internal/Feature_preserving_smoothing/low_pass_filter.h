@@ -9,6 +9,8 @@
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/parallel_for.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -100,35 +102,93 @@ inline double probe_sign(std::size_t v)
   return (z >> 63) ? 1.0 : -1.0;
 }
 
-// The generalised cross-validation score of a smoothing result (Craven and Wahba 1979)
-// for noise along the unit vertex normals N:
+// What the scores of a smoothing read, along the unit vertex normals N. With
+// r(v) = N(v) . (result(v) - input(v)) the residual, b(v) = probe_sign(v) the probe and
+// s(v) = N(v) . response(v), where `response` is the smoothing's change when its input
+// moves by b(v) N(v) per vertex (divided by that move's scale):
 //
-//   GCV = (1/n) sum_v (N(v) . (result(v) - input(v)))^2 / (1 - df / n)^2,
+//   residual     = sum_v r(v)^2
+//   df           = sum_v b(v) s(v)
+//   dirichlet    = sum_T sum_{edges ab of T} (r(a) - r(b))^2
+//   dirichlet_df = sum_T sum_{edges ab of T} (b(a) - b(b)) (s(a) - s(b))
 //
-// n the number of vertices with a normal, df the smoothing's degrees of freedom, the
-// trace of its derivative along the normals, estimated by a probe (Hutchinson's
-// estimator; for a nonlinear smoothing, a finite difference of it, Ramani et al. 2008):
-// df = sum_v probe_sign(v) N(v) . response(v), where `response` is the smoothing's
-// change when its input moves by probe_sign(v) N(v) per vertex (divided by that move's
-// scale). The score estimates the mean squared error against the noise-free surface up
-// to a constant, without knowing the noise level; the least score wins. Infinity when
-// df reaches n (the smoothing is the identity, or nothing has a normal). The sums run in
-// fixed blocks of vertices, added in block order, so the score does not depend on the
-// threads.
-template <typename ConcurrencyTag>
-double gcv_score(const std::vector<Vec3>& input, const std::vector<Vec3>& result, const std::vector<Vec3>& response,
-                 const std::vector<Vec3>& normals)
+// and `vertices` the number of vertices with a normal. df estimates the smoothing's
+// degrees of freedom, the trace of its derivative J along the normals (Hutchinson's
+// estimator; for a nonlinear smoothing, a finite difference of it, Ramani et al. 2008);
+// dirichlet_df estimates the trace of L J, L the Laplacian of the graph of the faces'
+// edges (an inner edge counted twice), whose form is `dirichlet`. The sums run in fixed
+// blocks, added in block order, so they do not depend on the threads.
+struct Smoothing_residuals
 {
-  const std::array<double, 3> sums = block_sums<ConcurrencyTag, 3>(input.size(), [&](std::size_t v) {
-    const Vec3& n = normals[v];
-    const double r = dot(n, result[v] - input[v]);
-    return std::array<double, 3>{r * r, probe_sign(v) * dot(n, response[v]), is_zero(n) ? 0.0 : 1.0};
+  double residual = 0, df = 0, vertices = 0, dirichlet = 0, dirichlet_df = 0;
+};
+
+template <typename ConcurrencyTag>
+Smoothing_residuals smoothing_residuals(const std::vector<Triangle>& triangles, const std::vector<Vec3>& input,
+                                        const std::vector<Vec3>& result, const std::vector<Vec3>& response,
+                                        const std::vector<Vec3>& normals)
+{
+  const std::size_t n = input.size();
+  std::vector<double> r(n), s(n);
+  const std::array<double, 3> vertex_sums = block_sums<ConcurrencyTag, 3>(n, [&](std::size_t v) {
+    const Vec3& normal = normals[v];
+    r[v] = dot(normal, result[v] - input[v]);
+    s[v] = dot(normal, response[v]);
+    return std::array<double, 3>{r[v] * r[v], probe_sign(v) * s[v], is_zero(normal) ? 0.0 : 1.0};
   });
-  const double n = sums[2];
-  const double remaining = 1.0 - sums[1] / n;
-  if(!(n > 0.0) || !(remaining > 0.0))
+  const std::array<double, 2> edge_sums = block_sums<ConcurrencyTag, 2>(triangles.size(), [&](std::size_t t) {
+    std::array<double, 2> sums{};
+    for(std::size_t k = 0; k < 3; ++k)
+    {
+      const Index a = triangles[t][k], b = triangles[t][(k + 1) % 3];
+      const double dr = r[a] - r[b];
+      sums[0] += dr * dr;
+      sums[1] += (probe_sign(a) - probe_sign(b)) * (s[a] - s[b]);
+    }
+    return sums;
+  });
+  return Smoothing_residuals{vertex_sums[0], vertex_sums[1], vertex_sums[2], edge_sums[0], edge_sums[1]};
+}
+
+// The generalised cross-validation score of a smoothing (Craven and Wahba 1979) for
+// noise along the normals, n = `vertices`:
+//
+//   GCV = (residual / n) / (1 - df / n)^2
+//
+// It estimates the mean squared error of the heights against the noise-free surface up
+// to a constant, without knowing the noise level. Infinity when df reaches n (the
+// smoothing is the identity, or nothing has a normal).
+inline double gcv_score(const Smoothing_residuals& s)
+{
+  const double remaining = 1.0 - s.df / s.vertices;
+  if(!(s.vertices > 0.0) || !(remaining > 0.0))
     return std::numeric_limits<double>::infinity();
-  return sums[0] / n / (remaining * remaining);
+  return s.residual / s.vertices / (remaining * remaining);
+}
+
+// The noise variance along the normals that a smoothing's residual reads (Wahba's
+// estimate, residual / (n - df)); infinity where gcv_score() is.
+inline double residual_noise_variance(const Smoothing_residuals& s)
+{
+  const double remaining = s.vertices - s.df;
+  if(!(s.vertices > 0.0) || !(remaining > 0.0))
+    return std::numeric_limits<double>::infinity();
+  return s.residual / remaining;
+}
+
+// The normal-error risk of a smoothing for white noise of variance `noise_variance`
+// along the normals (doc/algorithm.md, "The low-pass candidate"): a face's normal error
+// is, to first order, the gradient of the height error e = result - noise-free across
+// it, so the face-normal error is read by the Dirichlet form e^T L e rather than by
+// |e|^2. Stein's unbiased risk estimate of it (Stein 1981), up to a constant:
+//
+//   risk = dirichlet + 2 noise_variance dirichlet_df
+//
+// (E e^T L e = E r^T L r + 2 variance trace(L J) - variance trace(L)). The least risk
+// wins; NaN or infinity when the variance is.
+inline double normal_error_risk(const Smoothing_residuals& s, double noise_variance)
+{
+  return s.dirichlet + 2.0 * noise_variance * s.dirichlet_df;
 }
 
 // The probe field probe_sign(v) N(v).
@@ -140,37 +200,59 @@ inline std::vector<Vec3> probe_field(const std::vector<Vec3>& normals)
   return field;
 }
 
-// The low-pass filter with its number of steps chosen by the generalised cross-
-// validation: from `input`, steps up to `max_steps`, each scored by gcv_score() with the
-// filter's exact response to the probe (it is linear), until the score has not improved
-// for `patience` steps. Leaves the positions of the best step in `result` and returns
-// that step's number and score (0 and infinity when none scored).
+// The low-pass filter with its number of steps chosen by the normal-error risk: from
+// `input`, steps up to `max_steps`, each step's residuals taken with the filter's exact
+// response to the probe (it is linear). The noise variance is read at the step of the
+// least generalised cross-validation score (residual_noise_variance()), and the steps
+// run until neither that score nor the risk with that variance has improved for
+// `patience` steps. Leaves the positions of the step of least risk in `result` and
+// returns that step's number, its risk, the variance and the least score (0 steps and
+// infinite scores when none scored).
 struct Low_pass_choice
 {
   unsigned int steps = 0;
-  double score = std::numeric_limits<double>::infinity();
+  double risk = std::numeric_limits<double>::infinity();
+  double noise_variance = std::numeric_limits<double>::infinity();
+  double least_gcv = std::numeric_limits<double>::infinity();
 };
 
 template <typename ConcurrencyTag>
-Low_pass_choice least_gcv_low_pass(const std::vector<Triangle>& triangles, const Compressed_rows& vertex_faces,
-                                   const std::vector<unsigned char>& is_fixed, const std::vector<Vec3>& input,
-                                   const std::vector<Vec3>& normals, unsigned int max_steps, unsigned int patience,
-                                   std::vector<Vec3>& result)
+Low_pass_choice least_risk_low_pass(const std::vector<Triangle>& triangles, const Compressed_rows& vertex_faces,
+                                    const std::vector<unsigned char>& is_fixed, const std::vector<Vec3>& input,
+                                    const std::vector<Vec3>& normals, unsigned int max_steps, unsigned int patience,
+                                    std::vector<Vec3>& result)
 {
-  Low_pass_choice best;
   std::vector<Vec3> filtered = input, response = probe_field(normals), buffer;
-  result = input;
-  for(unsigned int step = 1; step <= max_steps && step <= best.steps + patience; ++step)
+  std::vector<Smoothing_residuals> steps; // steps[k - 1] for step k
+  double least_gcv = std::numeric_limits<double>::infinity();
+  Low_pass_choice best;
+  unsigned int least_gcv_step = 0;
+  for(unsigned int step = 1; step <= max_steps && step <= (std::max)(least_gcv_step, best.steps) + patience; ++step)
   {
     low_pass_step<ConcurrencyTag>(triangles, vertex_faces, is_fixed, filtered, buffer);
     low_pass_step<ConcurrencyTag>(triangles, vertex_faces, is_fixed, response, buffer);
-    const double score = gcv_score<ConcurrencyTag>(input, filtered, response, normals);
-    if(score < best.score)
+    steps.push_back(smoothing_residuals<ConcurrencyTag>(triangles, input, filtered, response, normals));
+    const double gcv = gcv_score(steps.back());
+    if(gcv < least_gcv)
     {
-      best = Low_pass_choice{step, score};
-      result = filtered;
+      least_gcv = gcv;
+      least_gcv_step = step;
+    }
+    if(least_gcv_step == 0)
+      continue;
+    best = Low_pass_choice{};
+    best.least_gcv = least_gcv;
+    best.noise_variance = residual_noise_variance(steps[least_gcv_step - 1]);
+    for(unsigned int k = 1; k <= step; ++k)
+    {
+      const double risk = normal_error_risk(steps[k - 1], best.noise_variance);
+      if(risk < best.risk)
+        best.risk = risk, best.steps = k;
     }
   }
+  result = input;
+  for(unsigned int step = 0; step < best.steps; ++step)
+    low_pass_step<ConcurrencyTag>(triangles, vertex_faces, is_fixed, result, buffer);
   return best;
 }
 

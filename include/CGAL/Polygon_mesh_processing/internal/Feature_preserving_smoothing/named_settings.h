@@ -56,7 +56,8 @@ constexpr double default_residual_correlation_stop = 0.0;
 constexpr double default_curved_surface_sigma_factor = 2.0;
 
 // Whether the default call's curved-surface rerun weighs the low-pass filter against its
-// result by the generalised cross-validation (doc/algorithm.md, "The low-pass candidate").
+// result by the generalised cross-validation, its steps by the normal-error risk
+// (doc/algorithm.md, "The low-pass candidate").
 constexpr bool default_curved_surface_low_pass = true;
 
 // Whether the default call measures the moves along the vertex normals against the

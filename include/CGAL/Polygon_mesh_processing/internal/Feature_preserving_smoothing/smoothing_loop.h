@@ -468,8 +468,8 @@ double feature_tail_ratio_of(const Working_arrays& wm, const Compressed_rows& ne
 // candidate"): its probe moves each input vertex by this multiple of the estimated noise
 // level along its normal, a small change that the loop's stops and bounds follow.
 constexpr double low_pass_probe_scale = 0.1;
-// The low-pass filter runs up to this many steps, and stops once the score has not
-// improved for `low_pass_patience` of them.
+// The low-pass filter runs up to this many steps, and stops once neither of its scores
+// has improved for `low_pass_patience` of them (least_risk_low_pass()).
 constexpr unsigned int low_pass_max_steps = 200;
 constexpr unsigned int low_pass_patience = 10;
 
@@ -477,9 +477,12 @@ constexpr unsigned int low_pass_patience = 10;
 // low-pass filter from the input (`anchors`), both scored by gcv_score() along the
 // vertex normals of the rerun's result with the same probe: for the rerun, its response
 // is a second run of it (`rerun` settings, no callback) from the input moved by
-// `low_pass_probe_scale` x the noise level along the probe field; for the low-pass filter,
-// least_gcv_low_pass() chooses the steps. The better score's positions stay; the
-// low-pass result held within the rerun's root mean square bound along the normals.
+// `low_pass_probe_scale` x the noise level along the probe field; for the low-pass
+// filter, its least score. Where the filter scores lower, its steps are those of least
+// normal-error risk (least_risk_low_pass()): the risk's finite-difference trace of a
+// nonlinear rerun is not reliable enough to weigh the two (doc/algorithm.md, "The
+// low-pass candidate"). The low-pass result is held within the rerun's root mean square
+// bound along the normals.
 template <typename ConcurrencyTag>
 void weigh_low_pass_against_rerun(Working_arrays& wm, const Compressed_rows& neighbors,
                                   const std::vector<unsigned char>& on_border, const Smoothing_settings& rerun,
@@ -492,7 +495,7 @@ void weigh_low_pass_against_rerun(Working_arrays& wm, const Compressed_rows& nei
   const std::vector<Vec3> input = anchors.positions(n);
   const std::vector<Vec3> result = wm.positions;
   const std::vector<Vec3> normals = vertex_normals<ConcurrencyTag>(wm.triangles, wm.vertex_faces, result);
-  double rerun_score = 0;
+  Smoothing_residuals rerun_residuals;
   {
     std::vector<Vec3> probed = probe_field(normals);
     for(std::size_t v = 0; v < n; ++v)
@@ -509,11 +512,11 @@ void weigh_low_pass_against_rerun(Working_arrays& wm, const Compressed_rows& nei
     std::vector<Vec3>& response = probed; // the probed input is read no more
     for(std::size_t v = 0; v < n; ++v)
       response[v] = (1.0 / scale) * (wm.positions[v] - result[v]);
-    rerun_score = gcv_score<ConcurrencyTag>(input, result, response, normals);
+    rerun_residuals = smoothing_residuals<ConcurrencyTag>(wm.triangles, input, result, response, normals);
   }
-  const Low_pass_choice low_pass = least_gcv_low_pass<ConcurrencyTag>(
+  const Low_pass_choice low_pass = least_risk_low_pass<ConcurrencyTag>(
     wm.triangles, wm.vertex_faces, wm.is_fixed, input, normals, low_pass_max_steps, low_pass_patience, wm.positions);
-  if(!(low_pass.score < rerun_score))
+  if(!(low_pass.least_gcv < gcv_score(rerun_residuals)))
   {
     wm.positions = result;
     return;
