@@ -119,6 +119,9 @@ METHODS = {
                                 fpsmooth_args("--curved-sigma-factor", "1"), None),
     "default_no_low_pass": ("the default without its low-pass candidate (the curved-surface rerun's result "
                             "always)", fpsmooth_args("--no-low-pass"), None),
+    "default_no_rerun_at_iteration_limit": ("the default with its curved-surface rerun only where the correlation "
+                                            "stop ended the loop, not where it ran every iteration",
+                                            fpsmooth_args("--no-rerun-at-iteration-limit"), None),
     "default_rms_as_distances": ("the default with its automatic root mean square bound against the whole "
                                  "moves, not along the normals", fpsmooth_args("--rms-as-distances"), None),
     "default_no_noise_correction": ("the default without its residual-noise correction",

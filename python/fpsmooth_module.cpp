@@ -160,6 +160,7 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
                            std::optional<double> noise_corrections, std::optional<double> surface_reading,
                            std::optional<bool> count_untangling_in_bounds, std::optional<double> correlation_stop,
                            std::optional<double> curved_sigma_factor, std::optional<bool> low_pass,
+                           std::optional<bool> rerun_at_iteration_limit,
                            std::optional<bool> rms_along_normals, std::optional<bool> near_mean,
                            std::optional<bool> tangential_along_features)
 {
@@ -194,6 +195,7 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
   a.rms_displacement_bound = rms_displacement_bound;
   a.count_untangling_in_bounds = count_untangling_in_bounds;
   a.curved_surface_low_pass = low_pass;
+  a.curved_surface_rerun_at_iteration_limit = rerun_at_iteration_limit;
   a.rms_bound_along_normals = rms_along_normals;
   a.near_mean = near_mean;
   a.tangential_along_features = tangential_along_features;
@@ -283,7 +285,8 @@ PYBIND11_MODULE(_fpsmooth, m)
         py::arg("untangle") = py::none(), py::arg("noise_corrections") = py::none(),
         py::arg("surface_reading") = py::none(), py::arg("count_untangling_in_bounds") = py::none(),
         py::arg("correlation_stop") = py::none(), py::arg("curved_sigma_factor") = py::none(),
-        py::arg("low_pass") = py::none(), py::arg("rms_along_normals") = py::none(),
+        py::arg("low_pass") = py::none(), py::arg("rerun_at_iteration_limit") = py::none(),
+        py::arg("rms_along_normals") = py::none(),
         py::arg("near_mean") = py::none(), py::arg("tangential_along_features") = py::none());
   m.def("feature_measure", &feature_measure, py::arg("V"), py::arg("F"));
   m.def("add_noise", &add_noise, py::arg("V"), py::arg("F"), py::arg("level"), py::arg("seed") = 1,

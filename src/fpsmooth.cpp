@@ -353,7 +353,7 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     std::string in, out, filter = "feature";
     std::string encoding;
     bool in_place = false, triangulate = false, unbounded = false, rms_unbounded = false, count_untangling = false,
-         no_correlation_stop = false, no_low_pass = false,
+         no_correlation_stop = false, no_low_pass = false, no_rerun_at_iteration_limit = false,
          rms_as_distances = false, nearest_normal = false,
          tangential_along_features = false;
   };
@@ -397,13 +397,16 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
                    "no residual correlation stop: run until the root mean square bound or --iterations")
     ->excludes(correlation_stop);
   smooth->add_option("--curved-sigma-factor", sr.curved_surface_sigma_factor,
-                     "when the correlation stop ended the loop on a smoothly curved surface (feature tail ratio "
-                     "between 3 and 12: no crisp creases), run again from the input with this multiple of the automatic sigma (default "
+                     "when the correlation stop ended the loop, or it ran every iteration short of the root mean "
+                     "square bound, on a smoothly curved surface (feature tail ratio between 3 and 12: no crisp creases), run again from the input with this multiple of the automatic sigma (default "
                      "2; 1: no rerun)")
     ->check(finite_number(1, 100));
   smooth->add_flag("--no-low-pass", a->no_low_pass,
                    "in that rerun, do not weigh the low-pass filter (Taubin's lambda|mu, its steps chosen by an "
                    "estimate of its normal error) against the rerun's result by generalised cross-validation");
+  smooth->add_flag("--no-rerun-at-iteration-limit", a->no_rerun_at_iteration_limit,
+                   "the curved-surface rerun only where the correlation stop ended the loop, not where it ran "
+                   "every iteration short of the root mean square bound");
   smooth->add_flag("--tangential-along-features", a->tangential_along_features,
                    "the tangential smoothing keeps to the features: a vertex beside a crease moves along it "
                    "rather than across it, a corner hardly moves (by default it moves anywhere orthogonal to the "
@@ -485,6 +488,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
       a->options.request.correlation_stop = std::numeric_limits<double>::infinity();
     if(a->no_low_pass)
       a->options.request.curved_surface_low_pass = false;
+    if(a->no_rerun_at_iteration_limit)
+      a->options.request.curved_surface_rerun_at_iteration_limit = false;
     if(a->rms_as_distances)
       a->options.request.rms_bound_along_normals = false;
     if(a->nearest_normal)

@@ -1240,6 +1240,44 @@ TEST(CurvedSurfaceRerun, FeatureTailRatioKnownAnswers)
   EXPECT_EQ(fps::feature_tail_ratio({}, {}), 0.0);                                                  // no face
 }
 
+// The feature tail ratio of a result read on evenly spread faces (doc/algorithm.md, "The
+// curved-surface rerun"): within the sample size, every face, the same bits as from the
+// measures of all; beyond it the faces 0, k, 2k, ... with k the least stride that keeps
+// them within it (1000 faces within 300: k = 4, faces 0, 4, ..., 996).
+TEST(CurvedSurfaceRerun, SampledFeatureTailRatioReadsEvenlySpreadFaces)
+{
+  const std::size_t n = 1000;
+  fps::Compressed_rows rows;
+  std::vector<fps::Vec3> normals(n);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> tilt(-0.4, 0.4);
+  std::uniform_int_distribution<fps::Index> face(0, fps::Index(n - 1));
+  for(std::size_t t = 0; t < n; ++t)
+  {
+    std::vector<fps::Index> row;
+    for(int k = 0; k < 9; ++k)
+      row.push_back(face(random));
+    rows.push_row(row.begin(), row.end());
+    normals[t] = t % 50 == 3 ? fps::Vec3{} : unit_vector(tilt(random), tilt(random), 1.0); // some degenerate
+  }
+  std::vector<double> measures;
+  fps::compute_feature_measures<CGAL::Sequential_tag>(rows, normals, measures);
+  const double all = fps::feature_tail_ratio(measures, normals);
+  EXPECT_GT(all, 1.0);
+  EXPECT_EQ(fps::sampled_feature_tail_ratio<CGAL::Sequential_tag>(rows, normals, n), all);
+  EXPECT_EQ(fps::sampled_feature_tail_ratio<CGAL::Parallel_if_available_tag>(rows, normals), all);
+  std::vector<double> every_fourth_measure;
+  std::vector<fps::Vec3> every_fourth_normal;
+  for(std::size_t t = 0; t < n; t += 4)
+  {
+    every_fourth_measure.push_back(measures[t]);
+    every_fourth_normal.push_back(normals[t]);
+  }
+  EXPECT_EQ(fps::sampled_feature_tail_ratio<CGAL::Sequential_tag>(rows, normals, 300),
+            fps::feature_tail_ratio(every_fourth_measure, every_fourth_normal));
+  EXPECT_EQ(fps::sampled_feature_tail_ratio<CGAL::Sequential_tag>(rows, std::vector<fps::Vec3>{}, 300), 0.0);
+}
+
 // The low-pass candidate (doc/algorithm.md, "The low-pass candidate"): the umbrella
 // step by hand on a fan of four triangles around a raised centre (each rim vertex is a
 // neighbour of the centre on two of its faces), fixed and face-less vertices keeping

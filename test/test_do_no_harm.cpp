@@ -283,6 +283,38 @@ TEST(CurvedSurfaceRerun, RerunsACurvedMeshAtTwiceTheSigma)
   EXPECT_LT(error, 0.95 * error_once) << error << " against " << error_once;
 }
 
+// A loop that runs every iteration stopped short of the noise too (doc/algorithm.md, "The
+// curved-surface rerun"): on bunny00 at 0.3 neither the correlation stop nor the root mean
+// square bound ends the near mean's loop within its 30 iterations; the result reads a
+// smoothly curved surface, and the call runs again from the input at twice the sigma,
+// still with the near mean: bit for bit a call with that sigma, with less error.
+TEST(CurvedSurfaceRerun, RerunsACurvedMeshWhoseLoopRanEveryIteration)
+{
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/bunny00.off");
+  const fpsmooth::Mesh noisy =
+    with_noise(clean, 0.3, fpsmooth::mean_edge_length(clean), 1, fpsmooth::Noise_direction::NORMAL);
+  fpsmooth::Mesh rerun = noisy, once = noisy, given = noisy;
+  const auto first = PMP::feature_preserving_smoothing(once, dp::curved_surface_rerun_at_iteration_limit(false));
+  EXPECT_FALSE(first.curved_surface_rerun);
+  ASSERT_EQ(first.iterations, 30u);
+  ASSERT_LT(first.residual_correlation, 0.0); // the correlation stop did not end it
+  fpsmooth::Mesh run_on = noisy; // nor the root mean square bound: the loop runs on with one more
+  EXPECT_EQ(PMP::feature_preserving_smoothing(run_on, dp::curved_surface_sigma_factor(1.0).number_of_iterations(31))
+              .iterations,
+            31u);
+  const auto result = PMP::feature_preserving_smoothing(rerun, dp::curved_surface_low_pass(false));
+  EXPECT_TRUE(result.curved_surface_rerun);
+  EXPECT_FALSE(result.nearest_normal_rerun);
+  EXPECT_GT(result.feature_tail_ratio, 3.0);
+  EXPECT_LT(result.feature_tail_ratio, 12.0);
+  EXPECT_EQ(result.sigma, 2 * first.sigma);
+  PMP::feature_preserving_smoothing(given, dp::sigma(2 * first.sigma));
+  EXPECT_EQ(positions(rerun), positions(given));
+  const double error = fpsmooth::compare_meshes(clean, rerun).mean_normal_angle_degrees;
+  const double error_once = fpsmooth::compare_meshes(clean, once).mean_normal_angle_degrees;
+  EXPECT_LT(error, 0.98 * error_once) << error << " against " << error_once;
+}
+
 // The near mean (doc/algorithm.md, "The near mean"): on a noisy cube, whose loop the
 // correlation stop does not end, the near mean's result is the call's, with less error
 // than the nearest normal's; on the noisy elephant the stop ends the near mean's loop,

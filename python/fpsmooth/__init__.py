@@ -22,8 +22,8 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
            vertex_steps=None, tolerance=None, constrained=None, sharp_angle=None, faces=None, threads=1,
            spatial_sigma=None, range_sigma=None, displacement_bound=None, rms_displacement_bound=None,
            untangle=None, noise_corrections=None, surface_reading=None, count_untangling_in_bounds=None,
-           correlation_stop=None, curved_sigma_factor=None, low_pass=None, rms_along_normals=None,
-           near_mean=None, tangential_along_features=None):
+           correlation_stop=None, curved_sigma_factor=None, low_pass=None, rerun_at_iteration_limit=None,
+           rms_along_normals=None, near_mean=None, tangential_along_features=None):
     """Smooth a triangle mesh, keeping its sharp edges and corners.
 
     Filters the face normals over 1-ring face neighbourhoods and moves the vertices to fit
@@ -35,8 +35,8 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
     moved 1.5 times that level in root mean square (so a clean mesh comes back unchanged),
     that level corrected by what the estimate still reads on the result (up to 4 rounds),
     or once what the loop took away stops looking like noise (the residual correlation),
-    then run again from the input with twice the sigma when that stop ended the loop on a
-    smoothly curved surface.
+    then run again from the input with twice the sigma when that stop, or the last iteration
+    before the root mean square bound, ended the loop on a smoothly curved surface.
     An argument left out (None) takes the library's default.
 
     Parameters
@@ -86,14 +86,17 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
         correlation (of neighbouring vertices' displacements along the face normals, -0.5
         to 1) reaches this (default 0: what the loop took away is white noise no more;
         ``float("inf")``: none). Only with both bounds automatic
-    curved_sigma_factor : float in [1, 100], when the correlation stop ended the loop and the
-        result reads as a smoothly curved surface (the 90th percentile of its feature measure
+    curved_sigma_factor : float in [1, 100], when the correlation stop ended the loop, or it
+        ran every iteration short of the root mean square bound, and the result reads as a smoothly curved surface (the 90th percentile of its feature measure
         between 3 and 12 times the median: no crisp creases), run again from the input with this multiple of the automatic sigma
         (default 2; 1: no rerun). Only with the "feature" filter, the automatic sigma and
         both bounds automatic
     low_pass : bool, whether that rerun weighs the low-pass filter (Taubin's lambda|mu) against
         its own result by generalised cross-validation and returns the one that scores
         better, the filter's steps chosen by an estimate of its normal error (default True)
+    rerun_at_iteration_limit : bool, whether that rerun also follows a loop that ran every
+        iteration short of the root mean square bound, not only one the correlation stop
+        ended (default True)
     rms_along_normals : bool, whether the automatic root mean square bound measures the
         vertices' moves along their normals, as the noise estimate reads the noise, and a
         border vertex's whole move (default True; False: their distances, more error under
@@ -119,6 +122,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
                    noise_corrections=noise_corrections, surface_reading=surface_reading,
                    count_untangling_in_bounds=count_untangling_in_bounds, correlation_stop=correlation_stop,
                    curved_sigma_factor=curved_sigma_factor, low_pass=low_pass,
+                   rerun_at_iteration_limit=rerun_at_iteration_limit,
                    rms_along_normals=rms_along_normals, near_mean=near_mean,
                    tangential_along_features=tangential_along_features)
 

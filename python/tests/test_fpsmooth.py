@@ -101,6 +101,7 @@ def test_default_call_matches_the_tool_on_a_noisy_fandisk(noisy_fandisk):
     ({"curved_sigma_factor": 1.0}, ["--curved-sigma-factor", 1.0]),
     ({"curved_sigma_factor": 3.0}, ["--curved-sigma-factor", 3.0]),
     ({"low_pass": False}, ["--no-low-pass"]),
+    ({"rerun_at_iteration_limit": False, "iterations": 3}, ["--no-rerun-at-iteration-limit", "--iterations", 3]),
     ({"rms_along_normals": False}, ["--rms-as-distances"]),
     ({"near_mean": False}, ["--nearest-normal"]),
     ({"tangential_along_features": True}, ["--tangential-along-features"]),

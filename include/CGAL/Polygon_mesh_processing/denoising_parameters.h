@@ -70,7 +70,8 @@ struct Feature_preserving_smoothing_result
   /// the residual correlation after the last iteration (`residual_correlation_stop`; 0 when that stop was
   /// not in use)
   double residual_correlation = 0;
-  /// the feature tail ratio of the result the residual correlation stop ended (the 90th percentile of the
+  /// the feature tail ratio of the result of a loop the residual correlation stop ended or that ran every
+  /// iteration without the root mean square bound (the 90th percentile of the
   /// feature measure s over its median; 0 when not measured: no such stop, `curved_surface_sigma_factor`
   /// 1, another filter, a given sigma or bound)
   double feature_tail_ratio = 0;
@@ -125,6 +126,8 @@ enum residual_correlation_stop_t { residual_correlation_stop /**< the tag's only
 enum curved_surface_sigma_factor_t { curved_surface_sigma_factor /**< the tag's only value */ };
 /// tag of the named parameter `curved_surface_low_pass`
 enum curved_surface_low_pass_t { curved_surface_low_pass /**< the tag's only value */ };
+/// tag of the named parameter `curved_surface_rerun_at_iteration_limit`
+enum curved_surface_rerun_at_iteration_limit_t { curved_surface_rerun_at_iteration_limit /**< the tag's only value */ };
 /// tag of the named parameter `rms_bound_along_normals`
 enum rms_bound_along_normals_t { rms_bound_along_normals /**< the tag's only value */ };
 /// tag of the named parameter `near_mean`
@@ -164,6 +167,8 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
   X(CGAL::Polygon_mesh_processing::denoising_np::residual_correlation_stop_t, residual_correlation_stop) \
   X(CGAL::Polygon_mesh_processing::denoising_np::curved_surface_sigma_factor_t, curved_surface_sigma_factor) \
   X(CGAL::Polygon_mesh_processing::denoising_np::curved_surface_low_pass_t, curved_surface_low_pass) \
+  X(CGAL::Polygon_mesh_processing::denoising_np::curved_surface_rerun_at_iteration_limit_t,  \
+    curved_surface_rerun_at_iteration_limit)                                             \
   X(CGAL::Polygon_mesh_processing::denoising_np::rms_bound_along_normals_t, rms_bound_along_normals) \
   X(CGAL::Polygon_mesh_processing::denoising_np::near_mean_t, near_mean)                 \
   X(CGAL::Polygon_mesh_processing::denoising_np::face_feature_measure_map_t,             \
@@ -191,7 +196,8 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 /// `convergence_tolerance()`, `normal_filter_iterations()`, `spatial_sigma()`,
 /// `range_sigma()`, `tangential_smoothing()`, `tangential_along_features()`, `fold_untangling()`, `displacement_bound()`,
 /// `rms_displacement_bound()`, `count_untangling_in_bounds()`, `residual_noise_correction()`, `clean_surface_reading_factor()`,
-/// `residual_correlation_stop()`, `curved_surface_sigma_factor()`, `curved_surface_low_pass()`, `rms_bound_along_normals()`,
+/// `residual_correlation_stop()`, `curved_surface_sigma_factor()`, `curved_surface_low_pass()`,
+/// `curved_surface_rerun_at_iteration_limit()`, `rms_bound_along_normals()`,
 /// `near_mean()` and `face_feature_measure_map()`, and CGAL's
 /// `number_of_iterations()`, `vertex_point_map()`, `geom_traits()`,
 /// `vertex_is_constrained_map()`, `edge_is_constrained_map()`, `face_index_map()`,

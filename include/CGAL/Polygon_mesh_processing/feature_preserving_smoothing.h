@@ -54,8 +54,8 @@ namespace Polygon_mesh_processing {
 /// noise explains, that level corrected afterwards by what the estimate still reads on
 /// the result (`residual_noise_correction`); the loop also stops once what it took away stops
 /// looking like noise, neighbouring vertices moving together (`residual_correlation_stop`);
-/// when that stop ends the loop on a smoothly curved surface, the call runs again from
-/// the input with a larger sigma (`curved_surface_sigma_factor`), and weighs that result
+/// when that stop, or the last iteration before the root mean square bound, ends the loop
+/// on a smoothly curved surface, the call runs again from the input with a larger sigma (`curved_surface_sigma_factor`), and weighs that result
 /// against Taubin's lambda|mu low-pass filter from the input by generalised
 /// cross-validation, the filter's steps chosen by an estimate of its normal error
 /// (`curved_surface_low_pass`).
@@ -242,7 +242,8 @@ namespace Polygon_mesh_processing {
 ///     \cgalParamExtra{the per-iteration cost is one pass over the faces}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{curved_surface_sigma_factor}
-///     \cgalParamDescription{when the residual correlation stop ended the loop and the result reads as a
+///     \cgalParamDescription{when the residual correlation stop ended the loop, or every iteration ran
+///                           without that stop and the root mean square bound, and the result reads as a
 ///                           smoothly curved surface (its feature tail ratio, the 90th percentile of the
 ///                           feature measure s over its median, between 3 and 12: `feature_tail_ratio` in
 ///                           the result; crisp creases make it larger, a mesh too coarse for its creases
@@ -276,6 +277,16 @@ namespace Polygon_mesh_processing {
 ///                       rerun ran}
 ///     \cgalParamExtra{costs one more run of the rerun (its response to the probe) and the filter's steps,
 ///                     each two umbrella passes over the vertices for the positions and two for the probe}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{curved_surface_rerun_at_iteration_limit}
+///     \cgalParamDescription{whether the curved-surface rerun also follows a loop that ran all
+///                           `number_of_iterations` without the residual correlation stop or the root mean
+///                           square bound ending it: it stopped short of the noise as well, the small
+///                           automatic sigma keeping the nearest normal's noise on a smoothly curved surface}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`true` (measured in doc/results.md); `false`: only where the correlation stop
+///                       ended the loop}
+///     \cgalParamExtra{a rerun costs up to as many iterations again}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{rms_bound_along_normals}
 ///     \cgalParamDescription{whether the automatic root mean square bound measures the moves along the

@@ -84,6 +84,35 @@ inline double feature_tail_ratio(const std::vector<double>& measures, const std:
   return tail > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
 }
 
+// The feature tail ratio of a result is read on at most this many faces, evenly spread
+// (doc/algorithm.md, "The curved-surface rerun"): its percentiles are as good from them
+// as from all, and on a scan of millions of faces the measures cost a filter pass.
+constexpr std::size_t tail_ratio_sample_faces = std::size_t(1) << 18;
+
+// feature_tail_ratio() of the faces 0, k, 2k, ... with their feature measures (eqs. 7-8)
+// over `neighbors`, k the least stride that keeps them within `max_faces`: every face
+// (the same bits as from compute_feature_measures()) when there are no more.
+template <typename ConcurrencyTag>
+double sampled_feature_tail_ratio(const Compressed_rows& neighbors, const std::vector<Vec3>& normals,
+                                  std::size_t max_faces = tail_ratio_sample_faces)
+{
+  const std::size_t n = normals.size();
+  const std::size_t stride = (std::max<std::size_t>)(1, (n + max_faces - 1) / (std::max<std::size_t>)(1, max_faces));
+  const std::size_t samples = (n + stride - 1) / stride;
+  std::vector<double> measures(samples);
+  std::vector<Vec3> sample_normals(samples);
+  parallel_for<ConcurrencyTag>(samples, [&](std::size_t first, std::size_t last) {
+    std::vector<double> scratch;
+    for(std::size_t s = first; s < last; ++s)
+    {
+      const std::size_t t = s * stride;
+      measures[s] = feature_measure(t, neighbors.row(t), normals, scratch);
+      sample_normals[s] = normals[t];
+    }
+  });
+  return feature_tail_ratio(measures, sample_normals);
+}
+
 // The mean distance between the centroid of a face and those of its neighbours, over
 // all faces: the spatial sigma of the bilateral filter when the user gives none (Zheng
 // et al. 2011 take the mean distance between adjacent centroids). Zero without pairs.

@@ -60,6 +60,10 @@ constexpr double default_curved_surface_sigma_factor = 2.0;
 // (doc/algorithm.md, "The low-pass candidate").
 constexpr bool default_curved_surface_low_pass = true;
 
+// Whether the default call's curved-surface rerun also follows a loop that ran every
+// iteration short of both stops (doc/algorithm.md, "Loops that run every iteration").
+constexpr bool default_curved_surface_rerun_at_iteration_limit = true;
+
 // Whether the default call measures the moves along the vertex normals against the
 // automatic root mean square bound (doc/algorithm.md, "Along the normals").
 constexpr bool default_rms_bound_along_normals = true;
@@ -111,6 +115,9 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
                                                      default_curved_surface_sigma_factor);
   settings.curved_surface_low_pass = parameter_or(get_parameter(np, denoising_np::curved_surface_low_pass),
                                                   default_curved_surface_low_pass);
+  settings.curved_surface_rerun_at_iteration_limit =
+    parameter_or(get_parameter(np, denoising_np::curved_surface_rerun_at_iteration_limit),
+                 default_curved_surface_rerun_at_iteration_limit);
   settings.rms_bound_along_normals = parameter_or(get_parameter(np, denoising_np::rms_bound_along_normals),
                                                   default_rms_bound_along_normals);
   settings.near_mean = parameter_or(get_parameter(np, denoising_np::near_mean), default_near_mean);

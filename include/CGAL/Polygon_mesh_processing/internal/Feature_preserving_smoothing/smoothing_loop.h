@@ -47,6 +47,7 @@ struct Smoothing_settings
                                                                      // loop (infinity: none)
   double curved_surface_sigma_factor = 1;  // sigma multiple of the curved-surface rerun (1: no rerun)
   bool curved_surface_low_pass = false;     // the rerun weighs the low-pass filter against its result
+  bool curved_surface_rerun_at_iteration_limit = false; // the rerun follows a loop that ran every iteration too
   bool rms_bound_along_normals = false;     // the automatic rms bound measures the moves along the normals
   bool near_mean = false;                   // the feature-weighted filter's feature side is the near mean
   double tangential_feature_spread = 0;     // > 0: the tangential relaxation along the features
@@ -309,6 +310,25 @@ void correct_for_residual_noise(unsigned int rounds, double reading_factor, bool
   }
 }
 
+// How a loop of run_smoothing_once() ended.
+enum class Loop_end
+{
+  NOTHING_MOVED,    // no iteration ran: a bound of 0, or none asked for
+  RMS_BOUND,        // the vertices moved as far from the input as the noise explains
+  CORRELATION_STOP, // what the loop took away was white noise no more
+  EVERY_ITERATION,  // the iterations ran out before either
+  EARLY_STOP        // the tolerance or the callback
+};
+
+// Whether a loop that ended so stopped short of the noise the input holds, at a sigma the
+// curved-surface rerun may raise (doc/algorithm.md, "The curved-surface rerun"): the
+// correlation stop, or, with `at_iteration_limit`, every iteration without the root mean
+// square bound ("Loops that run every iteration").
+inline bool stopped_short_of_the_noise(Loop_end end, bool at_iteration_limit)
+{
+  return end == Loop_end::CORRELATION_STOP || (at_iteration_limit && end == Loop_end::EVERY_ITERATION);
+}
+
 // The iteration of section 3: filter the face normals (steps 1-4), fit the vertices
 // to them (step 5, `vertex_steps` Jacobi steps with the same targets), until
 // `iterations` passes ran or the largest move fell below the tolerance (step 6).
@@ -316,15 +336,14 @@ void correct_for_residual_noise(unsigned int rounds, double reading_factor, bool
 // callback that returns false stops the loop after a complete iteration. The bounds
 // measure the moves from `given_anchors` (the input positions) when not null, else
 // from a copy of the positions the loop takes. `on_border` (border_vertices()) is read
-// with the automatic bounds only. `stopped_by_correlation` tells whether the residual
-// correlation stop ended the loop.
+// with the automatic bounds only. `end` tells how the loop ended.
 template <typename ConcurrencyTag>
 Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const Compressed_rows& neighbors,
                                                        const std::vector<unsigned char>& on_border,
                                                        const Smoothing_settings& settings, std::vector<double>& measures,
-                                                       const Anchors* given_anchors, bool& stopped_by_correlation)
+                                                       const Anchors* given_anchors, Loop_end& end)
 {
-  stopped_by_correlation = false;
+  end = settings.iterations > 0 ? Loop_end::EVERY_ITERATION : Loop_end::NOTHING_MOVED;
   Feature_preserving_smoothing_result outcome;
   outcome.sigma = settings.sigma.value_or(0.0);
   outcome.spatial_sigma = settings.spatial_sigma.value_or(0.0);
@@ -349,6 +368,7 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
       choose_displacement_bounds<ConcurrencyTag>(settings, wm, neighbors, geometry, outcome);
       if(!(outcome.displacement_bound > 0.0 && outcome.rms_displacement_bound > 0.0)) // nothing may move
       {
+        end = Loop_end::NOTHING_MOVED;
         if(settings.want_measures)
           compute_feature_measures<ConcurrencyTag>(neighbors, geometry.normals, measures);
         break;
@@ -421,6 +441,7 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
       {
         const double factor = outcome.rms_displacement_bound / rms;
         scale_displacements<ConcurrencyTag>(wm.positions, anchors, buffers.untangling_moves, factor);
+        end = Loop_end::RMS_BOUND;
         break;
       }
     }
@@ -428,14 +449,18 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
     {
       outcome.residual_correlation =
         residual_correlation<ConcurrencyTag>(wm.triangles, wm.positions, anchors, buffers.untangling_moves, buffers.targets);
-      stopped_by_correlation = outcome.residual_correlation >= settings.correlation_stop;
-      if(stopped_by_correlation)
+      if(outcome.residual_correlation >= settings.correlation_stop)
+      {
+        end = Loop_end::CORRELATION_STOP;
         break;
+      }
     }
-    if(largest_move <= move_tolerance && settings.tolerance > 0)
+    if((largest_move <= move_tolerance && settings.tolerance > 0) ||
+       (settings.callback && !settings.callback(double(it + 1) / settings.iterations)))
+    {
+      end = Loop_end::EARLY_STOP;
       break;
-    if(settings.callback && !settings.callback(double(it + 1) / settings.iterations))
-      break;
+    }
   }
   buffers.release_iteration_arrays();
   if(automatic_bound && outcome.iterations > 0 && outcome.noise_level > 0.0)
@@ -453,15 +478,13 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
 constexpr double curved_surface_least_tail_ratio = 3.0;
 constexpr double curved_surface_greatest_tail_ratio = 12.0;
 
-// The feature tail ratio of the mesh at its current positions (feature_tail_ratio()).
+// The feature tail ratio of the mesh at its current positions (sampled_feature_tail_ratio()).
 template <typename ConcurrencyTag>
 double feature_tail_ratio_of(const Working_arrays& wm, const Compressed_rows& neighbors)
 {
   Face_geometry geometry;
   compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry, false);
-  std::vector<double> measures;
-  compute_feature_measures<ConcurrencyTag>(neighbors, geometry.normals, measures);
-  return feature_tail_ratio(measures, geometry.normals);
+  return sampled_feature_tail_ratio<ConcurrencyTag>(neighbors, geometry.normals);
 }
 
 // The low-pass candidate of the curved-surface rerun (doc/algorithm.md, "The low-pass
@@ -505,10 +528,9 @@ void weigh_low_pass_against_rerun(Working_arrays& wm, const Compressed_rows& nei
     probe_run.callback = nullptr;
     probe_run.want_measures = false;
     std::vector<double> no_measures;
-    bool stopped_by_correlation = false;
+    Loop_end end;
     const Anchors probed_anchors{probed.data(), Vec3{}};
-    run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, probe_run, no_measures, &probed_anchors,
-                                       stopped_by_correlation);
+    run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, probe_run, no_measures, &probed_anchors, end);
     std::vector<Vec3>& response = probed; // the probed input is read no more
     for(std::size_t v = 0; v < n; ++v)
       response[v] = (1.0 / scale) * (wm.positions[v] - result[v]);
@@ -543,24 +565,19 @@ inline bool may_rerun_curved_surface(const Smoothing_settings& settings)
   return may_run_again(settings) && std::isfinite(factor) && factor > 0.0 && factor != 1.0;
 }
 
-// run_smoothing_once(), and the curved-surface rerun (doc/algorithm.md, "The curved-
-// surface rerun"): when the feature-weighted filter ran with the automatic sigma and
-// bounds and the residual correlation stop ended it, a result whose feature tail ratio
+// The curved-surface rerun (doc/algorithm.md, "The curved-surface rerun") of a loop
+// run with `settings` that stopped short of the noise (stopped_short_of_the_noise()),
+// its result in `wm.positions`, its `outcome` given: a result whose feature tail ratio
 // reads a smoothly curved surface (between `curved_surface_least_tail_ratio` and
-// `curved_surface_greatest_tail_ratio`) is taken back and the
-// loop runs again from the input positions (`anchors`, needed then) with
-// `curved_surface_sigma_factor` times that sigma; its result is the call's.
+// `curved_surface_greatest_tail_ratio`) is taken back and the loop runs again from the
+// input positions (`anchors`) with `curved_surface_sigma_factor` times that sigma; its
+// result, weighed against the low-pass candidate, is the call's. Any other is kept.
 template <typename ConcurrencyTag>
 Feature_preserving_smoothing_result
-run_with_curved_surface_rerun(Working_arrays& wm, const Compressed_rows& neighbors,
-                              const std::vector<unsigned char>& on_border, const Smoothing_settings& settings,
-                              std::vector<double>& measures, const Anchors* anchors)
+rerun_curved_surface(Working_arrays& wm, const Compressed_rows& neighbors, const std::vector<unsigned char>& on_border,
+                     const Smoothing_settings& settings, std::vector<double>& measures, const Anchors* anchors,
+                     Feature_preserving_smoothing_result outcome)
 {
-  bool stopped_by_correlation = false;
-  Feature_preserving_smoothing_result outcome =
-    run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, anchors, stopped_by_correlation);
-  if(!(may_rerun_curved_surface(settings) && stopped_by_correlation))
-    return outcome;
   const double tail_ratio = feature_tail_ratio_of<ConcurrencyTag>(wm, neighbors);
   outcome.feature_tail_ratio = tail_ratio;
   if(!(tail_ratio > curved_surface_least_tail_ratio && tail_ratio < curved_surface_greatest_tail_ratio &&
@@ -569,8 +586,8 @@ run_with_curved_surface_rerun(Working_arrays& wm, const Compressed_rows& neighbo
   wm.positions = anchors->positions(wm.positions.size());
   Smoothing_settings rerun = settings;
   rerun.sigma = settings.curved_surface_sigma_factor * outcome.sigma;
-  outcome =
-    run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, rerun, measures, anchors, stopped_by_correlation);
+  Loop_end end;
+  outcome = run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, rerun, measures, anchors, end);
   outcome.feature_tail_ratio = tail_ratio;
   outcome.curved_surface_rerun = true;
   if(settings.curved_surface_low_pass)
@@ -578,11 +595,29 @@ run_with_curved_surface_rerun(Working_arrays& wm, const Compressed_rows& neighbo
   return outcome;
 }
 
+// run_smoothing_once(), and where the feature-weighted filter ran with the automatic
+// sigma and bounds and stopped short of the noise, the curved-surface rerun
+// (rerun_curved_surface(); `anchors`, the input positions, are needed then).
+template <typename ConcurrencyTag>
+Feature_preserving_smoothing_result
+run_with_curved_surface_rerun(Working_arrays& wm, const Compressed_rows& neighbors,
+                              const std::vector<unsigned char>& on_border, const Smoothing_settings& settings,
+                              std::vector<double>& measures, const Anchors* anchors)
+{
+  Loop_end end;
+  const Feature_preserving_smoothing_result outcome =
+    run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, anchors, end);
+  if(!(may_rerun_curved_surface(settings) && stopped_short_of_the_noise(end, settings.curved_surface_rerun_at_iteration_limit)))
+    return outcome;
+  return rerun_curved_surface<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, anchors, outcome);
+}
+
 // The call: run_with_curved_surface_rerun(), after the near mean's loop (doc/algorithm.md,
 // "The near mean"): where the call may run again (may_run_again()) with the near mean,
-// its loop runs first, and its result is the call's unless the residual correlation stop
-// ended it; then the call runs again from the input with eq. 9's nearest normal, its
-// curved-surface rerun as before. The bounds measure the moves from `input_points` (by
+// its loop runs first. Where the residual correlation stop ended it, the call runs again
+// from the input with eq. 9's nearest normal, its curved-surface rerun as before; where
+// every iteration ran (with `curved_surface_rerun_at_iteration_limit`), the near mean's
+// result gets the curved-surface rerun; else it is the call's. The bounds measure the moves from `input_points` (by
 // local vertex, the points the positions were made of: positions[v] = input_points[v] -
 // origin) when given, else from a copy of the positions, taken before the loop when a
 // rerun may need it and by the loop when its bounds do.
@@ -612,10 +647,13 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
   if(!near_mean_first)
     return run_with_curved_surface_rerun<ConcurrencyTag>(wm, neighbors, on_border, settings, measures,
                                                          anchors ? &*anchors : nullptr);
-  bool stopped_by_correlation = false;
+  Loop_end end;
   const Feature_preserving_smoothing_result near_mean_outcome =
-    run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, &*anchors, stopped_by_correlation);
-  if(!stopped_by_correlation)
+    run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, &*anchors, end);
+  if(end == Loop_end::EVERY_ITERATION && may_rerun && settings.curved_surface_rerun_at_iteration_limit)
+    return rerun_curved_surface<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, &*anchors,
+                                                near_mean_outcome);
+  if(end != Loop_end::CORRELATION_STOP)
     return near_mean_outcome;
   wm.positions = anchors->positions(wm.positions.size());
   Smoothing_settings nearest_normal = settings;
