@@ -55,8 +55,9 @@ namespace Polygon_mesh_processing {
 /// the result (`residual_noise_correction`); the loop also stops once what it took away stops
 /// looking like noise, neighbouring vertices moving together (`residual_correlation_stop`);
 /// when that stop, or the last iteration before the root mean square bound, ends the loop
-/// on a smoothly curved surface, the call runs again from the input with a larger sigma (`curved_surface_sigma_factor`), and weighs that result
-/// against Taubin's lambda|mu low-pass filter from the input by generalised
+/// on a smoothly curved surface, the call runs again from the input with a larger sigma
+/// (`curved_surface_sigma_factor`, `curved_surface_rerun_at_iteration_limit`), and weighs
+/// that result against Taubin's lambda|mu low-pass filter from the input by generalised
 /// cross-validation, the filter's steps chosen by an estimate of its normal error
 /// (`curved_surface_low_pass`).
 /// Faces folded over by the noise are turned
@@ -269,9 +270,9 @@ namespace Polygon_mesh_processing {
 ///                           steps (up to 200) are those of least normal-error risk: Stein's unbiased
 ///                           estimate of the Dirichlet form of the height error (its gradient across the
 ///                           faces, which is their normal error to first order) with the noise variance
-///                           read at the step of least score; the filter's result held within the rerun's root mean square bound
-///                           along the normals. The result's `low_pass_steps` tells how many steps it
-///                           returned (0: the rerun's result)}
+///                           read at the step of least score; the filter's result held within the
+///                           rerun's root mean square bound along the normals. The result's
+///                           `low_pass_steps` tells how many steps it returned (0: the rerun's result)}
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{`true` (measured in doc/results.md); `false`: the rerun's result. Only where the
 ///                       rerun ran}

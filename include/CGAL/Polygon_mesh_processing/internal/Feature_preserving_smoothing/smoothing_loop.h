@@ -650,11 +650,11 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
   Loop_end end;
   const Feature_preserving_smoothing_result near_mean_outcome =
     run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, &*anchors, end);
-  if(end == Loop_end::EVERY_ITERATION && may_rerun && settings.curved_surface_rerun_at_iteration_limit)
-    return rerun_curved_surface<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, &*anchors,
-                                                near_mean_outcome);
   if(end != Loop_end::CORRELATION_STOP)
-    return near_mean_outcome;
+    return may_rerun && stopped_short_of_the_noise(end, settings.curved_surface_rerun_at_iteration_limit)
+             ? rerun_curved_surface<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, &*anchors,
+                                                    near_mean_outcome)
+             : near_mean_outcome;
   wm.positions = anchors->positions(wm.positions.size());
   Smoothing_settings nearest_normal = settings;
   nearest_normal.near_mean = false;
