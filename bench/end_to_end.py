@@ -14,7 +14,9 @@ PLY of doubles). For each size, each run in its own process, the least wall time
   * fpsmooth smooth, the default call (30 iterations), 1 and 2 threads;
   * fpsmooth_perf read_write: the tool's reading, working copy and writing, each timed,
     and the ASCII writing's speed in MB per second;
-  * fpsmooth smooth --iterations 1, 1 thread: what the set-up costs besides;
+  * fpsmooth smooth --iterations 1 --curved-sigma-factor 1, 1 thread: what the set-up
+    costs besides (without the curved-surface rerun, which would follow a loop cut at
+    one iteration);
   * meshlabserver with TwoStep Smooth 30 x 1 x 1 at 60 degrees, PLY in and out.
 
 With several levels, each row also gives the whole run's time per face and its peak
@@ -106,7 +108,8 @@ def main():
             for key in ("read", "copy", "write", "write_ascii"):
                 row[key] = min(r[key] for r in io)
             row["ascii_mb_per_s"] = io[0]["ascii_mb"] / row["write_ascii"]
-            row["one_iteration"], _ = best_of(smooth + ["--threads", "1", "--iterations", "1"], args.repeats)
+            one_iteration = ["--threads", "1", "--iterations", "1", "--curved-sigma-factor", "1"]
+            row["one_iteration"], _ = best_of(smooth + one_iteration, args.repeats)
             row["output_same_encoding"] = open(out, "rb").read(64).split(b"\n")[1] == \
                 open(scan, "rb").read(64).split(b"\n")[1]
             if have_meshlab and (args.meshlab_max is None or row["faces"] <= args.meshlab_max):

@@ -18,7 +18,8 @@ def angle_error(tool, reference, result):
 
 
 def automatic_sigma(tool, noisy, out):
-    err = run([tool, "smooth", noisy, out, "--iterations", "1"]).stderr
+    # no curved-surface rerun: it would follow the loop cut at one iteration, at another sigma
+    err = run([tool, "smooth", noisy, out, "--iterations", "1", "--curved-sigma-factor", "1"]).stderr
     return float(re.search(r"sigma ([0-9.eE+-]+)", err).group(1))
 
 

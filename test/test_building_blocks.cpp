@@ -1289,8 +1289,9 @@ TEST(LowPassCandidate, UmbrellaStepKnownAnswers)
   const Flat_soup flat(fan);
   const fps::Compressed_rows vertex_faces = fps::incident_faces(flat.triangles, flat.positions.size());
   std::vector<unsigned char> is_fixed{0, 0, 1, 0, 0, 0};
+  const fps::Umbrella_rings rings = fps::umbrella_rings<CGAL::Sequential_tag>(flat.triangles, vertex_faces, is_fixed);
   std::vector<fps::Vec3> stepped;
-  fps::umbrella_step<CGAL::Sequential_tag>(flat.triangles, vertex_faces, is_fixed, 0.5, flat.positions, stepped);
+  fps::umbrella_step<CGAL::Sequential_tag>(rings, 0.5, flat.positions, stepped);
   EXPECT_DOUBLE_EQ(stepped[0].z, 0.5); // halfway to the rim's mean (0, 0, 0)
   EXPECT_DOUBLE_EQ(stepped[0].x, 0.0);
   // rim vertex 1 (faces 0 and 3): the mean of (centre + 2) / 2 and (centre + 4) / 2
@@ -1308,10 +1309,30 @@ TEST(LowPassCandidate, UmbrellaStepKnownAnswers)
     b[v] = fps::Vec3{0.1 * double(v), -0.2, 0.3 * double(v % 2)};
   for(std::size_t v = 0; v < a.size(); ++v)
     sum[v] = a[v] + 2.0 * b[v];
+  std::vector<fps::Vec3_pair> together(a.size()), pair_buffer;
+  for(std::size_t v = 0; v < a.size(); ++v)
+    together[v] = fps::Vec3_pair{a[v], b[v]};
   for(std::vector<fps::Vec3>* values : {&a, &b, &sum})
-    fps::low_pass_step<CGAL::Sequential_tag>(flat.triangles, vertex_faces, is_fixed, *values, buffer);
+    fps::low_pass_step<CGAL::Sequential_tag>(rings, *values, buffer);
   for(std::size_t v = 0; v < a.size(); ++v)
     EXPECT_NEAR(fps::length(sum[v] - (a[v] + 2.0 * b[v])), 0.0, 1e-14) << v;
+  // two fields stepped together are each stepped as alone, bit for bit
+  fps::low_pass_step<CGAL::Sequential_tag>(rings, together, pair_buffer);
+  for(std::size_t v = 0; v < a.size(); ++v)
+  {
+    EXPECT_EQ(together[v].first.x, a[v].x) << v;
+    EXPECT_EQ(together[v].first.z, a[v].z) << v;
+    EXPECT_EQ(together[v].second.x, b[v].x) << v;
+    EXPECT_EQ(together[v].second.y, b[v].y) << v;
+  }
+  // the rings: the other corners of each face around the vertex, in the order of its faces
+  const std::vector<fps::Index> row1(rings.corners.begin() + std::ptrdiff_t(rings.offsets[1]),
+                                     rings.corners.begin() + std::ptrdiff_t(rings.offsets[2]));
+  EXPECT_EQ(row1, (std::vector<fps::Index>{0, 2, 0, 4}));
+  EXPECT_EQ(rings.offsets[1] - rings.offsets[0], 8u); // the centre: 4 faces, 2 corners each
+  EXPECT_EQ(rings.weights[0], 0.125);
+  EXPECT_EQ(rings.weights[2], 0.0); // fixed
+  EXPECT_EQ(rings.weights[5], 0.0); // no face
 }
 
 // The filter keeps a plane in its plane (the umbrella of a flat grid is in the grid), and
@@ -1322,8 +1343,10 @@ TEST(LowPassCandidate, KeepsAPlaneAndProbesWithFixedBalancedSigns)
   const fps::Compressed_rows vertex_faces = fps::incident_faces(flat.triangles, flat.positions.size());
   std::vector<fps::Vec3> values = flat.positions, buffer;
   const std::vector<unsigned char> free_vertices(values.size(), 0);
+  const fps::Umbrella_rings rings =
+    fps::umbrella_rings<CGAL::Sequential_tag>(flat.triangles, vertex_faces, free_vertices);
   for(int step = 0; step < 20; ++step)
-    fps::low_pass_step<CGAL::Sequential_tag>(flat.triangles, vertex_faces, free_vertices, values, buffer);
+    fps::low_pass_step<CGAL::Sequential_tag>(rings, values, buffer);
   for(const fps::Vec3& p : values)
     EXPECT_EQ(p.z, 0.0);
   for(const fps::Vec3& n : fps::vertex_normals<CGAL::Sequential_tag>(flat.triangles, vertex_faces, values))

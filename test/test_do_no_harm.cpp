@@ -585,14 +585,15 @@ Low_pass_errors low_pass_errors(const std::string& file, double level, int tried
   fpsmooth::add_gaussian_noise(noisy, level, fpsmooth::mean_edge_length(clean), 2, fpsmooth::Noise_direction::NORMAL);
   const std::vector<fps::Vec3> input = points(noisy);
   const std::vector<fps::Vec3> normals = fps::vertex_normals<CGAL::Sequential_tag>(triangles, vertex_faces, input);
-  std::vector<fps::Vec3> chosen;
-  const fps::Low_pass_choice choice = fps::least_risk_low_pass<CGAL::Sequential_tag>(
-    triangles, vertex_faces, free_vertices, input, normals, 200, 10, chosen);
+  const fps::Umbrella_rings rings = fps::umbrella_rings<CGAL::Sequential_tag>(triangles, vertex_faces, free_vertices);
+  const fps::Low_pass_choice choice =
+    fps::least_risk_low_pass<CGAL::Sequential_tag>(triangles, rings, input, normals, 200, 10);
+  const std::vector<fps::Vec3> chosen = fps::low_pass_filtered<CGAL::Sequential_tag>(rings, input, choice.steps);
   std::vector<fps::Vec3> filtered = input, buffer;
   double best = std::numeric_limits<double>::infinity();
   for(int step = 1; step <= tried_steps; ++step)
   {
-    fps::low_pass_step<CGAL::Sequential_tag>(triangles, vertex_faces, free_vertices, filtered, buffer);
+    fps::low_pass_step<CGAL::Sequential_tag>(rings, filtered, buffer);
     best = std::min(best, error_of(filtered));
   }
   return Low_pass_errors{error_of(chosen), best, choice.steps};

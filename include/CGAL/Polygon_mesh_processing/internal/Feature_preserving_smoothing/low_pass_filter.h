@@ -27,43 +27,100 @@ namespace Feature_preserving_smoothing {
 constexpr double low_pass_lambda = 0.5;
 constexpr double low_pass_mu = -0.53;
 
+// The corners the umbrella step (below) adds for each vertex v, in its order: the
+// corners other than v of each face around v, in the order of `vertex_faces`, and the
+// step's weight 0.5 / faces(v), 0 where v keeps its value (fixed, or on no face). Made
+// by one walk of the faces, so that each of the low-pass filter's steps reads flat rows
+// (doc/performance.md, "The low-pass candidate's cost").
+struct Umbrella_rings
+{
+  std::vector<std::size_t> offsets; // the row of v is corners[offsets[v], offsets[v + 1])
+  std::vector<Index> corners;
+  std::vector<double> weights;
+};
+
+template <typename ConcurrencyTag>
+Umbrella_rings umbrella_rings(const std::vector<Triangle>& triangles, const Compressed_rows& vertex_faces,
+                              const std::vector<unsigned char>& is_fixed)
+{
+  const std::size_t n = vertex_faces.number_of_rows();
+  Umbrella_rings rings;
+  rings.offsets.assign(n + 1, 0);
+  rings.weights.assign(n, 0.0);
+  parallel_for<ConcurrencyTag>(n, [&](std::size_t first, std::size_t last) {
+    for(std::size_t v = first; v < last; ++v)
+    {
+      std::size_t corners = 0;
+      for(Index t : vertex_faces.row(v))
+        for(Index w : triangles[t])
+          corners += w != v;
+      rings.offsets[v + 1] = corners;
+      const std::size_t faces = vertex_faces.row(v).size();
+      rings.weights[v] = is_fixed[v] || faces == 0 ? 0.0 : 0.5 / double(faces);
+    }
+  });
+  for(std::size_t v = 0; v < n; ++v)
+    rings.offsets[v + 1] += rings.offsets[v];
+  rings.corners.resize(rings.offsets[n]);
+  parallel_for<ConcurrencyTag>(n, [&](std::size_t first, std::size_t last) {
+    for(std::size_t v = first; v < last; ++v)
+    {
+      std::size_t k = rings.offsets[v];
+      for(Index t : vertex_faces.row(v))
+        for(Index w : triangles[t])
+          if(w != v)
+            rings.corners[k++] = w;
+    }
+  });
+  return rings;
+}
+
+// Two fields the low-pass filter steps together (the filtered positions and their
+// response to the probe), so that a step walks the rings once for both.
+struct Vec3_pair
+{
+  Vec3 first, second;
+};
+
+inline Vec3_pair operator+(const Vec3_pair& a, const Vec3_pair& b) { return {a.first + b.first, a.second + b.second}; }
+inline Vec3_pair operator-(const Vec3_pair& a, const Vec3_pair& b) { return {a.first - b.first, a.second - b.second}; }
+inline Vec3_pair operator*(double s, const Vec3_pair& a) { return {s * a.first, s * a.second}; }
+inline Vec3_pair& operator+=(Vec3_pair& a, const Vec3_pair& b) { a = a + b; return a; }
+
 // The umbrella step u'(v) = u(v) + factor (U(v) - u(v)), where U(v) is the mean over
 // the faces around v of the midpoint of their two other corners: the mean of v's
 // neighbours (each inner one is on two of its faces) on a closed mesh, the uniform
-// Laplacian. Fixed vertices and vertices without faces keep their value.
-template <typename ConcurrencyTag>
-void umbrella_step(const std::vector<Triangle>& triangles, const Compressed_rows& vertex_faces,
-                   const std::vector<unsigned char>& is_fixed, double factor, const std::vector<Vec3>& values,
-                   std::vector<Vec3>& stepped)
+// Laplacian. Fixed vertices and vertices without faces keep their value. `Value` is a
+// Vec3 or a Vec3_pair (each field stepped as alone).
+template <typename ConcurrencyTag, typename Value>
+void umbrella_step(const Umbrella_rings& rings, double factor, const std::vector<Value>& values,
+                   std::vector<Value>& stepped)
 {
   stepped.resize(values.size());
   parallel_for<ConcurrencyTag>(values.size(), [&](std::size_t first, std::size_t last) {
     for(std::size_t v = first; v < last; ++v)
     {
-      Vec3 sum;
-      std::size_t faces = 0;
-      for(Index t : vertex_faces.row(v))
+      const double weight = rings.weights[v];
+      if(weight == 0.0)
       {
-        for(Index w : triangles[t])
-          if(w != v)
-            sum += values[w];
-        ++faces;
+        stepped[v] = values[v];
+        continue;
       }
-      stepped[v] = is_fixed[v] || faces == 0
-                     ? values[v]
-                     : values[v] + factor * ((0.5 / double(faces)) * sum - values[v]);
+      Value sum{};
+      for(std::size_t k = rings.offsets[v]; k < rings.offsets[v + 1]; ++k)
+        sum += values[rings.corners[k]];
+      stepped[v] = values[v] + factor * (weight * sum - values[v]);
     }
   });
 }
 
 // One step of the low-pass filter: the umbrella step with lambda, then with mu, on
 // `values` in place (`buffer` is scratch). Linear in the values of the free vertices.
-template <typename ConcurrencyTag>
-void low_pass_step(const std::vector<Triangle>& triangles, const Compressed_rows& vertex_faces,
-                   const std::vector<unsigned char>& is_fixed, std::vector<Vec3>& values, std::vector<Vec3>& buffer)
+template <typename ConcurrencyTag, typename Value>
+void low_pass_step(const Umbrella_rings& rings, std::vector<Value>& values, std::vector<Value>& buffer)
 {
-  umbrella_step<ConcurrencyTag>(triangles, vertex_faces, is_fixed, low_pass_lambda, values, buffer);
-  umbrella_step<ConcurrencyTag>(triangles, vertex_faces, is_fixed, low_pass_mu, buffer, values);
+  umbrella_step<ConcurrencyTag>(rings, low_pass_lambda, values, buffer);
+  umbrella_step<ConcurrencyTag>(rings, low_pass_mu, buffer, values);
 }
 
 // The unit normal of every vertex, the normalised sum of the area vectors of its
@@ -123,31 +180,44 @@ struct Smoothing_residuals
   double residual = 0, df = 0, vertices = 0, dirichlet = 0, dirichlet_df = 0;
 };
 
-template <typename ConcurrencyTag>
-Smoothing_residuals smoothing_residuals(const std::vector<Triangle>& triangles, const std::vector<Vec3>& input,
-                                        const std::vector<Vec3>& result, const std::vector<Vec3>& response,
-                                        const std::vector<Vec3>& normals)
+// smoothing_residuals() of the fields `result_at(v)` and `response_at(v)`.
+template <typename ConcurrencyTag, typename ResultAt, typename ResponseAt>
+Smoothing_residuals smoothing_residuals_at(const std::vector<Triangle>& triangles, const std::vector<Vec3>& input,
+                                           const ResultAt& result_at, const ResponseAt& response_at,
+                                           const std::vector<Vec3>& normals)
 {
   const std::size_t n = input.size();
   std::vector<double> r(n), s(n);
+  std::vector<signed char> b(n); // probe_sign(v), read six times per face below
   const std::array<double, 3> vertex_sums = block_sums<ConcurrencyTag, 3>(n, [&](std::size_t v) {
     const Vec3& normal = normals[v];
-    r[v] = dot(normal, result[v] - input[v]);
-    s[v] = dot(normal, response[v]);
+    r[v] = dot(normal, result_at(v) - input[v]);
+    s[v] = dot(normal, response_at(v));
+    b[v] = static_cast<signed char>(probe_sign(v));
     return std::array<double, 3>{r[v] * r[v], probe_sign(v) * s[v], is_zero(normal) ? 0.0 : 1.0};
   });
   const std::array<double, 2> edge_sums = block_sums<ConcurrencyTag, 2>(triangles.size(), [&](std::size_t t) {
     std::array<double, 2> sums{};
     for(std::size_t k = 0; k < 3; ++k)
     {
-      const Index a = triangles[t][k], b = triangles[t][(k + 1) % 3];
-      const double dr = r[a] - r[b];
+      const Index a = triangles[t][k], c = triangles[t][(k + 1) % 3];
+      const double dr = r[a] - r[c];
       sums[0] += dr * dr;
-      sums[1] += (probe_sign(a) - probe_sign(b)) * (s[a] - s[b]);
+      sums[1] += (double(b[a]) - double(b[c])) * (s[a] - s[c]);
     }
     return sums;
   });
   return Smoothing_residuals{vertex_sums[0], vertex_sums[1], vertex_sums[2], edge_sums[0], edge_sums[1]};
+}
+
+template <typename ConcurrencyTag>
+Smoothing_residuals smoothing_residuals(const std::vector<Triangle>& triangles, const std::vector<Vec3>& input,
+                                        const std::vector<Vec3>& result, const std::vector<Vec3>& response,
+                                        const std::vector<Vec3>& normals)
+{
+  return smoothing_residuals_at<ConcurrencyTag>(
+    triangles, input, [&](std::size_t v) -> const Vec3& { return result[v]; },
+    [&](std::size_t v) -> const Vec3& { return response[v]; }, normals);
 }
 
 // The generalised cross-validation score of a smoothing (Craven and Wahba 1979) for
@@ -205,9 +275,9 @@ inline std::vector<Vec3> probe_field(const std::vector<Vec3>& normals)
 // response to the probe (it is linear). The noise variance is read at the step of the
 // least generalised cross-validation score (residual_noise_variance()), and the steps
 // run until neither that score nor the risk with that variance has improved for
-// `patience` steps. Leaves the positions of the step of least risk in `result` and
-// returns that step's number, its risk, the variance and the least score (0 steps and
-// infinite scores when none scored).
+// `patience` steps. Returns the step of least risk, its risk, the variance and the least
+// score (0 steps and infinite scores when none scored); low_pass_filtered() makes its
+// positions.
 struct Low_pass_choice
 {
   unsigned int steps = 0;
@@ -217,21 +287,26 @@ struct Low_pass_choice
 };
 
 template <typename ConcurrencyTag>
-Low_pass_choice least_risk_low_pass(const std::vector<Triangle>& triangles, const Compressed_rows& vertex_faces,
-                                    const std::vector<unsigned char>& is_fixed, const std::vector<Vec3>& input,
-                                    const std::vector<Vec3>& normals, unsigned int max_steps, unsigned int patience,
-                                    std::vector<Vec3>& result)
+Low_pass_choice least_risk_low_pass(const std::vector<Triangle>& triangles, const Umbrella_rings& rings,
+                                    const std::vector<Vec3>& input, const std::vector<Vec3>& normals,
+                                    unsigned int max_steps, unsigned int patience)
 {
-  std::vector<Vec3> filtered = input, response = probe_field(normals), buffer;
+  std::vector<Vec3_pair> state(input.size()), buffer; // the filtered input and its response to the probe
+  {
+    const std::vector<Vec3> probe = probe_field(normals);
+    for(std::size_t v = 0; v < input.size(); ++v)
+      state[v] = Vec3_pair{input[v], probe[v]};
+  }
   std::vector<Smoothing_residuals> steps; // steps[k - 1] for step k
   double least_gcv = std::numeric_limits<double>::infinity();
   Low_pass_choice best;
   unsigned int least_gcv_step = 0;
   for(unsigned int step = 1; step <= max_steps && step <= (std::max)(least_gcv_step, best.steps) + patience; ++step)
   {
-    low_pass_step<ConcurrencyTag>(triangles, vertex_faces, is_fixed, filtered, buffer);
-    low_pass_step<ConcurrencyTag>(triangles, vertex_faces, is_fixed, response, buffer);
-    steps.push_back(smoothing_residuals<ConcurrencyTag>(triangles, input, filtered, response, normals));
+    low_pass_step<ConcurrencyTag>(rings, state, buffer);
+    steps.push_back(smoothing_residuals_at<ConcurrencyTag>(
+      triangles, input, [&](std::size_t v) -> const Vec3& { return state[v].first; },
+      [&](std::size_t v) -> const Vec3& { return state[v].second; }, normals));
     const double gcv = gcv_score(steps.back());
     if(gcv < least_gcv)
     {
@@ -250,10 +325,17 @@ Low_pass_choice least_risk_low_pass(const std::vector<Triangle>& triangles, cons
         best.risk = risk, best.steps = k;
     }
   }
-  result = input;
-  for(unsigned int step = 0; step < best.steps; ++step)
-    low_pass_step<ConcurrencyTag>(triangles, vertex_faces, is_fixed, result, buffer);
   return best;
+}
+
+// The low-pass filter's `steps` steps from `input`.
+template <typename ConcurrencyTag>
+std::vector<Vec3> low_pass_filtered(const Umbrella_rings& rings, const std::vector<Vec3>& input, unsigned int steps)
+{
+  std::vector<Vec3> filtered = input, buffer;
+  for(unsigned int step = 0; step < steps; ++step)
+    low_pass_step<ConcurrencyTag>(rings, filtered, buffer);
+  return filtered;
 }
 
 } // namespace Feature_preserving_smoothing

@@ -536,13 +536,15 @@ void weigh_low_pass_against_rerun(Working_arrays& wm, const Compressed_rows& nei
       response[v] = (1.0 / scale) * (wm.positions[v] - result[v]);
     rerun_residuals = smoothing_residuals<ConcurrencyTag>(wm.triangles, input, result, response, normals);
   }
-  const Low_pass_choice low_pass = least_risk_low_pass<ConcurrencyTag>(
-    wm.triangles, wm.vertex_faces, wm.is_fixed, input, normals, low_pass_max_steps, low_pass_patience, wm.positions);
+  const Umbrella_rings rings = umbrella_rings<ConcurrencyTag>(wm.triangles, wm.vertex_faces, wm.is_fixed);
+  const Low_pass_choice low_pass =
+    least_risk_low_pass<ConcurrencyTag>(wm.triangles, rings, input, normals, low_pass_max_steps, low_pass_patience);
   if(!(low_pass.least_gcv < gcv_score(rerun_residuals)))
   {
     wm.positions = result;
     return;
   }
+  wm.positions = low_pass_filtered<ConcurrencyTag>(rings, input, low_pass.steps);
   outcome.low_pass_steps = low_pass.steps;
   const double rms = rms_normal_displacement(wm.positions, anchors, {}, normals, on_border, wm.is_fixed);
   if(rms > outcome.rms_displacement_bound)
