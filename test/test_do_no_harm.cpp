@@ -548,6 +548,8 @@ struct Low_pass_errors
 {
   double chosen, best;
   unsigned int steps;
+  // the choice, and that of the same filter against a score it cannot beat (0)
+  PMP::internal::Feature_preserving_smoothing::Low_pass_choice choice, lost;
 };
 
 Low_pass_errors low_pass_errors(const std::string& file, double level, int tried_steps)
@@ -596,7 +598,9 @@ Low_pass_errors low_pass_errors(const std::string& file, double level, int tried
     fps::low_pass_step<CGAL::Sequential_tag>(rings, filtered, buffer);
     best = std::min(best, error_of(filtered));
   }
-  return Low_pass_errors{error_of(chosen), best, choice.steps};
+  const fps::Low_pass_choice lost =
+    fps::least_risk_low_pass<CGAL::Sequential_tag>(triangles, rings, input, normals, 200, 10, 0.0);
+  return Low_pass_errors{error_of(chosen), best, choice.steps, choice, lost};
 }
 
 } // namespace
@@ -623,4 +627,9 @@ TEST(LowPassCandidate, ChoosesStepsNearTheBestOnADenseScan)
   const Low_pass_errors e = low_pass_errors("bunny00.off", 0.1, 60);
   EXPECT_GT(e.steps, 20u);
   EXPECT_LT(e.chosen, 1.03 * e.best) << e.steps << " steps";
+  // Against a score it cannot beat the filter stops once its least score has held for
+  // the patience, with the same least score and variance, and no later step.
+  EXPECT_EQ(e.lost.least_gcv, e.choice.least_gcv);
+  EXPECT_EQ(e.lost.noise_variance, e.choice.noise_variance);
+  EXPECT_LE(e.lost.steps, e.choice.steps);
 }

@@ -275,9 +275,11 @@ inline std::vector<Vec3> probe_field(const std::vector<Vec3>& normals)
 // response to the probe (it is linear). The noise variance is read at the step of the
 // least generalised cross-validation score (residual_noise_variance()), and the steps
 // run until neither that score nor the risk with that variance has improved for
-// `patience` steps. Returns the step of least risk, its risk, the variance and the least
-// score (0 steps and infinite scores when none scored); low_pass_filtered() makes its
-// positions.
+// `patience` steps, or until the least score has held for `patience` steps at no less
+// than `score_to_beat` (the score of what the filter competes with: it has lost, and
+// the steps by the risk need not run on). Returns the step of least risk, its risk, the
+// variance and the least score (0 steps and infinite scores when none scored);
+// low_pass_filtered() makes its positions.
 struct Low_pass_choice
 {
   unsigned int steps = 0;
@@ -289,7 +291,8 @@ struct Low_pass_choice
 template <typename ConcurrencyTag>
 Low_pass_choice least_risk_low_pass(const std::vector<Triangle>& triangles, const Umbrella_rings& rings,
                                     const std::vector<Vec3>& input, const std::vector<Vec3>& normals,
-                                    unsigned int max_steps, unsigned int patience)
+                                    unsigned int max_steps, unsigned int patience,
+                                    double score_to_beat = std::numeric_limits<double>::infinity())
 {
   std::vector<Vec3_pair> state(input.size()), buffer; // the filtered input and its response to the probe
   {
@@ -315,6 +318,8 @@ Low_pass_choice least_risk_low_pass(const std::vector<Triangle>& triangles, cons
     }
     if(least_gcv_step == 0)
       continue;
+    if(step >= least_gcv_step + patience && !(least_gcv < score_to_beat))
+      break;
     best = Low_pass_choice{};
     best.least_gcv = least_gcv;
     best.noise_variance = residual_noise_variance(steps[least_gcv_step - 1]);

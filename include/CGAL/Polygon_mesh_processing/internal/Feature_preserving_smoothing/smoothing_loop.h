@@ -537,9 +537,10 @@ void weigh_low_pass_against_rerun(Working_arrays& wm, const Compressed_rows& nei
     rerun_residuals = smoothing_residuals<ConcurrencyTag>(wm.triangles, input, result, response, normals);
   }
   const Umbrella_rings rings = umbrella_rings<ConcurrencyTag>(wm.triangles, wm.vertex_faces, wm.is_fixed);
-  const Low_pass_choice low_pass =
-    least_risk_low_pass<ConcurrencyTag>(wm.triangles, rings, input, normals, low_pass_max_steps, low_pass_patience);
-  if(!(low_pass.least_gcv < gcv_score(rerun_residuals)))
+  const double rerun_gcv = gcv_score(rerun_residuals);
+  const Low_pass_choice low_pass = least_risk_low_pass<ConcurrencyTag>(wm.triangles, rings, input, normals,
+                                                                       low_pass_max_steps, low_pass_patience, rerun_gcv);
+  if(!(low_pass.least_gcv < rerun_gcv))
   {
     wm.positions = result;
     return;
