@@ -162,7 +162,7 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
                            std::optional<double> curved_sigma_factor, std::optional<bool> low_pass,
                            std::optional<bool> rerun_at_iteration_limit,
                            std::optional<bool> rms_along_normals, std::optional<bool> near_mean,
-                           std::optional<bool> tangential_along_features)
+                           std::optional<bool> tangential_along_features, std::optional<bool> bound_raise)
 {
   Mesh mesh = checked_mesh(v, f);
   fpsmooth::Smoothing_request a;
@@ -199,6 +199,7 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
   a.rms_bound_along_normals = rms_along_normals;
   a.near_mean = near_mean;
   a.tangential_along_features = tangential_along_features;
+  a.white_residual_bound_raise = bound_raise;
   if(filter)
   {
     const auto named = fpsmooth::filter_names().find(*filter);
@@ -287,7 +288,8 @@ PYBIND11_MODULE(_fpsmooth, m)
         py::arg("correlation_stop") = py::none(), py::arg("curved_sigma_factor") = py::none(),
         py::arg("low_pass") = py::none(), py::arg("rerun_at_iteration_limit") = py::none(),
         py::arg("rms_along_normals") = py::none(),
-        py::arg("near_mean") = py::none(), py::arg("tangential_along_features") = py::none());
+        py::arg("near_mean") = py::none(), py::arg("tangential_along_features") = py::none(),
+        py::arg("bound_raise") = py::none());
   m.def("feature_measure", &feature_measure, py::arg("V"), py::arg("F"));
   m.def("add_noise", &add_noise, py::arg("V"), py::arg("F"), py::arg("level"), py::arg("seed") = 1,
         py::arg("direction") = "normal");

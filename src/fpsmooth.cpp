@@ -202,6 +202,8 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
       std::cerr << ", displacement bound " << std::setprecision(6) << result.displacement_bound;
     if(std::isfinite(result.rms_displacement_bound))
       std::cerr << ", rms displacement bound " << std::setprecision(6) << result.rms_displacement_bound;
+    if(result.bounds_raised)
+      std::cerr << ", bounds raised by half (the residual still white where the estimate was taken away)";
     if(result.residual_correlation != 0)
       std::cerr << ", residual correlation " << std::setprecision(3) << result.residual_correlation;
     if(result.folded_faces > 0)
@@ -354,7 +356,7 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     std::string encoding;
     bool in_place = false, triangulate = false, unbounded = false, rms_unbounded = false, count_untangling = false,
          no_correlation_stop = false, no_low_pass = false, no_rerun_at_iteration_limit = false,
-         rms_as_distances = false, nearest_normal = false,
+         rms_as_distances = false, nearest_normal = false, no_bound_raise = false,
          tangential_along_features = false;
   };
   auto a = std::make_shared<Arguments>();
@@ -407,6 +409,10 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
   smooth->add_flag("--no-rerun-at-iteration-limit", a->no_rerun_at_iteration_limit,
                    "the curved-surface rerun only where the correlation stop ended the loop, not where it ran "
                    "every iteration short of the root mean square bound");
+  smooth->add_flag("--no-bound-raise", a->no_bound_raise,
+                   "do not raise the automatic bounds by half where the root mean square bound stops a loop whose "
+                   "residual is still white and whose result reads less than a quarter of the estimated noise "
+                   "(the estimate read the noise low, as under noise in random directions)");
   smooth->add_flag("--tangential-along-features", a->tangential_along_features,
                    "the tangential smoothing keeps to the features: a vertex beside a crease moves along it "
                    "rather than across it, a corner hardly moves (by default it moves anywhere orthogonal to the "
@@ -494,6 +500,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
       a->options.request.rms_bound_along_normals = false;
     if(a->nearest_normal)
       a->options.request.near_mean = false;
+    if(a->no_bound_raise)
+      a->options.request.white_residual_bound_raise = false;
     if(a->tangential_along_features)
       a->options.request.tangential_along_features = true;
     if(!a->encoding.empty())

@@ -56,6 +56,7 @@ auto named_parameters(const Smoothing_request& r)
     .curved_surface_rerun_at_iteration_limit(r.curved_surface_rerun_at_iteration_limit)
     .rms_bound_along_normals(r.rms_bound_along_normals)
     .near_mean(r.near_mean)
+    .white_residual_bound_raise(r.white_residual_bound_raise)
     .tangential_along_features(r.tangential_along_features)
     .callback(r.callback);
 }

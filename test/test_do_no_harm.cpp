@@ -161,11 +161,12 @@ TEST(DoNoHarm, TheResidualNoiseCorrectionScalesTheUntanglingMovesToo)
   fpsmooth::Mesh noisy = clean;
   fpsmooth::add_gaussian_noise(noisy, 0.2, fpsmooth::median_edge_length(clean), 1, fpsmooth::Noise_direction::RANDOM);
   fpsmooth::Mesh corrected = noisy, uncorrected = noisy;
-  // the loop's result, not the low-pass candidate's
-  const auto result =
-    PMP::feature_preserving_smoothing(corrected, dp::residual_noise_correction(1u).curved_surface_low_pass(false));
-  const auto plain =
-    PMP::feature_preserving_smoothing(uncorrected, dp::residual_noise_correction(0u).curved_surface_low_pass(false));
+  // the loop's result, not the low-pass candidate's, with the bound as estimated (the
+  // white-residual bound raise lets this loop run on to the correlation stop)
+  const auto result = PMP::feature_preserving_smoothing(
+    corrected, dp::residual_noise_correction(1u).curved_surface_low_pass(false).white_residual_bound_raise(false));
+  const auto plain = PMP::feature_preserving_smoothing(
+    uncorrected, dp::residual_noise_correction(0u).curved_surface_low_pass(false).white_residual_bound_raise(false));
   ASSERT_GT(plain.folded_faces, 0u);
   ASSERT_LT(result.rms_displacement_bound, plain.rms_displacement_bound);
   const double factor = rms_move(noisy, corrected) / rms_move(noisy, uncorrected);
@@ -190,8 +191,11 @@ TEST(DoNoHarm, TheRmsBoundAlongTheNormalsLetsTheLoopEvenOutTangentialNoise)
   const fpsmooth::Mesh noisy =
     with_noise(clean, 0.3, fpsmooth::median_edge_length(clean), 1, fpsmooth::Noise_direction::RANDOM);
   fpsmooth::Mesh as_distances = noisy, along_normals = noisy;
-  const auto distances = PMP::feature_preserving_smoothing(as_distances, dp::rms_bound_along_normals(false));
-  const auto along = PMP::feature_preserving_smoothing(along_normals);
+  // both with the bounds as estimated: the white-residual bound raise lets the loop along
+  // the normals run on to the correlation stop under this noise
+  const auto distances = PMP::feature_preserving_smoothing(
+    as_distances, dp::rms_bound_along_normals(false).white_residual_bound_raise(false));
+  const auto along = PMP::feature_preserving_smoothing(along_normals, dp::white_residual_bound_raise(false));
   EXPECT_EQ(along.noise_level, distances.noise_level);
   EXPECT_GT(along.iterations, distances.iterations);
   EXPECT_GT(rms_move(noisy, along_normals), along.rms_displacement_bound);
@@ -254,6 +258,46 @@ TEST(ResidualCorrelationStop, LeavesARegularCadMeshAsTheRmsBoundDoes)
   EXPECT_EQ(positions(stopped), positions(run_on));
 }
 
+
+// The white-residual bound raise (doc/algorithm.md): under noise in random directions
+// the estimate reads the noise low, and the root mean square bound stops the loop while
+// what it takes away is still white and the result reads little of the estimate; both
+// bounds then grow by half, once, and the error falls. Where the bound does not stop the
+// loop so (a clean curved mesh, noise along the normals on a regular CAD mesh) the call
+// is bit for bit the one without the raise.
+TEST(WhiteResidualBoundRaise, RaisesTheBoundsUnderNoiseInRandomDirections)
+{
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/mech-holes-shark.off");
+  fpsmooth::Mesh noisy = clean;
+  fpsmooth::add_gaussian_noise(noisy, 0.3, fpsmooth::mean_edge_length(clean), 1, fpsmooth::Noise_direction::RANDOM);
+  fpsmooth::Mesh raised = noisy, as_estimated = noisy;
+  const auto result = PMP::feature_preserving_smoothing(raised);
+  const auto without = PMP::feature_preserving_smoothing(as_estimated, dp::white_residual_bound_raise(false));
+  EXPECT_TRUE(result.bounds_raised);
+  EXPECT_FALSE(without.bounds_raised);
+  EXPECT_GT(result.iterations, without.iterations);
+  EXPECT_DOUBLE_EQ(result.displacement_bound, 1.5 * without.displacement_bound);
+  const double error = fpsmooth::compare_meshes(clean, raised).mean_normal_angle_degrees;
+  const double error_without = fpsmooth::compare_meshes(clean, as_estimated).mean_normal_angle_degrees;
+  EXPECT_LT(error, 0.85 * error_without) << error << " against " << error_without;
+}
+
+TEST(WhiteResidualBoundRaise, LeavesCleanAndNormalNoiseRunsAsTheyWere)
+{
+  const fpsmooth::Mesh elephant = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");
+  const fpsmooth::Mesh fandisk = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/fandisk.off");
+  fpsmooth::Mesh noisy_fandisk = fandisk;
+  fpsmooth::add_gaussian_noise(noisy_fandisk, 0.2, fpsmooth::mean_edge_length(fandisk), 1,
+                               fpsmooth::Noise_direction::NORMAL);
+  for(const fpsmooth::Mesh* input : {&elephant, static_cast<const fpsmooth::Mesh*>(&noisy_fandisk)})
+  {
+    fpsmooth::Mesh raised = *input, as_estimated = *input;
+    const auto result = PMP::feature_preserving_smoothing(raised, dp::number_of_iterations(10));
+    PMP::feature_preserving_smoothing(as_estimated, dp::number_of_iterations(10).white_residual_bound_raise(false));
+    EXPECT_FALSE(result.bounds_raised);
+    EXPECT_EQ(positions(raised), positions(as_estimated));
+  }
+}
 // The curved-surface rerun (doc/algorithm.md): where the correlation stop ends the loop
 // on a smoothly curved surface, the call runs again from the input at twice the
 // automatic sigma, which is then the call's result, bit for bit a call with that sigma.

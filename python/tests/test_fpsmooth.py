@@ -105,6 +105,7 @@ def test_default_call_matches_the_tool_on_a_noisy_fandisk(noisy_fandisk):
     ({"rms_along_normals": False}, ["--rms-as-distances"]),
     ({"near_mean": False}, ["--nearest-normal"]),
     ({"tangential_along_features": True}, ["--tangential-along-features"]),
+    ({"bound_raise": False}, ["--no-bound-raise"]),
     ({"rms_displacement_bound": float("inf"), "iterations": 3}, ["--rms-unbounded", "--iterations", 3]),
     ({"filter": "bilateral", "spatial_sigma": 0.03, "range_sigma": 0.3, "iterations": 2},
      ["--filter", "bilateral", "--spatial-sigma", 0.03, "--range-sigma", 0.3, "--iterations", 2]),

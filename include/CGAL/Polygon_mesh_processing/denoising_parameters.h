@@ -82,6 +82,10 @@ struct Feature_preserving_smoothing_result
   /// result, or no rerun), the generalised cross-validation having scored the filter better, its steps
   /// those of least normal-error risk (`curved_surface_low_pass`)
   unsigned int low_pass_steps = 0;
+  /// whether the loop raised both automatic bounds by 1.5, the root mean square bound having stopped it while
+  /// what it took away was still white and the result read less than a quarter of the input's noise level
+  /// (`white_residual_bound_raise`; `displacement_bound` and `rms_displacement_bound` are then the raised ones)
+  bool bounds_raised = false;
   /// whether the residual correlation stop ended the loop of the near mean (`near_mean`) and the call
   /// ran again from the input with the nearest normal of eq. 9 (the other fields are that run's)
   bool nearest_normal_rerun = false;
@@ -132,6 +136,8 @@ enum curved_surface_rerun_at_iteration_limit_t { curved_surface_rerun_at_iterati
 enum rms_bound_along_normals_t { rms_bound_along_normals /**< the tag's only value */ };
 /// tag of the named parameter `near_mean`
 enum near_mean_t { near_mean /**< the tag's only value */ };
+/// tag of the named parameter `white_residual_bound_raise`
+enum white_residual_bound_raise_t { white_residual_bound_raise /**< the tag's only value */ };
 /// tag of the named parameter `displacement_bound`
 enum displacement_bound_t { displacement_bound /**< the tag's only value */ };
 /// tag of the named parameter `rms_displacement_bound`
@@ -171,6 +177,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
     curved_surface_rerun_at_iteration_limit)                                             \
   X(CGAL::Polygon_mesh_processing::denoising_np::rms_bound_along_normals_t, rms_bound_along_normals) \
   X(CGAL::Polygon_mesh_processing::denoising_np::near_mean_t, near_mean)                 \
+  X(CGAL::Polygon_mesh_processing::denoising_np::white_residual_bound_raise_t, white_residual_bound_raise) \
   X(CGAL::Polygon_mesh_processing::denoising_np::face_feature_measure_map_t,             \
     face_feature_measure_map)
 
@@ -198,7 +205,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 /// `rms_displacement_bound()`, `count_untangling_in_bounds()`, `residual_noise_correction()`, `clean_surface_reading_factor()`,
 /// `residual_correlation_stop()`, `curved_surface_sigma_factor()`, `curved_surface_low_pass()`,
 /// `curved_surface_rerun_at_iteration_limit()`, `rms_bound_along_normals()`,
-/// `near_mean()` and `face_feature_measure_map()`, and CGAL's
+/// `near_mean()`, `white_residual_bound_raise()` and `face_feature_measure_map()`, and CGAL's
 /// `number_of_iterations()`, `vertex_point_map()`, `geom_traits()`,
 /// `vertex_is_constrained_map()`, `edge_is_constrained_map()`, `face_index_map()`,
 /// `vertex_index_map()` and `callback()`; `feature_preserving_smoothing()` documents

@@ -54,6 +54,9 @@ namespace Polygon_mesh_processing {
 /// noise explains, that level corrected afterwards by what the estimate still reads on
 /// the result (`residual_noise_correction`); the loop also stops once what it took away stops
 /// looking like noise, neighbouring vertices moving together (`residual_correlation_stop`);
+/// where the root mean square bound stops a loop whose residual is still white and whose
+/// result reads little of the estimated level, the estimate read the noise low, and both
+/// bounds grow by half, once (`white_residual_bound_raise`);
 /// when that stop, or the last iteration before the root mean square bound, ends the loop
 /// on a smoothly curved surface, the call runs again from the input with a larger sigma
 /// (`curved_surface_sigma_factor`, `curved_surface_rerun_at_iteration_limit`), and weighs
@@ -196,6 +199,21 @@ namespace Polygon_mesh_processing {
 ///                       `rms_bound_along_normals`); none when `displacement_bound` is given and this
 ///                       is not; `std::numeric_limits<double>::infinity()`: none}
 ///     \cgalParamExtra{the per-iteration cost is one pass over the vertices}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{white_residual_bound_raise}
+///     \cgalParamDescription{whether, with both bounds automatic and the residual correlation stop in use, the
+///                           loop raises both bounds by 1.5, once, where the root mean square bound stops
+///                           it while the estimate read the noise low: the residual correlation of the
+///                           iteration before lies between -0.1 and the stop (what the loop takes away is
+///                           still white, past the first iterations' roughest noise) and the noise level
+///                           read on the positions is less than a quarter of the input's (what the estimate
+///                           read was taken away: noise, not the surface's shape). The residual-noise
+///                           correction then takes the raised factor too. The median the estimate reads
+///                           under noise in random directions is that of a tail heavier than a
+///                           Gaussian's, and reads low (the result's `bounds_raised`)}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`true`}
+///     \cgalParamExtra{costs one noise estimate on the positions where the bound is reached}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{count_untangling_in_bounds}
 ///     \cgalParamDescription{whether both displacement bounds count the fold untangling's moves. By default

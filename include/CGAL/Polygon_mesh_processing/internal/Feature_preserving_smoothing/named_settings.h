@@ -72,6 +72,10 @@ constexpr bool default_rms_bound_along_normals = true;
 // instead of eq. 9's nearest normal (doc/algorithm.md, "The near mean").
 constexpr bool default_near_mean = true;
 
+// Whether the default call raises its automatic bounds where the estimate read the noise
+// low (doc/algorithm.md, "The white-residual bound raise").
+constexpr bool default_white_residual_bound_raise = true;
+
 // Whether the displacement bounds of the default call count the fold untangling's
 // moves (doc/algorithm.md, "Fold untangling": they are left out, up to the vertex bound).
 constexpr bool default_count_untangling_in_bounds = false;
@@ -121,6 +125,8 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
   settings.rms_bound_along_normals = parameter_or(get_parameter(np, denoising_np::rms_bound_along_normals),
                                                   default_rms_bound_along_normals);
   settings.near_mean = parameter_or(get_parameter(np, denoising_np::near_mean), default_near_mean);
+  settings.white_residual_bound_raise = parameter_or(get_parameter(np, denoising_np::white_residual_bound_raise),
+                                                     default_white_residual_bound_raise);
   settings.tolerance = parameter_or(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
   settings.want_measures =
     !parameters::is_default_parameter<NamedParameters, denoising_np::face_feature_measure_map_t>::value;

@@ -50,6 +50,7 @@ struct Smoothing_settings
   bool curved_surface_rerun_at_iteration_limit = false; // the rerun follows a loop that ran every iteration too
   bool rms_bound_along_normals = false;     // the automatic rms bound measures the moves along the normals
   bool near_mean = false;                   // the feature-weighted filter's feature side is the near mean
+  bool white_residual_bound_raise = false;  // the automatic bounds grow once where the estimate read the noise low
   double tangential_feature_spread = 0;     // > 0: the tangential relaxation along the features
   double tolerance = 0;                     // relative to the mean edge length; 0: run every iteration
   bool want_measures = false;
@@ -269,6 +270,41 @@ void filter_normals(const Smoothing_settings& settings, const std::vector<Triang
   }
 }
 
+// The white-residual bound raise (doc/algorithm.md, "The white-residual bound raise"):
+// both automatic bounds grow by this factor, once, where the root mean square bound
+// stops a loop whose residual is still white and whose result reads little of the
+// input's estimate.
+constexpr double white_residual_bound_raise_factor = 1.5;
+
+// The residual correlation of the iteration before must lie above this: the first
+// iterations take away the roughest part of the noise, which alternates between
+// neighbours (-0.27 to -0.19 after one iteration on every mesh measured), and say
+// nothing yet of the noise left.
+constexpr double white_residual_least_correlation = -0.1;
+
+// The noise level read on the positions where the bound stops the loop must be less
+// than this fraction of the input's: what the input's estimate read was taken away,
+// so it was noise (a clean curved mesh keeps most of its reading: CGAL's bear 0.59).
+constexpr double white_residual_most_reading = 0.25;
+
+// Whether the root mean square bound, reached after iteration `it`, stopped a loop while
+// the input's estimate read the noise low, as it does under noise in random directions
+// (the median of residuals whose tail is heavier than a Gaussian's): what the loop takes
+// away is still white (`correlation`, the residual correlation of the iteration before,
+// between white_residual_least_correlation and the stop), and the positions read less
+// than white_residual_most_reading of the input's estimate. Recomputes `geometry` on the
+// positions (the next iteration computes it anyway).
+template <typename ConcurrencyTag>
+bool estimate_read_the_noise_low(unsigned int it, double correlation, double correlation_stop, const Working_arrays& wm,
+                                 const Compressed_rows& neighbors, double noise_level, Face_geometry& geometry)
+{
+  if(it == 0 || !(correlation > white_residual_least_correlation && correlation < correlation_stop))
+    return false;
+  compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry, false);
+  return estimate_noise_level<ConcurrencyTag>(wm.triangles, wm.positions, neighbors, wm.vertex_faces, geometry) <
+         white_residual_most_reading * noise_level;
+}
+
 // The residual-noise correction of the automatic root mean square bound (doc/algorithm.md,
 // "The residual-noise correction"). The input's estimate e0 also reads what the
 // estimator reads on the clean surface (the curvature of a coarse mesh); on the result,
@@ -280,7 +316,7 @@ void filter_normals(const Smoothing_settings& settings, const std::vector<Triang
 // The loop flattens the clean surface too, so the result reads less of it than the clean
 // surface would: the clean surface's reading is taken as `reading_factor` x e1. `rounds`
 // times, each reading the result the one before left. Records e1 of the last round and
-// the bound.
+// the bound. The factor on the noise is the raised one where the loop raised its bounds.
 template <typename ConcurrencyTag>
 void correct_for_residual_noise(unsigned int rounds, double reading_factor, bool along_normals, Working_arrays& wm,
                                 const Compressed_rows& neighbors, const std::vector<unsigned char>& on_border,
@@ -288,6 +324,8 @@ void correct_for_residual_noise(unsigned int rounds, double reading_factor, bool
                                 Feature_preserving_smoothing_result& outcome)
 {
   const double e0 = outcome.noise_level;
+  const double factor =
+    automatic_rms_displacement_bound_factor * (outcome.bounds_raised ? white_residual_bound_raise_factor : 1.0);
   for(unsigned int round = 0; round < rounds; ++round)
   {
     compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, buffers.geometry, false);
@@ -297,7 +335,7 @@ void correct_for_residual_noise(unsigned int rounds, double reading_factor, bool
     const double surface_reading = reading_factor * e1;
     outcome.rms_displacement_bound = (std::min)(
       outcome.rms_displacement_bound,
-      automatic_rms_displacement_bound_factor * std::sqrt((std::max)(0.0, e0 * e0 - surface_reading * surface_reading)));
+      factor * std::sqrt((std::max)(0.0, e0 * e0 - surface_reading * surface_reading)));
     const double rms =
       along_normals ? rms_normal_displacement(wm.positions, anchors, buffers.untangling_moves,
                                               vertex_normals<ConcurrencyTag>(wm.triangles, wm.vertex_faces, wm.positions),
@@ -437,6 +475,16 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
       const double rms = along_normals
                            ? normal_moves.rms()
                            : rms_displacement(wm.positions, anchors, buffers.untangling_moves, wm.is_fixed);
+      if(rms > outcome.rms_displacement_bound && settings.white_residual_bound_raise && correlation_stop &&
+         !outcome.bounds_raised &&
+         estimate_read_the_noise_low<ConcurrencyTag>(it, outcome.residual_correlation, settings.correlation_stop, wm,
+                                                     neighbors, outcome.noise_level, geometry))
+      {
+        outcome.bounds_raised = true;
+        outcome.rms_displacement_bound *= white_residual_bound_raise_factor;
+        outcome.displacement_bound *= white_residual_bound_raise_factor;
+        limit.bound = outcome.displacement_bound;
+      }
       if(rms > outcome.rms_displacement_bound)
       {
         const double factor = outcome.rms_displacement_bound / rms;
