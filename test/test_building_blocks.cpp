@@ -1352,11 +1352,14 @@ TEST(LowPassCandidate, KeepsAPlaneAndProbesWithFixedBalancedSigns)
   for(const fps::Vec3& n : fps::vertex_normals<CGAL::Sequential_tag>(flat.triangles, vertex_faces, values))
     EXPECT_DOUBLE_EQ(n.z, 1.0);
   double sum = 0;
+  const std::vector<signed char> signs = fps::probe_signs(10000);
+  ASSERT_EQ(signs.size(), 10000u);
   for(std::size_t v = 0; v < 10000; ++v)
   {
     const double sign = fps::probe_sign(v);
     EXPECT_TRUE(sign == 1.0 || sign == -1.0);
     EXPECT_EQ(sign, fps::probe_sign(v));
+    EXPECT_EQ(double(signs[v]), sign);
     sum += sign;
   }
   EXPECT_LT(std::abs(sum), 400.0); // 4 standard deviations of a fair sign's sum
@@ -1406,4 +1409,25 @@ TEST(LowPassCandidate, SmoothingResidualsAndScoresKnownAnswers)
   EXPECT_EQ(fps::gcv_score(identity), std::numeric_limits<double>::infinity());
   EXPECT_EQ(fps::residual_noise_variance(identity), std::numeric_limits<double>::infinity());
   EXPECT_EQ(identity.dirichlet, 0.0);
+  // one Residual_fields for several scorings, as least_risk_low_pass() keeps it: the sums
+  // of each are those of a scoring on its own
+  fps::Residual_fields fields;
+  const std::vector<signed char> signs = fps::probe_signs(4);
+  auto at = [](const std::vector<fps::Vec3>& field) {
+    return [&field](std::size_t v) -> const fps::Vec3& { return field[v]; };
+  };
+  const fps::Smoothing_residuals first =
+    fps::smoothing_residuals_at<CGAL::Sequential_tag>(triangles, input, at(result), at(response), normals, signs, fields);
+  const fps::Smoothing_residuals again =
+    fps::smoothing_residuals_at<CGAL::Sequential_tag>(triangles, input, at(input), at(response), normals, signs, fields);
+  const fps::Smoothing_residuals alone =
+    fps::smoothing_residuals<CGAL::Sequential_tag>(triangles, input, result, response, normals);
+  for(const auto& [kept, own] : {std::pair{first, alone}, std::pair{again, identity}})
+  {
+    EXPECT_EQ(kept.residual, own.residual);
+    EXPECT_EQ(kept.df, own.df);
+    EXPECT_EQ(kept.vertices, own.vertices);
+    EXPECT_EQ(kept.dirichlet, own.dirichlet);
+    EXPECT_EQ(kept.dirichlet_df, own.dirichlet_df);
+  }
 }

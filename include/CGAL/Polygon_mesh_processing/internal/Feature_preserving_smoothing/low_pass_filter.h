@@ -180,21 +180,43 @@ struct Smoothing_residuals
   double residual = 0, df = 0, vertices = 0, dirichlet = 0, dirichlet_df = 0;
 };
 
-// smoothing_residuals() of the fields `result_at(v)` and `response_at(v)`.
+// probe_sign(v) of the vertices 0 to n - 1, a byte each (the edge sums read each six
+// times per face).
+inline std::vector<signed char> probe_signs(std::size_t n)
+{
+  std::vector<signed char> signs(n);
+  for(std::size_t v = 0; v < n; ++v)
+    signs[v] = static_cast<signed char>(probe_sign(v));
+  return signs;
+}
+
+// The residuals r(v) and responses s(v) per vertex that smoothing_residuals_at() fills:
+// kept by a caller that scores many smoothings of one mesh, so that they are allocated
+// once.
+struct Residual_fields
+{
+  std::vector<double> residuals, responses;
+};
+
+// smoothing_residuals() of the fields `result_at(v)` and `response_at(v)`, with the probe
+// signs `signs` (probe_signs()) and `fields` to work in.
 template <typename ConcurrencyTag, typename ResultAt, typename ResponseAt>
 Smoothing_residuals smoothing_residuals_at(const std::vector<Triangle>& triangles, const std::vector<Vec3>& input,
                                            const ResultAt& result_at, const ResponseAt& response_at,
-                                           const std::vector<Vec3>& normals)
+                                           const std::vector<Vec3>& normals, const std::vector<signed char>& signs,
+                                           Residual_fields& fields)
 {
   const std::size_t n = input.size();
-  std::vector<double> r(n), s(n);
-  std::vector<signed char> b(n); // probe_sign(v), read six times per face below
+  fields.residuals.resize(n);
+  fields.responses.resize(n);
+  double* const r = fields.residuals.data();
+  double* const s = fields.responses.data();
+  const signed char* const b = signs.data();
   const std::array<double, 3> vertex_sums = block_sums<ConcurrencyTag, 3>(n, [&](std::size_t v) {
     const Vec3& normal = normals[v];
     r[v] = dot(normal, result_at(v) - input[v]);
     s[v] = dot(normal, response_at(v));
-    b[v] = static_cast<signed char>(probe_sign(v));
-    return std::array<double, 3>{r[v] * r[v], probe_sign(v) * s[v], is_zero(normal) ? 0.0 : 1.0};
+    return std::array<double, 3>{r[v] * r[v], double(b[v]) * s[v], is_zero(normal) ? 0.0 : 1.0};
   });
   const std::array<double, 2> edge_sums = block_sums<ConcurrencyTag, 2>(triangles.size(), [&](std::size_t t) {
     std::array<double, 2> sums{};
@@ -215,9 +237,10 @@ Smoothing_residuals smoothing_residuals(const std::vector<Triangle>& triangles, 
                                         const std::vector<Vec3>& result, const std::vector<Vec3>& response,
                                         const std::vector<Vec3>& normals)
 {
+  Residual_fields fields;
   return smoothing_residuals_at<ConcurrencyTag>(
     triangles, input, [&](std::size_t v) -> const Vec3& { return result[v]; },
-    [&](std::size_t v) -> const Vec3& { return response[v]; }, normals);
+    [&](std::size_t v) -> const Vec3& { return response[v]; }, normals, probe_signs(input.size()), fields);
 }
 
 // The generalised cross-validation score of a smoothing (Craven and Wahba 1979) for
@@ -294,12 +317,11 @@ Low_pass_choice least_risk_low_pass(const std::vector<Triangle>& triangles, cons
                                     unsigned int max_steps, unsigned int patience,
                                     double score_to_beat = std::numeric_limits<double>::infinity())
 {
+  const std::vector<signed char> signs = probe_signs(input.size());
   std::vector<Vec3_pair> state(input.size()), buffer; // the filtered input and its response to the probe
-  {
-    const std::vector<Vec3> probe = probe_field(normals);
-    for(std::size_t v = 0; v < input.size(); ++v)
-      state[v] = Vec3_pair{input[v], probe[v]};
-  }
+  for(std::size_t v = 0; v < input.size(); ++v)
+    state[v] = Vec3_pair{input[v], double(signs[v]) * normals[v]};
+  Residual_fields fields;
   std::vector<Smoothing_residuals> steps; // steps[k - 1] for step k
   double least_gcv = std::numeric_limits<double>::infinity();
   Low_pass_choice best;
@@ -309,7 +331,7 @@ Low_pass_choice least_risk_low_pass(const std::vector<Triangle>& triangles, cons
     low_pass_step<ConcurrencyTag>(rings, state, buffer);
     steps.push_back(smoothing_residuals_at<ConcurrencyTag>(
       triangles, input, [&](std::size_t v) -> const Vec3& { return state[v].first; },
-      [&](std::size_t v) -> const Vec3& { return state[v].second; }, normals));
+      [&](std::size_t v) -> const Vec3& { return state[v].second; }, normals, signs, fields));
     const double gcv = gcv_score(steps.back());
     if(gcv < least_gcv)
     {
