@@ -115,6 +115,8 @@ METHODS = {
                                      "bounds", fpsmooth_args("--count-untangling-in-bounds"), None),
     "default_no_correlation_stop": ("the default without its residual correlation stop",
                                     fpsmooth_args("--no-correlation-stop"), None),
+    "default_correlation_over_thin_sheets": ("the default with the residual correlation over the faces by thin "
+                                             "sheets too", fpsmooth_args("--correlation-over-thin-sheets"), None),
     "default_no_bound_raise": ("the default without its white-residual bound raise",
                                fpsmooth_args("--no-bound-raise"), None),
     "default_no_curved_rerun": ("the default without its curved-surface rerun",

@@ -357,7 +357,7 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     bool in_place = false, triangulate = false, unbounded = false, rms_unbounded = false, count_untangling = false,
          no_correlation_stop = false, no_low_pass = false, no_rerun_at_iteration_limit = false,
          rms_as_distances = false, nearest_normal = false, no_bound_raise = false,
-         tangential_along_features = false;
+         correlation_over_thin_sheets = false, tangential_along_features = false;
   };
   auto a = std::make_shared<Arguments>();
   Smooth_options& so = a->options;
@@ -413,6 +413,10 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
                    "do not raise the automatic bounds by half where the root mean square bound stops a loop whose "
                    "residual is still white and whose result reads less than a quarter of the estimated noise "
                    "(the estimate read the noise low, as under noise in random directions)");
+  smooth->add_flag("--correlation-over-thin-sheets", a->correlation_over_thin_sheets,
+                   "the residual correlation counts the faces by thin sheets too (by default it leaves out every "
+                   "face beside one whose neighbourhood holds normals more than 134 degrees apart, the two sides "
+                   "of a part thinner than it, while those are at most half of the faces)");
   smooth->add_flag("--tangential-along-features", a->tangential_along_features,
                    "the tangential smoothing keeps to the features: a vertex beside a crease moves along it "
                    "rather than across it, a corner hardly moves (by default it moves anywhere orthogonal to the "
@@ -502,6 +506,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
       a->options.request.near_mean = false;
     if(a->no_bound_raise)
       a->options.request.white_residual_bound_raise = false;
+    if(a->correlation_over_thin_sheets)
+      a->options.request.correlation_leaves_out_thin_sheets = false;
     if(a->tangential_along_features)
       a->options.request.tangential_along_features = true;
     if(!a->encoding.empty())

@@ -57,6 +57,7 @@ auto named_parameters(const Smoothing_request& r)
     .rms_bound_along_normals(r.rms_bound_along_normals)
     .near_mean(r.near_mean)
     .white_residual_bound_raise(r.white_residual_bound_raise)
+    .correlation_leaves_out_thin_sheets(r.correlation_leaves_out_thin_sheets)
     .tangential_along_features(r.tangential_along_features)
     .callback(r.callback);
 }

@@ -27,7 +27,8 @@ struct Smoothing_request
     displacement_bound, rms_displacement_bound, clean_surface_reading, correlation_stop,
     curved_surface_sigma_factor;
   std::optional<bool> count_untangling_in_bounds, curved_surface_low_pass, curved_surface_rerun_at_iteration_limit,
-    rms_bound_along_normals, near_mean, tangential_along_features, white_residual_bound_raise;
+    rms_bound_along_normals, near_mean, tangential_along_features, white_residual_bound_raise,
+    correlation_leaves_out_thin_sheets;
   std::optional<double> sharp_angle;      // the edges detect_sharp_edges() finds at this angle are constrained
   std::vector<bool> constrained_vertices; // by vertex index; empty: none
   std::vector<bool> faces;                // the faces to smooth, by face index; empty: all of them

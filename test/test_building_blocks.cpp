@@ -1167,15 +1167,30 @@ TEST(FeaturePreservingFilters, CleanCubeCornerIsAFixedPointOfTheFeatureAndBilate
 // The residual correlation of doc/algorithm.md, "The residual correlation stop", on a
 // flat grid whose face normals are all +z, with displacements r along z worked out by
 // hand: rho = sum (r_a r_b + r_b r_c + r_c r_a) / sum (r_a^2 + r_b^2 + r_c^2).
+// A flat n x n grid as the residual correlation reads it: its triangles, its positions as
+// the anchors, every face normal +z.
+struct Flat_grid_residuals
+{
+  Soup soup;
+  Flat_soup flat;
+  fps::Anchors anchors;
+  std::vector<fps::Vec3> normals;
+
+  explicit Flat_grid_residuals(int n)
+    : soup(grid(n)), flat(soup), anchors{flat.positions.data(), fps::Vec3{}},
+      normals(flat.triangles.size(), fps::Vec3{0, 0, 1})
+  {}
+};
+
 TEST(ResidualCorrelationStop, KnownAnswersOnAFlatGrid)
 {
   const int n = 64; // 8192 faces: two blocks of the sums
-  const Soup soup = grid(n);
-  const Flat_soup flat(soup);
-  const std::vector<fps::Triangle>& triangles = flat.triangles;
-  const std::vector<fps::Vec3>& input = flat.positions;
-  const fps::Anchors anchors{input.data(), fps::Vec3{}};
-  const std::vector<fps::Vec3> normals(triangles.size(), fps::Vec3{0, 0, 1});
+  const Flat_grid_residuals g(n);
+  const Soup& soup = g.soup;
+  const std::vector<fps::Triangle>& triangles = g.flat.triangles;
+  const std::vector<fps::Vec3>& input = g.flat.positions;
+  const fps::Anchors& anchors = g.anchors;
+  const std::vector<fps::Vec3>& normals = g.normals;
   const std::vector<fps::Untangling_move> none;
   auto correlation = [&](const std::function<double(std::size_t)>& r,
                          const std::vector<fps::Untangling_move>& moves = {}) {
@@ -1208,6 +1223,103 @@ TEST(ResidualCorrelationStop, KnownAnswersOnAFlatGrid)
     moved[v].z += noise[v];
   EXPECT_EQ(fps::residual_correlation<CGAL::Parallel_if_available_tag>(triangles, moved, anchors, none, normals),
             fps::residual_correlation<CGAL::Sequential_tag>(triangles, moved, anchors, none, normals));
+}
+
+// Thin sheets in the residual correlation (doc/algorithm.md): a neighbourhood spans a
+// thin sheet when its normal farthest from the face's and another are more than about
+// 134 degrees apart (dot below -0.7), worked out by hand for the face's normal +z.
+TEST(ThinSheetsInTheResidualCorrelation, SpansAThinSheetKnownAnswers)
+{
+  const fps::Vec3 x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1}, zero{};
+  const fps::Vec3 tilted{0, std::sqrt(0.5), -std::sqrt(0.5)}; // 135 degrees from +z
+  const fps::Vec3 within{0, std::sqrt(0.75), -0.5};           // 120 degrees from +z
+  const std::vector<fps::Vec3> normals{z, z, x, y, -1.0 * z, zero, tilted, within};
+  std::vector<double> areas(normals.size(), 1.0);
+  areas[5] = 0.0;
+  fps::Compressed_rows rows;
+  const std::vector<std::vector<fps::Index>> neighborhoods{
+    {1, 2, 3},    // a cube's corner: 90 degrees apart at most
+    {1, 2, 4},    // the other side's face, farthest from +z, against +z: a sheet
+    {1, 5},       // a degenerate neighbour takes no part
+    {1, 6},       // 135 degrees: a sheet
+    {1, 7},       // 120 degrees: none
+    {},           // no neighbour
+  };
+  for(const auto& row : neighborhoods)
+    rows.push_row(row.begin(), row.end());
+  const bool expected[] = {false, true, false, true, false, false};
+  for(std::size_t r = 0; r < neighborhoods.size(); ++r)
+  {
+    // face 0, +z, with each neighbourhood; the scalar path gives the flag
+    std::vector<double> overflow;
+    const fps::Face_statistics statistics = fps::face_statistics(0, rows.row(r), normals, areas, overflow);
+    EXPECT_EQ(statistics.across_sheet, expected[r]) << r;
+  }
+  // a face across a sheet's rim, at right angles to both sides: its farthest neighbour is
+  // one side's (the first of equal distances), and the other side's is opposite to it
+  fps::Compressed_rows rim;
+  const std::vector<fps::Index> across{0, 4, 3};
+  rim.push_row(across.begin(), across.end());
+  std::vector<double> overflow;
+  EXPECT_TRUE(fps::face_statistics(2, rim.row(0), normals, areas, overflow).across_sheet);
+  // a degenerate face spans nothing
+  EXPECT_FALSE(fps::face_statistics(5, rim.row(0), normals, areas, overflow).across_sheet);
+}
+
+// thin_sheet_vertices() marks the vertices of the flagged faces, and the residual
+// correlation then leaves out every face with a marked corner, unless those are more than
+// half of the faces; on the flat grid of KnownAnswersOnAFlatGrid, by hand.
+TEST(ThinSheetsInTheResidualCorrelation, TheCorrelationLeavesOutTheFacesBesideAFlaggedOne)
+{
+  const Flat_grid_residuals g(16);
+  const std::vector<fps::Triangle>& triangles = g.flat.triangles;
+  const std::vector<fps::Vec3>& input = g.flat.positions;
+  const fps::Anchors& anchors = g.anchors;
+  const std::vector<fps::Vec3>& normals = g.normals;
+  const std::vector<fps::Untangling_move> none;
+  std::mt19937 engine(3);
+  std::normal_distribution<double> gaussian(0.0, 0.01);
+  std::vector<fps::Vec3> moved = input;
+  for(fps::Vec3& p : moved)
+    p.z += gaussian(engine);
+  const fps::Compressed_rows vertex_faces = fps::incident_faces(triangles, input.size());
+  std::vector<unsigned char> flagged(triangles.size(), 0), marked;
+  EXPECT_FALSE(fps::thin_sheet_vertices<CGAL::Sequential_tag>(vertex_faces, flagged, marked)); // none flagged
+  EXPECT_TRUE(marked.empty());
+  flagged[7] = 1;
+  ASSERT_TRUE(fps::thin_sheet_vertices<CGAL::Sequential_tag>(vertex_faces, flagged, marked));
+  for(std::size_t v = 0; v < input.size(); ++v)
+  {
+    const fps::Triangle& t = triangles[7];
+    EXPECT_EQ(marked[v] != 0, v == t[0] || v == t[1] || v == t[2]) << v;
+  }
+  // by hand: the sums over the faces without a marked corner
+  auto sums_over = [&](const std::function<bool(std::size_t)>& kept) {
+    double products = 0, squares = 0;
+    for(std::size_t f = 0; f < triangles.size(); ++f)
+    {
+      if(!kept(f))
+        continue;
+      const double a = moved[triangles[f][0]].z - input[triangles[f][0]].z;
+      const double b = moved[triangles[f][1]].z - input[triangles[f][1]].z;
+      const double c = moved[triangles[f][2]].z - input[triangles[f][2]].z;
+      products += a * b + b * c + c * a, squares += a * a + b * b + c * c;
+    }
+    return products / squares;
+  };
+  auto has_marked_corner = [&](std::size_t f) {
+    return marked[triangles[f][0]] || marked[triangles[f][1]] || marked[triangles[f][2]];
+  };
+  const double all = fps::residual_correlation<CGAL::Sequential_tag>(triangles, moved, anchors, none, normals);
+  const double kept =
+    fps::residual_correlation<CGAL::Sequential_tag>(triangles, moved, anchors, none, normals, &marked);
+  EXPECT_NEAR(all, sums_over([](std::size_t) { return true; }), 1e-12);
+  EXPECT_NEAR(kept, sums_over([&](std::size_t f) { return !has_marked_corner(f); }), 1e-12);
+  EXPECT_NE(kept, all);
+  // more than half of the faces beside a flagged one: every face counts
+  std::fill(flagged.begin(), flagged.begin() + std::ptrdiff_t(triangles.size() / 2), 1);
+  ASSERT_TRUE(fps::thin_sheet_vertices<CGAL::Sequential_tag>(vertex_faces, flagged, marked));
+  EXPECT_EQ(fps::residual_correlation<CGAL::Sequential_tag>(triangles, moved, anchors, none, normals, &marked), all);
 }
 
 // The feature tail ratio of doc/algorithm.md, "The curved-surface rerun": the element of

@@ -53,6 +53,16 @@ fpsmooth::Mesh with_noise(const fpsmooth::Mesh& clean, double level, double unit
   return noisy;
 }
 
+// The data mesh `name` and a copy with `level` mean edge lengths of noise in `direction`
+// (seed 1).
+std::pair<fpsmooth::Mesh, fpsmooth::Mesh> data_mesh_and_noisy_copy(const std::string& name, double level,
+                                                                   fpsmooth::Noise_direction direction)
+{
+  fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/" + name);
+  fpsmooth::Mesh noisy = with_noise(clean, level, fpsmooth::mean_edge_length(clean), 1, direction);
+  return {std::move(clean), std::move(noisy)};
+}
+
 fpsmooth::Mesh noisy_grid_cube(double level, unsigned seed = 1)
 {
   fpsmooth::Mesh mesh = fpsmooth::make_grid_cube(16);
@@ -267,9 +277,7 @@ TEST(ResidualCorrelationStop, LeavesARegularCadMeshAsTheRmsBoundDoes)
 // is bit for bit the one without the raise.
 TEST(WhiteResidualBoundRaise, RaisesTheBoundsUnderNoiseInRandomDirections)
 {
-  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/mech-holes-shark.off");
-  fpsmooth::Mesh noisy = clean;
-  fpsmooth::add_gaussian_noise(noisy, 0.3, fpsmooth::mean_edge_length(clean), 1, fpsmooth::Noise_direction::RANDOM);
+  const auto [clean, noisy] = data_mesh_and_noisy_copy("mech-holes-shark.off", 0.3, fpsmooth::Noise_direction::RANDOM);
   fpsmooth::Mesh raised = noisy, as_estimated = noisy;
   const auto result = PMP::feature_preserving_smoothing(raised);
   const auto without = PMP::feature_preserving_smoothing(as_estimated, dp::white_residual_bound_raise(false));
@@ -301,6 +309,37 @@ TEST(WhiteResidualBoundRaise, LeavesCleanAndNormalNoiseRunsAsTheyWere)
 // The curved-surface rerun (doc/algorithm.md): where the correlation stop ends the loop
 // on a smoothly curved surface, the call runs again from the input at twice the
 // automatic sigma, which is then the call's result, bit for bit a call with that sigma.
+// Thin sheets in the residual correlation (doc/algorithm.md): on the turbine the faces
+// beside its blades' rims, whose vertices the filter moves together from the first
+// iteration, took the residual correlation above 0 after four iterations; left out, the
+// loop runs on and the error falls. Where such faces are few (noisy fandisk and bunny00)
+// or most of the mesh (part, its long thin triangles), the call is bit for bit the one
+// that counts every face.
+TEST(ThinSheetsInTheResidualCorrelation, LetsTheTurbineLoopRunPastItsRims)
+{
+  const auto [clean, noisy] = data_mesh_and_noisy_copy("turbine.off", 0.2, fpsmooth::Noise_direction::NORMAL);
+  fpsmooth::Mesh left_out = noisy, counted = noisy;
+  const auto result = PMP::feature_preserving_smoothing(left_out);
+  const auto over_sheets =
+    PMP::feature_preserving_smoothing(counted, dp::correlation_leaves_out_thin_sheets(false));
+  EXPECT_GT(result.iterations, over_sheets.iterations);
+  const double error = fpsmooth::compare_meshes(clean, left_out).mean_normal_angle_degrees;
+  const double error_over_sheets = fpsmooth::compare_meshes(clean, counted).mean_normal_angle_degrees;
+  EXPECT_LT(error, 0.995 * error_over_sheets) << error << " against " << error_over_sheets;
+}
+
+TEST(ThinSheetsInTheResidualCorrelation, LeavesMeshesWithFewOrMostlyThinSheetsAsTheyWere)
+{
+  for(const char* name : {"fandisk.off", "bunny00.off", "part.off"})
+  {
+    const fpsmooth::Mesh noisy = data_mesh_and_noisy_copy(name, 0.2, fpsmooth::Noise_direction::NORMAL).second;
+    fpsmooth::Mesh left_out = noisy, counted = noisy;
+    PMP::feature_preserving_smoothing(left_out, dp::number_of_iterations(10));
+    PMP::feature_preserving_smoothing(counted, dp::number_of_iterations(10).correlation_leaves_out_thin_sheets(false));
+    EXPECT_EQ(positions(left_out), positions(counted)) << name;
+  }
+}
+
 TEST(CurvedSurfaceRerun, RerunsACurvedMeshAtTwiceTheSigma)
 {
   const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");

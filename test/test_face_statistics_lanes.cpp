@@ -46,7 +46,7 @@ TEST(FeatureWeightedFilterEq10Eq11, FilteredFacesBlockEqualsFilteredFaceBitForBi
   std::vector<double> overflow;
   fps::Filtered_face block[fps::statistics_lanes];
   auto same_bits = [](const auto& a, const auto& b) { return std::memcmp(&a, &b, sizeof(a)) == 0; };
-  std::size_t folded = 0, near_means = 0, blends = 0;
+  std::size_t folded = 0, sheets = 0, near_means = 0, blends = 0;
   // sigma 0: eq. 11's weight is 0 or 1; 0.3: blends of the mean and the feature side; 100: the mean
   for(const double sigma : {0.0, 0.3, 100.0})
     for(const fps::Feature_side side : {fps::Feature_side::NEAREST_NORMAL, fps::Feature_side::NEAR_MEAN})
@@ -60,7 +60,9 @@ TEST(FeatureWeightedFilterEq10Eq11, FilteredFacesBlockEqualsFilteredFaceBitForBi
           EXPECT_TRUE(same_bits(block[l].target, one.target)) << first + l;
           EXPECT_TRUE(same_bits(block[l].measure, one.measure)) << first + l;
           EXPECT_EQ(block[l].folded, one.folded) << first + l;
+          EXPECT_EQ(block[l].across_sheet, one.across_sheet) << first + l;
           folded += one.folded;
+          sheets += one.across_sheet;
           const fps::Face_statistics parts =
             fps::face_statistics(first + l, rows.row(first + l), normals, areas, overflow, side);
           const fps::Vec3 e = fps::face_statistics(first + l, rows.row(first + l), normals, areas, overflow).nearest;
@@ -69,10 +71,14 @@ TEST(FeatureWeightedFilterEq10Eq11, FilteredFacesBlockEqualsFilteredFaceBitForBi
         }
       }
   // each face counted once per sigma and side, or per sigma (near means), or per side (blends)
-  folded /= 6, near_means /= 3, blends /= 2;
+  folded /= 6, sheets /= 6, near_means /= 3, blends /= 2;
   // the random normals turn some faces against their neighbourhoods, not all
   EXPECT_GT(folded, 0u);
   EXPECT_LT(folded, faces);
+  // some neighbourhoods hold normals more than 134 degrees apart (the random normals point
+  // every way), not all
+  EXPECT_GT(sheets, 0u);
+  EXPECT_LT(sheets, faces);
   // the near mean differs from the nearest normal wherever the nearest third holds more than one
   EXPECT_GT(near_means, faces / 2);
   // at sigma 0.3 most faces get a true blend of eq. 10, neither of its two ends

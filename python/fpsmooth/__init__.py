@@ -23,7 +23,8 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
            spatial_sigma=None, range_sigma=None, displacement_bound=None, rms_displacement_bound=None,
            untangle=None, noise_corrections=None, surface_reading=None, count_untangling_in_bounds=None,
            correlation_stop=None, curved_sigma_factor=None, low_pass=None, rerun_at_iteration_limit=None,
-           rms_along_normals=None, near_mean=None, tangential_along_features=None, bound_raise=None):
+           rms_along_normals=None, near_mean=None, tangential_along_features=None, bound_raise=None,
+           thin_sheets_out_of_correlation=None):
     """Smooth a triangle mesh, keeping its sharp edges and corners.
 
     Filters the face normals over 1-ring face neighbourhoods and moves the vertices to fit
@@ -113,6 +114,10 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
         mean square bound stops a loop whose residual is still white and whose result
         reads less than a quarter of the estimated noise level: the estimate read the noise
         low, as under noise in random directions (default True)
+    thin_sheets_out_of_correlation : bool, whether the residual correlation stop leaves out
+        the faces beside a part thinner than their neighbourhood (two of its normals more
+        than 134 degrees apart), whose vertices the filter moves together, while those are
+        at most half of the faces (default True)
 
     Returns
     -------
@@ -128,7 +133,8 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
                    curved_sigma_factor=curved_sigma_factor, low_pass=low_pass,
                    rerun_at_iteration_limit=rerun_at_iteration_limit,
                    rms_along_normals=rms_along_normals, near_mean=near_mean,
-                   tangential_along_features=tangential_along_features, bound_raise=bound_raise)
+                   tangential_along_features=tangential_along_features, bound_raise=bound_raise,
+                   thin_sheets_out_of_correlation=thin_sheets_out_of_correlation)
 
 
 def feature_measure(V, F):

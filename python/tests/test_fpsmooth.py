@@ -106,6 +106,7 @@ def test_default_call_matches_the_tool_on_a_noisy_fandisk(noisy_fandisk):
     ({"near_mean": False}, ["--nearest-normal"]),
     ({"tangential_along_features": True}, ["--tangential-along-features"]),
     ({"bound_raise": False}, ["--no-bound-raise"]),
+    ({"thin_sheets_out_of_correlation": False}, ["--correlation-over-thin-sheets"]),
     ({"rms_displacement_bound": float("inf"), "iterations": 3}, ["--rms-unbounded", "--iterations", 3]),
     ({"filter": "bilateral", "spatial_sigma": 0.03, "range_sigma": 0.3, "iterations": 2},
      ["--filter", "bilateral", "--spatial-sigma", 0.03, "--range-sigma", 0.3, "--iterations", 2]),

@@ -138,6 +138,8 @@ enum rms_bound_along_normals_t { rms_bound_along_normals /**< the tag's only val
 enum near_mean_t { near_mean /**< the tag's only value */ };
 /// tag of the named parameter `white_residual_bound_raise`
 enum white_residual_bound_raise_t { white_residual_bound_raise /**< the tag's only value */ };
+/// tag of the named parameter `correlation_leaves_out_thin_sheets`
+enum correlation_leaves_out_thin_sheets_t { correlation_leaves_out_thin_sheets /**< the tag's only value */ };
 /// tag of the named parameter `displacement_bound`
 enum displacement_bound_t { displacement_bound /**< the tag's only value */ };
 /// tag of the named parameter `rms_displacement_bound`
@@ -178,6 +180,8 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
   X(CGAL::Polygon_mesh_processing::denoising_np::rms_bound_along_normals_t, rms_bound_along_normals) \
   X(CGAL::Polygon_mesh_processing::denoising_np::near_mean_t, near_mean)                 \
   X(CGAL::Polygon_mesh_processing::denoising_np::white_residual_bound_raise_t, white_residual_bound_raise) \
+  X(CGAL::Polygon_mesh_processing::denoising_np::correlation_leaves_out_thin_sheets_t,   \
+    correlation_leaves_out_thin_sheets)                                                  \
   X(CGAL::Polygon_mesh_processing::denoising_np::face_feature_measure_map_t,             \
     face_feature_measure_map)
 
@@ -205,7 +209,8 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 /// `rms_displacement_bound()`, `count_untangling_in_bounds()`, `residual_noise_correction()`, `clean_surface_reading_factor()`,
 /// `residual_correlation_stop()`, `curved_surface_sigma_factor()`, `curved_surface_low_pass()`,
 /// `curved_surface_rerun_at_iteration_limit()`, `rms_bound_along_normals()`,
-/// `near_mean()`, `white_residual_bound_raise()` and `face_feature_measure_map()`, and CGAL's
+/// `near_mean()`, `white_residual_bound_raise()`, `correlation_leaves_out_thin_sheets()` and
+/// `face_feature_measure_map()`, and CGAL's
 /// `number_of_iterations()`, `vertex_point_map()`, `geom_traits()`,
 /// `vertex_is_constrained_map()`, `edge_is_constrained_map()`, `face_index_map()`,
 /// `vertex_index_map()` and `callback()`; `feature_preserving_smoothing()` documents

@@ -53,7 +53,9 @@ namespace Polygon_mesh_processing {
 /// back as it went in (with `iterations` 0), a noisy one is smoothed only as far as its
 /// noise explains, that level corrected afterwards by what the estimate still reads on
 /// the result (`residual_noise_correction`); the loop also stops once what it took away stops
-/// looking like noise, neighbouring vertices moving together (`residual_correlation_stop`);
+/// looking like noise, neighbouring vertices moving together (`residual_correlation_stop`;
+/// it leaves out the faces beside a part thinner than their neighbourhood, whose vertices
+/// the filter moves together from the first iteration: `correlation_leaves_out_thin_sheets`);
 /// where the root mean square bound stops a loop whose residual is still white and whose
 /// result reads little of the estimated level, the estimate read the noise low, and both
 /// bounds grow by half, once (`white_residual_bound_raise`);
@@ -214,6 +216,21 @@ namespace Polygon_mesh_processing {
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{`true`}
 ///     \cgalParamExtra{costs one noise estimate on the positions where the bound is reached}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{correlation_leaves_out_thin_sheets}
+///     \cgalParamDescription{whether, with the feature-weighted filter and the residual correlation stop in
+///                           use, the residual correlation leaves out every face whose neighbourhood holds a
+///                           face by a thin sheet: a face whose neighbourhood has two normals more than about
+///                           134 degrees apart, its normal farthest from the face's and another (the two
+///                           sides of a part thinner than the neighbourhood, such as a turbine blade's rim,
+///                           whose vertices the filter moves together from the first iteration, so that the
+///                           stop would read them as the surface's own shape). Where such faces are more than
+///                           half of the mesh (long thin triangles whose neighbourhoods span several
+///                           facets), every face counts, as without it}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`true`}
+///     \cgalParamExtra{the feature-weighted pass flags the faces as it walks the neighbourhoods; one pass
+///                     over the vertices marks theirs}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{count_untangling_in_bounds}
 ///     \cgalParamDescription{whether both displacement bounds count the fold untangling's moves. By default

@@ -119,6 +119,7 @@ struct Lane_sums
 {
   Block sx, sy, sz, total_area; // eqs. 2-3
   Block best, nearest_slot;     // eq. 9: the least squared distance so far, at which slot (-1: T)
+  Block worst, farthest_slot;   // the greatest, for spans_a_thin_sheet() (-1: no usable neighbour)
   Block count;                  // usable neighbours
   Block distance[width];        // eq. 8, +inf past the usable ones (sorted by median_deviations())
   Block slot_distance[width];   // the same, slot by slot, for the near mean (+inf: unusable)
@@ -178,6 +179,8 @@ Lane_sums<width> walk_neighborhoods(std::size_t first, const Block_faces& b, con
   sums.total_area = b.area;
   sums.best = broadcast((std::numeric_limits<double>::max)());
   sums.nearest_slot = broadcast(-1.0);
+  sums.worst = broadcast(-1.0);
+  sums.farthest_slot = broadcast(-1.0);
   sums.count = Block{};
   for(std::size_t k = 0; k < b.longest; ++k)
   {
@@ -192,6 +195,9 @@ Lane_sums<width> walk_neighborhoods(std::size_t first, const Block_faces& b, con
     const Block_mask closer = g.usable & (d < sums.best);
     sums.best = closer ? d : sums.best;
     sums.nearest_slot = closer ? broadcast(double(k)) : sums.nearest_slot;
+    const Block_mask farther = g.usable & (d > sums.worst);
+    sums.worst = farther ? d : sums.worst;
+    sums.farthest_slot = farther ? broadcast(double(k)) : sums.farthest_slot;
     sums.distance[k] = g.usable ? square_root(d) : infinity;
     sums.slot_distance[k] = sums.distance[k];
     sums.slot_x[k] = g.x, sums.slot_y[k] = g.y, sums.slot_z[k] = g.z, sums.slot_area[k] = g.area;
@@ -256,6 +262,28 @@ Near_sums near_mean_sums(const Block_faces& b, const Lane_sums<width>& sums)
   return near;
 }
 
+// spans_a_thin_sheet() lane by lane, from the slots the walk gathered: the normal of each
+// lane's farthest slot against every usable slot's (an unusable slot's distance is
+// +inf). A lane without a usable neighbour has no farthest slot and spans none.
+template <std::size_t width>
+Block_mask spans_a_thin_sheet(const Lane_sums<width>& sums, std::size_t longest)
+{
+  const Block infinity = broadcast(std::numeric_limits<double>::infinity());
+  Block fx{}, fy{}, fz{};
+  for(std::size_t k = 0; k < longest; ++k)
+  {
+    const Block_mask at = sums.farthest_slot == broadcast(double(k));
+    fx = at ? sums.slot_x[k] : fx, fy = at ? sums.slot_y[k] : fy, fz = at ? sums.slot_z[k] : fz;
+  }
+  Block_mask spans = Block{} != Block{};
+  for(std::size_t k = 0; k < longest; ++k)
+  {
+    const Block d = fx * sums.slot_x[k] + fy * sums.slot_y[k] + fz * sums.slot_z[k];
+    spans = spans | ((sums.slot_distance[k] != infinity) & (d < broadcast(thin_sheet_dot)));
+  }
+  return spans;
+}
+
 // Three doubles per lane: a normal, or a sum of normals, of every face of the block.
 struct Lane_vectors
 {
@@ -307,12 +335,13 @@ Lane_vectors feature_side_normals(std::size_t first, const Block_faces& b, const
 }
 
 // Step 4, the blend: filtered_face() of every lane, from m(T) (eqs. 2-3), the feature
-// side, s(T) (eq. 8) and the fold flag, with eq. 11's weight by std::exp lane by lane;
-// a degenerate face gets a zero target, a zero measure and no flag.
+// side, s(T) (eq. 8), the fold flag and the thin-sheet flag, with eq. 11's weight by
+// std::exp lane by lane; a degenerate face gets a zero target, a zero measure and no flag.
 template <std::size_t width>
 void write_filtered_faces(const Block_faces& b, const Lane_sums<width>& sums, Block deviation,
                           const Lane_vectors& side, double sigma, Filtered_face* out)
 {
+  const Block_mask sheet = spans_a_thin_sheet(sums, b.longest);
   const Block zero{}, one = broadcast(1.0);
   const Lane_vectors n{b.nx, b.ny, b.nz};
   const Block_mask degenerate = is_zero(n);
@@ -335,6 +364,7 @@ void write_filtered_faces(const Block_faces& b, const Lane_sums<width>& sums, Bl
     out[l].target = Vec3{target.x[l], target.y[l], target.z[l]};
     out[l].measure = degenerate[l] ? 0.0 : measure[l];
     out[l].folded = !degenerate[l] && folded[l];
+    out[l].across_sheet = !degenerate[l] && sheet[l];
   }
 }
 

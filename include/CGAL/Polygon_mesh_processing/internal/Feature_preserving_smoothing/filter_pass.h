@@ -151,11 +151,13 @@ inline double median_nearest_normal_distance(const Compressed_rows& neighbors, c
 // filtered_face() a block at a time (filtered_faces_block()), the last, partial block
 // face by face, the feature side by `side`. Which faces go through a block depends on
 // their numbers only, never on how the range was split between threads. The measures
-// go into `measures` and the fold flags into `folded` when they are not null.
+// go into `measures`, the fold flags into `folded` and the thin-sheet flags
+// (spans_a_thin_sheet()) into `sheets` when they are not null.
 inline void feature_weighted_normals(std::size_t first_block, std::size_t last_block,
                                      const Compressed_rows& neighbors, const Face_geometry& geometry,
                                      double sigma, Feature_side side, std::vector<double>* measures,
-                                     std::vector<unsigned char>* folded, std::vector<Vec3>& targets)
+                                     std::vector<unsigned char>* folded, std::vector<Vec3>& targets,
+                                     std::vector<unsigned char>* sheets = nullptr)
 {
   std::vector<double> overflow;
   Filtered_face filtered[statistics_lanes];
@@ -176,6 +178,8 @@ inline void feature_weighted_normals(std::size_t first_block, std::size_t last_b
         (*measures)[first + l] = filtered[l].measure;
       if(folded)
         (*folded)[first + l] = filtered[l].folded ? 1 : 0;
+      if(sheets)
+        (*sheets)[first + l] = filtered[l].across_sheet ? 1 : 0;
       targets[first + l] = filtered[l].target;
     }
   }
@@ -186,13 +190,13 @@ inline void feature_weighted_normals(std::size_t first_block, std::size_t last_b
 // filter reads `sigmas.sigma`, blends with `side` on the feature side of eq. 10, and
 // writes the feature measure of every face into `measures` (when not null) as it goes:
 // one walk over each neighbourhood gives m, e and s (face_statistics()), and the flags
-// of flag_folded_faces() into `folded` (when not null; the other filters leave it
-// alone). Degenerate faces get a zero target.
+// of flag_folded_faces() into `folded` and those of spans_a_thin_sheet() into `sheets`
+// (when not null; the other filters leave them alone). Degenerate faces get a zero target.
 template <typename ConcurrencyTag>
 void filter_face_normals_pass(Normal_filter filter, const Compressed_rows& neighbors,
                               const Face_geometry& geometry, const Feature_preserving_smoothing_result& sigmas,
                               Feature_side side, std::vector<double>* measures, std::vector<unsigned char>* folded,
-                              std::vector<Vec3>& targets)
+                              std::vector<Vec3>& targets, std::vector<unsigned char>* sheets = nullptr)
 {
   const std::vector<Vec3>& normals = geometry.normals;
   targets.resize(normals.size());
@@ -202,9 +206,11 @@ void filter_face_normals_pass(Normal_filter filter, const Compressed_rows& neigh
       measures->resize(normals.size());
     if(folded)
       folded->resize(normals.size());
+    if(sheets)
+      sheets->resize(normals.size());
     const std::size_t blocks = (normals.size() + statistics_lanes - 1) / statistics_lanes;
     parallel_for<ConcurrencyTag>(blocks, [&](std::size_t first, std::size_t last) {
-      feature_weighted_normals(first, last, neighbors, geometry, sigmas.sigma, side, measures, folded, targets);
+      feature_weighted_normals(first, last, neighbors, geometry, sigmas.sigma, side, measures, folded, targets, sheets);
     });
     return;
   }

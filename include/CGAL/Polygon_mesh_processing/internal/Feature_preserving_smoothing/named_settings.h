@@ -76,6 +76,10 @@ constexpr bool default_near_mean = true;
 // low (doc/algorithm.md, "The white-residual bound raise").
 constexpr bool default_white_residual_bound_raise = true;
 
+// Whether the default call's residual correlation leaves out the faces by thin sheets
+// (doc/algorithm.md, "Thin sheets in the residual correlation").
+constexpr bool default_correlation_leaves_out_thin_sheets = true;
+
 // Whether the displacement bounds of the default call count the fold untangling's
 // moves (doc/algorithm.md, "Fold untangling": they are left out, up to the vertex bound).
 constexpr bool default_count_untangling_in_bounds = false;
@@ -127,6 +131,9 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
   settings.near_mean = parameter_or(get_parameter(np, denoising_np::near_mean), default_near_mean);
   settings.white_residual_bound_raise = parameter_or(get_parameter(np, denoising_np::white_residual_bound_raise),
                                                      default_white_residual_bound_raise);
+  settings.correlation_leaves_out_thin_sheets =
+    parameter_or(get_parameter(np, denoising_np::correlation_leaves_out_thin_sheets),
+                 default_correlation_leaves_out_thin_sheets);
   settings.tolerance = parameter_or(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
   settings.want_measures =
     !parameters::is_default_parameter<NamedParameters, denoising_np::face_feature_measure_map_t>::value;

@@ -188,7 +188,8 @@ struct Face_statistics
   Vec3 mean;
   Vec3 nearest; // eq. 9's nearest normal e(T); with the near mean, that mean (e(T) if it vanishes)
   double measure = 0;
-  bool folded = false; // is_folded_against(): fold untangling, step 1
+  bool folded = false;       // is_folded_against(): fold untangling, step 1
+  bool across_sheet = false; // spans_a_thin_sheet(): the residual correlation leaves it out
 };
 
 // Which normal the feature side of eq. 10 takes.
@@ -208,6 +209,24 @@ inline bool is_folded_against(const Vec3& n, double area, const Vec3& sum)
   return dot(n, sum) < area * dot(n, n);
 }
 
+// Two normals of a neighbourhood more than about 134 degrees apart (a dot product below
+// this) are taken for the two sides of a part thinner than the neighbourhood
+// (doc/algorithm.md, "Thin sheets in the residual correlation").
+constexpr double thin_sheet_dot = -0.7;
+
+// Whether the neighbourhood N(T) of face T spans a thin sheet: the usable normal of N(T)
+// farthest from T's own, `farthest`, and another usable normal of N(T) have a dot
+// product below thin_sheet_dot (the pairs with the farthest one only: a face beside a
+// sheet's rim has the other side's faces for its farthest, a face across the rim one
+// side's, and either meets the other side's).
+inline bool spans_a_thin_sheet(const Vec3& farthest, Index_row neighbors, const std::vector<Vec3>& normals)
+{
+  bool spans = false;
+  for(Index j : neighbors)
+    spans = spans || (!is_zero(normals[j]) && dot(farthest, normals[j]) < thin_sheet_dot);
+  return spans;
+}
+
 inline Face_statistics face_statistics(std::size_t i, Index_row neighbors, const std::vector<Vec3>& normals,
                                        const std::vector<double>& areas, std::vector<double>& overflow,
                                        Feature_side side = Feature_side::NEAREST_NORMAL)
@@ -220,8 +239,8 @@ inline Face_statistics face_statistics(std::size_t i, Index_row neighbors, const
   double* distances = distance_buffer(neighbors.size(), local, overflow);
   Vec3 sum = areas[i] * ni;
   double total_area = areas[i];
-  double best = (std::numeric_limits<double>::max)();
-  std::size_t nearest = i, n = 0;
+  double best = (std::numeric_limits<double>::max)(), worst = -1.0;
+  std::size_t nearest = i, farthest = i, n = 0;
   for(Index j : neighbors)
   {
     const Vec3& nj = normals[j];
@@ -233,6 +252,9 @@ inline Face_statistics face_statistics(std::size_t i, Index_row neighbors, const
     const bool closer = d < best; // without a branch, as in nearest_normal()
     best = closer ? d : best;
     nearest = closer ? j : nearest;
+    const bool farther = d > worst;
+    worst = farther ? d : worst;
+    farthest = farther ? j : farthest;
     distances[n++] = d;
   }
   for(std::size_t k = 0; k < n; ++k) // apart, so that the square roots vectorise
@@ -247,6 +269,7 @@ inline Face_statistics face_statistics(std::size_t i, Index_row neighbors, const
     result.nearest = is_zero(near) ? result.nearest : near;
   }
   result.folded = is_folded_against(ni, areas[i], sum);
+  result.across_sheet = n > 0 && spans_a_thin_sheet(normals[farthest], neighbors, normals);
   return result;
 }
 
@@ -279,6 +302,7 @@ struct Filtered_face
   Vec3 target;
   double measure = 0;
   bool folded = false;
+  bool across_sheet = false;
 };
 
 inline Filtered_face filtered_face(std::size_t i, Index_row neighbors, const std::vector<Vec3>& normals,
@@ -287,7 +311,7 @@ inline Filtered_face filtered_face(std::size_t i, Index_row neighbors, const std
 {
   const Face_statistics statistics = face_statistics(i, neighbors, normals, areas, overflow, side);
   return {feature_weighted_normal(statistics.mean, statistics.nearest, statistics.measure, sigma),
-          statistics.measure, statistics.folded};
+          statistics.measure, statistics.folded, statistics.across_sheet};
 }
 
 // The joint bilateral normal of T: the normals of T and N(T), weighted by area, by a

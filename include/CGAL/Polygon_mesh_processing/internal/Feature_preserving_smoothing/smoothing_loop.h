@@ -51,6 +51,7 @@ struct Smoothing_settings
   bool rms_bound_along_normals = false;     // the automatic rms bound measures the moves along the normals
   bool near_mean = false;                   // the feature-weighted filter's feature side is the near mean
   bool white_residual_bound_raise = false;  // the automatic bounds grow once where the estimate read the noise low
+  bool correlation_leaves_out_thin_sheets = false; // the residual correlation leaves out faces by thin sheets
   double tangential_feature_spread = 0;     // > 0: the tangential relaxation along the features
   double tolerance = 0;                     // relative to the mean edge length; 0: run every iteration
   bool want_measures = false;
@@ -85,6 +86,8 @@ struct Iteration_buffers
                                       // the caller gives no input points
   Guidance_buffers guidance;          // the guided filter's patches and guidance normals
   std::vector<unsigned char> folded;  // per face, whether it is folded (fold untangling)
+  std::vector<unsigned char> sheet_faces, sheet_vertices; // spans_a_thin_sheet(), per face and marked
+                                                          // on their vertices (thin_sheet_vertices())
   std::vector<Untangling_move> untangling_moves; // per vertex, the sum of its untangling moves, which
                                                  // the bounds leave out (from the first folded face on)
 
@@ -95,6 +98,8 @@ struct Iteration_buffers
     std::vector<Vec3>().swap(targets);
     std::vector<Vec3>().swap(new_positions);
     std::vector<unsigned char>().swap(folded);
+    std::vector<unsigned char>().swap(sheet_faces);
+    std::vector<unsigned char>().swap(sheet_vertices);
     guidance = Guidance_buffers{};
   }
 };
@@ -208,6 +213,10 @@ void scale_displacements_and_untangling_moves(std::vector<Vec3>& positions, cons
   });
 }
 
+// The residual correlation leaves out the faces by thin sheets only while they are at
+// most this share of the faces (residual_correlation()).
+constexpr double thin_sheet_most_left_out = 0.5;
+
 // The residual correlation (doc/algorithm.md, "The residual correlation stop"): with r
 // the displacement of a vertex from its bound_reference() along a face's normal n,
 //
@@ -218,23 +227,56 @@ void scale_displacements_and_untangling_moves(std::vector<Vec3>& positions, cons
 // its first iterations take away the roughest part, which alternates between neighbours
 // (rho < 0); once they flatten the surface's own curvature, neighbours move together
 // (rho > 0). 0 when nothing moved. The sums run in fixed blocks of faces, added in block
-// order, so the result does not depend on the threads.
+// order, so the result does not depend on the threads. With `left_out_vertices`, the
+// faces with a corner it marks take no part (thin_sheet_vertices()), unless they are
+// more than thin_sheet_most_left_out of all faces: there the sheets are the mesh.
 template <typename ConcurrencyTag>
 double residual_correlation(const std::vector<Triangle>& triangles, const std::vector<Vec3>& positions,
                             const Anchors& anchors, const std::vector<Untangling_move>& untangling_moves,
-                            const std::vector<Vec3>& normals)
+                            const std::vector<Vec3>& normals,
+                            const std::vector<unsigned char>* left_out_vertices = nullptr)
 {
-  const std::array<double, 2> sums = block_sums<ConcurrencyTag, 2>(triangles.size(), [&](std::size_t f) {
+  // the products and squares of every face, of the faces kept, and the faces left out
+  const std::array<double, 5> sums = block_sums<ConcurrencyTag, 5>(triangles.size(), [&](std::size_t f) {
     double r[3];
+    bool left_out = false;
     for(int k = 0; k < 3; ++k)
     {
       const std::size_t v = triangles[f][k];
       r[k] = dot(positions[v] - bound_reference(anchors, untangling_moves, v), normals[f]);
+      left_out = left_out || (left_out_vertices && (*left_out_vertices)[v]);
     }
-    return std::array<double, 2>{r[0] * r[1] + r[1] * r[2] + r[2] * r[0], r[0] * r[0] + r[1] * r[1] + r[2] * r[2]};
+    const double products = r[0] * r[1] + r[1] * r[2] + r[2] * r[0], squares = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
+    return std::array<double, 5>{products, squares, left_out ? 0.0 : products, left_out ? 0.0 : squares,
+                                 left_out ? 1.0 : 0.0};
   });
-  const double products = sums[0], sum_of_squares = sums[1];
+  const bool kept_only = left_out_vertices && sums[4] <= thin_sheet_most_left_out * double(triangles.size());
+  const double products = kept_only ? sums[2] : sums[0], sum_of_squares = kept_only ? sums[3] : sums[1];
   return sum_of_squares > 0 ? products / sum_of_squares : 0.0;
+}
+
+// Thin sheets in the residual correlation (doc/algorithm.md, "Thin sheets in the
+// residual correlation"): marks in `marked` the vertices of the faces `sheet_faces`
+// flags (spans_a_thin_sheet()), so that residual_correlation() leaves out every face
+// whose neighbourhood holds such a face. False, with nothing marked, when no face is
+// flagged.
+template <typename ConcurrencyTag>
+bool thin_sheet_vertices(const Compressed_rows& vertex_faces, const std::vector<unsigned char>& sheet_faces,
+                         std::vector<unsigned char>& marked)
+{
+  if(std::find(sheet_faces.begin(), sheet_faces.end(), 1) == sheet_faces.end())
+    return false;
+  marked.resize(vertex_faces.number_of_rows());
+  parallel_for<ConcurrencyTag>(marked.size(), [&](std::size_t first, std::size_t last) {
+    for(std::size_t v = first; v < last; ++v)
+    {
+      bool by_a_sheet = false;
+      for(Index t : vertex_faces.row(v))
+        by_a_sheet = by_a_sheet || sheet_faces[t] != 0;
+      marked[v] = by_a_sheet ? 1 : 0;
+    }
+  });
+  return true;
 }
 
 // Steps 1-4 of section 3, `normal_passes` times: each pass filters the normals the one
@@ -243,16 +285,19 @@ double residual_correlation(const std::vector<Triangle>& triangles, const std::v
 // normals in `buffers.targets` and in `measures` (for the feature-weighted filter, when
 // not null) the feature measures of the current normals, and in `folded` (when not
 // null, for the feature-weighted filter) the fold flags of the current normals
-// (flag_folded_faces()). After more than one pass the normals of
+// (flag_folded_faces()) and in `sheets` (when not null, likewise) the thin-sheet flags
+// of the current normals (spans_a_thin_sheet()). After more than one pass the normals of
 // `buffers.geometry` are those the last pass filtered: the vertex update reads only
 // areas, centroids and targets, and the next iteration recomputes the geometry.
 template <typename ConcurrencyTag>
 void filter_normals(const Smoothing_settings& settings, const std::vector<Triangle>& triangles,
                     const Compressed_rows& neighbors, const Feature_preserving_smoothing_result& sigmas,
-                    Iteration_buffers& buffers, std::vector<double>* measures, std::vector<unsigned char>* folded)
+                    Iteration_buffers& buffers, std::vector<double>* measures, std::vector<unsigned char>* folded,
+                    std::vector<unsigned char>* sheets = nullptr)
 {
   Face_geometry& geometry = buffers.geometry;
-  auto pass = [&](std::vector<double>* pass_measures, std::vector<unsigned char>* pass_folded) {
+  auto pass = [&](std::vector<double>* pass_measures, std::vector<unsigned char>* pass_folded,
+                  std::vector<unsigned char>* pass_sheets) {
     if(settings.filter == Normal_filter::GUIDED)
       guided_filter_pass<ConcurrencyTag>(triangles, neighbors, geometry, sigmas.spatial_sigma, sigmas.range_sigma,
                                          buffers.guidance, buffers.targets);
@@ -260,13 +305,13 @@ void filter_normals(const Smoothing_settings& settings, const std::vector<Triang
       filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, sigmas,
                                                settings.near_mean ? Feature_side::NEAR_MEAN
                                                                   : Feature_side::NEAREST_NORMAL,
-                                               pass_measures, pass_folded, buffers.targets);
+                                               pass_measures, pass_folded, buffers.targets, pass_sheets);
   };
-  pass(measures, folded);
+  pass(measures, folded, sheets);
   for(unsigned int p = 1; p < settings.normal_passes; ++p)
   {
     geometry.normals.swap(buffers.targets);
-    pass(nullptr, nullptr);
+    pass(nullptr, nullptr, nullptr);
   }
 }
 
@@ -438,9 +483,13 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
     const bool untangle = settings.fold_untangling > 0.0;
     if(untangle && !feature_weighted)
       flag_folded_faces<ConcurrencyTag>(neighbors, geometry, buffers.folded);
+    // the residual correlation leaves out the faces by thin sheets, which the
+    // feature-weighted pass flags as it walks the neighbourhoods
+    const bool leave_out_sheets = correlation_stop && feature_weighted && settings.correlation_leaves_out_thin_sheets;
     filter_normals<ConcurrencyTag>(settings, wm.triangles, neighbors, outcome, buffers,
                                    settings.want_measures ? &measures : nullptr,
-                                   untangle && feature_weighted ? &buffers.folded : nullptr);
+                                   untangle && feature_weighted ? &buffers.folded : nullptr,
+                                   leave_out_sheets ? &buffers.sheet_faces : nullptr);
     if(untangle && it == 0)
       outcome.folded_faces = count_folded_faces(buffers.folded);
     if(untangle)
@@ -495,8 +544,11 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
     }
     if(correlation_stop)
     {
-      outcome.residual_correlation =
-        residual_correlation<ConcurrencyTag>(wm.triangles, wm.positions, anchors, buffers.untangling_moves, buffers.targets);
+      const bool by_sheets =
+        leave_out_sheets && thin_sheet_vertices<ConcurrencyTag>(wm.vertex_faces, buffers.sheet_faces, buffers.sheet_vertices);
+      outcome.residual_correlation = residual_correlation<ConcurrencyTag>(
+        wm.triangles, wm.positions, anchors, buffers.untangling_moves, buffers.targets,
+        by_sheets ? &buffers.sheet_vertices : nullptr);
       if(outcome.residual_correlation >= settings.correlation_stop)
       {
         end = Loop_end::CORRELATION_STOP;
