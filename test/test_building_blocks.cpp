@@ -1252,7 +1252,9 @@ TEST(ThinSheetsInTheResidualCorrelation, SpansAThinSheetKnownAnswers)
   {
     // face 0, +z, with each neighbourhood; the scalar path gives the flag
     std::vector<double> overflow;
-    const fps::Face_statistics statistics = fps::face_statistics(0, rows.row(r), normals, areas, overflow);
+    const fps::Face_statistics statistics =
+      fps::face_statistics(0, rows.row(r), normals, areas, overflow, fps::Feature_side::NEAREST_NORMAL, true);
+    EXPECT_FALSE(fps::face_statistics(0, rows.row(r), normals, areas, overflow).across_sheet) << r; // not asked
     EXPECT_EQ(statistics.across_sheet, expected[r]) << r;
   }
   // a face across a sheet's rim, at right angles to both sides: its farthest neighbour is
@@ -1261,9 +1263,11 @@ TEST(ThinSheetsInTheResidualCorrelation, SpansAThinSheetKnownAnswers)
   const std::vector<fps::Index> across{0, 4, 3};
   rim.push_row(across.begin(), across.end());
   std::vector<double> overflow;
-  EXPECT_TRUE(fps::face_statistics(2, rim.row(0), normals, areas, overflow).across_sheet);
+  EXPECT_TRUE(fps::face_statistics(2, rim.row(0), normals, areas, overflow, fps::Feature_side::NEAREST_NORMAL, true)
+                .across_sheet);
   // a degenerate face spans nothing
-  EXPECT_FALSE(fps::face_statistics(5, rim.row(0), normals, areas, overflow).across_sheet);
+  EXPECT_FALSE(fps::face_statistics(5, rim.row(0), normals, areas, overflow, fps::Feature_side::NEAREST_NORMAL, true)
+                 .across_sheet);
 }
 
 // thin_sheet_vertices() marks the vertices of the flagged faces, and the residual
@@ -1282,12 +1286,11 @@ TEST(ThinSheetsInTheResidualCorrelation, TheCorrelationLeavesOutTheFacesBesideAF
   std::vector<fps::Vec3> moved = input;
   for(fps::Vec3& p : moved)
     p.z += gaussian(engine);
-  const fps::Compressed_rows vertex_faces = fps::incident_faces(triangles, input.size());
   std::vector<unsigned char> flagged(triangles.size(), 0), marked;
-  EXPECT_FALSE(fps::thin_sheet_vertices<CGAL::Sequential_tag>(vertex_faces, flagged, marked)); // none flagged
+  EXPECT_FALSE(fps::thin_sheet_vertices(triangles, flagged, input.size(), marked)); // none flagged
   EXPECT_TRUE(marked.empty());
   flagged[7] = 1;
-  ASSERT_TRUE(fps::thin_sheet_vertices<CGAL::Sequential_tag>(vertex_faces, flagged, marked));
+  ASSERT_TRUE(fps::thin_sheet_vertices(triangles, flagged, input.size(), marked));
   for(std::size_t v = 0; v < input.size(); ++v)
   {
     const fps::Triangle& t = triangles[7];
@@ -1318,7 +1321,7 @@ TEST(ThinSheetsInTheResidualCorrelation, TheCorrelationLeavesOutTheFacesBesideAF
   EXPECT_NE(kept, all);
   // more than half of the faces beside a flagged one: every face counts
   std::fill(flagged.begin(), flagged.begin() + std::ptrdiff_t(triangles.size() / 2), 1);
-  ASSERT_TRUE(fps::thin_sheet_vertices<CGAL::Sequential_tag>(vertex_faces, flagged, marked));
+  ASSERT_TRUE(fps::thin_sheet_vertices(triangles, flagged, input.size(), marked));
   EXPECT_EQ(fps::residual_correlation<CGAL::Sequential_tag>(triangles, moved, anchors, none, normals, &marked), all);
 }
 

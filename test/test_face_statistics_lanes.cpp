@@ -52,11 +52,11 @@ TEST(FeatureWeightedFilterEq10Eq11, FilteredFacesBlockEqualsFilteredFaceBitForBi
     for(const fps::Feature_side side : {fps::Feature_side::NEAREST_NORMAL, fps::Feature_side::NEAR_MEAN})
       for(std::size_t first = 0; first < faces; first += fps::statistics_lanes)
       {
-        fps::filtered_faces_block(first, rows, normals, areas, overflow, side, sigma, block);
+        fps::filtered_faces_block(first, rows, normals, areas, overflow, side, sigma, block, true);
         for(std::size_t l = 0; l < fps::statistics_lanes; ++l)
         {
           const fps::Filtered_face one =
-            fps::filtered_face(first + l, rows.row(first + l), normals, areas, overflow, side, sigma);
+            fps::filtered_face(first + l, rows.row(first + l), normals, areas, overflow, side, sigma, true);
           EXPECT_TRUE(same_bits(block[l].target, one.target)) << first + l;
           EXPECT_TRUE(same_bits(block[l].measure, one.measure)) << first + l;
           EXPECT_EQ(block[l].folded, one.folded) << first + l;

@@ -119,7 +119,6 @@ struct Lane_sums
 {
   Block sx, sy, sz, total_area; // eqs. 2-3
   Block best, nearest_slot;     // eq. 9: the least squared distance so far, at which slot (-1: T)
-  Block worst, farthest_slot;   // the greatest, for spans_a_thin_sheet() (-1: no usable neighbour)
   Block count;                  // usable neighbours
   Block distance[width];        // eq. 8, +inf past the usable ones (sorted by median_deviations())
   Block slot_distance[width];   // the same, slot by slot, for the near mean (+inf: unusable)
@@ -179,8 +178,6 @@ Lane_sums<width> walk_neighborhoods(std::size_t first, const Block_faces& b, con
   sums.total_area = b.area;
   sums.best = broadcast((std::numeric_limits<double>::max)());
   sums.nearest_slot = broadcast(-1.0);
-  sums.worst = broadcast(-1.0);
-  sums.farthest_slot = broadcast(-1.0);
   sums.count = Block{};
   for(std::size_t k = 0; k < b.longest; ++k)
   {
@@ -195,9 +192,6 @@ Lane_sums<width> walk_neighborhoods(std::size_t first, const Block_faces& b, con
     const Block_mask closer = g.usable & (d < sums.best);
     sums.best = closer ? d : sums.best;
     sums.nearest_slot = closer ? broadcast(double(k)) : sums.nearest_slot;
-    const Block_mask farther = g.usable & (d > sums.worst);
-    sums.worst = farther ? d : sums.worst;
-    sums.farthest_slot = farther ? broadcast(double(k)) : sums.farthest_slot;
     sums.distance[k] = g.usable ? square_root(d) : infinity;
     sums.slot_distance[k] = sums.distance[k];
     sums.slot_x[k] = g.x, sums.slot_y[k] = g.y, sums.slot_z[k] = g.z, sums.slot_area[k] = g.area;
@@ -263,17 +257,29 @@ Near_sums near_mean_sums(const Block_faces& b, const Lane_sums<width>& sums)
 }
 
 // spans_a_thin_sheet() lane by lane, from the slots the walk gathered: the normal of each
-// lane's farthest slot against every usable slot's (an unusable slot's distance is
-// +inf). A lane without a usable neighbour has no farthest slot and spans none.
+// lane's first slot of the largest distance against every usable slot's (an unusable
+// slot's distance is +inf, past every usable one). A lane without a usable neighbour
+// has no farthest slot and spans none. After median_deviations() sorted the distances,
+// whose largest tells the blocks with no lane beyond thin_sheet_least_farthest_distance,
+// which span none.
 template <std::size_t width>
 Block_mask spans_a_thin_sheet(const Lane_sums<width>& sums, std::size_t longest)
 {
+  bool any_far = false;
+  for(std::size_t l = 0; l < statistics_lanes; ++l)
+  {
+    const std::size_t count = std::size_t(sums.count[l]);
+    any_far = any_far || (count > 0 && sums.distance[count - 1][l] > thin_sheet_least_farthest_distance);
+  }
+  if(!any_far)
+    return Block{} != Block{};
   const Block infinity = broadcast(std::numeric_limits<double>::infinity());
-  Block fx{}, fy{}, fz{};
+  Block worst = broadcast(-1.0), fx{}, fy{}, fz{};
   for(std::size_t k = 0; k < longest; ++k)
   {
-    const Block_mask at = sums.farthest_slot == broadcast(double(k));
-    fx = at ? sums.slot_x[k] : fx, fy = at ? sums.slot_y[k] : fy, fz = at ? sums.slot_z[k] : fz;
+    const Block_mask farther = (sums.slot_distance[k] != infinity) & (sums.slot_distance[k] > worst);
+    worst = farther ? sums.slot_distance[k] : worst;
+    fx = farther ? sums.slot_x[k] : fx, fy = farther ? sums.slot_y[k] : fy, fz = farther ? sums.slot_z[k] : fz;
   }
   Block_mask spans = Block{} != Block{};
   for(std::size_t k = 0; k < longest; ++k)
@@ -335,13 +341,13 @@ Lane_vectors feature_side_normals(std::size_t first, const Block_faces& b, const
 }
 
 // Step 4, the blend: filtered_face() of every lane, from m(T) (eqs. 2-3), the feature
-// side, s(T) (eq. 8), the fold flag and the thin-sheet flag, with eq. 11's weight by
-// std::exp lane by lane; a degenerate face gets a zero target, a zero measure and no flag.
+// side, s(T) (eq. 8), the fold flag and the thin-sheet flag `sheet`, with eq. 11's
+// weight by std::exp lane by lane; a degenerate face gets a zero target, a zero measure
+// and no flag.
 template <std::size_t width>
 void write_filtered_faces(const Block_faces& b, const Lane_sums<width>& sums, Block deviation,
-                          const Lane_vectors& side, double sigma, Filtered_face* out)
+                          const Lane_vectors& side, double sigma, Block_mask sheet, Filtered_face* out)
 {
-  const Block_mask sheet = spans_a_thin_sheet(sums, b.longest);
   const Block zero{}, one = broadcast(1.0);
   const Lane_vectors n{b.nx, b.ny, b.nz};
   const Block_mask degenerate = is_zero(n);
@@ -370,42 +376,46 @@ void write_filtered_faces(const Block_faces& b, const Lane_sums<width>& sums, Bl
 
 template <std::size_t width>
 void filtered_block(std::size_t first, const Compressed_rows& neighbors, const std::vector<Vec3>& normals,
-                    const std::vector<double>& areas, Feature_side side, double sigma, Filtered_face* out)
+                    const std::vector<double>& areas, Feature_side side, double sigma, bool thin_sheets,
+                    Filtered_face* out)
 {
   const Block_faces b = load_block(first, neighbors, normals, areas);
   Lane_sums<width> sums = walk_neighborhoods<width>(first, b, normals, areas);
   const Block deviation = median_deviations(sums, b.longest);
+  const Block_mask sheet = thin_sheets ? spans_a_thin_sheet(sums, b.longest) : Block{} != Block{};
   if(side == Feature_side::NEAR_MEAN)
   {
     const Near_sums near = near_mean_sums(b, sums);
-    write_filtered_faces(b, sums, deviation, feature_side_normals(first, b, sums, &near, normals), sigma, out);
+    write_filtered_faces(b, sums, deviation, feature_side_normals(first, b, sums, &near, normals), sigma, sheet,
+                         out);
   }
   else
-    write_filtered_faces(b, sums, deviation, feature_side_normals(first, b, sums, nullptr, normals), sigma, out);
+    write_filtered_faces(b, sums, deviation, feature_side_normals(first, b, sums, nullptr, normals), sigma, sheet,
+                         out);
 }
 
 #pragma GCC diagnostic pop
 #endif // CGAL_FPS_HAS_BLOCK_STATISTICS
 
-// filtered_face() of faces first .. first + statistics_lanes - 1 with `sigma`, the same
-// bit for bit, into out[0 .. statistics_lanes - 1]. A neighbourhood of more than
-// max_network_input faces sends the block through filtered_face(), with `overflow` as
-// its scratch.
+// filtered_face() of faces first .. first + statistics_lanes - 1 with `sigma` (and
+// `thin_sheets`), the same bit for bit, into out[0 .. statistics_lanes - 1]. A
+// neighbourhood of more than max_network_input faces sends the block through
+// filtered_face(), with `overflow` as its scratch.
 inline void filtered_faces_block(std::size_t first, const Compressed_rows& neighbors, const std::vector<Vec3>& normals,
                                  const std::vector<double>& areas, std::vector<double>& overflow, Feature_side side,
-                                 double sigma, Filtered_face* out)
+                                 double sigma, Filtered_face* out, bool thin_sheets = false)
 {
 #if defined(CGAL_FPS_HAS_BLOCK_STATISTICS)
   std::size_t longest = 0;
   for(std::size_t l = 0; l < statistics_lanes; ++l)
     longest = (std::max)(longest, neighbors.row(first + l).size());
   if(longest <= 16)
-    return filtered_block<16>(first, neighbors, normals, areas, side, sigma, out);
+    return filtered_block<16>(first, neighbors, normals, areas, side, sigma, thin_sheets, out);
   if(longest <= max_network_input)
-    return filtered_block<max_network_input>(first, neighbors, normals, areas, side, sigma, out);
+    return filtered_block<max_network_input>(first, neighbors, normals, areas, side, sigma, thin_sheets, out);
 #endif
   for(std::size_t l = 0; l < statistics_lanes; ++l)
-    out[l] = filtered_face(first + l, neighbors.row(first + l), normals, areas, overflow, side, sigma);
+    out[l] = filtered_face(first + l, neighbors.row(first + l), normals, areas, overflow, side, sigma, thin_sheets);
 }
 
 } // namespace Feature_preserving_smoothing

@@ -167,11 +167,12 @@ inline void feature_weighted_normals(std::size_t first_block, std::size_t last_b
     const std::size_t first = b * statistics_lanes;
     const std::size_t block = (std::min)(statistics_lanes, faces - first);
     if(block == statistics_lanes)
-      filtered_faces_block(first, neighbors, geometry.normals, geometry.areas, overflow, side, sigma, filtered);
+      filtered_faces_block(first, neighbors, geometry.normals, geometry.areas, overflow, side, sigma, filtered,
+                           sheets != nullptr);
     else
       for(std::size_t l = 0; l < block; ++l)
         filtered[l] = filtered_face(first + l, neighbors.row(first + l), geometry.normals, geometry.areas, overflow,
-                                    side, sigma);
+                                    side, sigma, sheets != nullptr);
     for(std::size_t l = 0; l < block; ++l)
     {
       if(measures)

@@ -189,7 +189,7 @@ struct Face_statistics
   Vec3 nearest; // eq. 9's nearest normal e(T); with the near mean, that mean (e(T) if it vanishes)
   double measure = 0;
   bool folded = false;       // is_folded_against(): fold untangling, step 1
-  bool across_sheet = false; // spans_a_thin_sheet(): the residual correlation leaves it out
+  bool across_sheet = false; // spans_a_thin_sheet(), when asked: the residual correlation leaves it out
 };
 
 // Which normal the feature side of eq. 10 takes.
@@ -214,13 +214,34 @@ inline bool is_folded_against(const Vec3& n, double area, const Vec3& sum)
 // (doc/algorithm.md, "Thin sheets in the residual correlation").
 constexpr double thin_sheet_dot = -0.7;
 
+// Two normals with a dot product below thin_sheet_dot are more than 134.4 degrees apart,
+// so the farthest of them from a third is more than 67.2 degrees from it, at a distance
+// above 2 sin(33.6 degrees) = 1.107: a neighbourhood whose normals all lie within this
+// distance of T's spans no sheet, and the test is skipped (the same flags).
+constexpr double thin_sheet_least_farthest_distance = 1.09;
+
 // Whether the neighbourhood N(T) of face T spans a thin sheet: the usable normal of N(T)
-// farthest from T's own, `farthest`, and another usable normal of N(T) have a dot
+// farthest from T's own (the first of the largest `distances`, eq. 8's, which are those
+// of the `usable` neighbours in row order) and another usable normal of N(T) have a dot
 // product below thin_sheet_dot (the pairs with the farthest one only: a face beside a
 // sheet's rim has the other side's faces for its farthest, a face across the rim one
 // side's, and either meets the other side's).
-inline bool spans_a_thin_sheet(const Vec3& farthest, Index_row neighbors, const std::vector<Vec3>& normals)
+inline bool spans_a_thin_sheet(Index_row neighbors, const std::vector<Vec3>& normals, const double* distances,
+                               std::size_t usable)
 {
+  if(usable == 0 || !(*std::max_element(distances, distances + usable) > thin_sheet_least_farthest_distance))
+    return false;
+  double worst = -1.0;
+  Vec3 farthest;
+  std::size_t k = 0;
+  for(Index j : neighbors)
+  {
+    if(is_zero(normals[j]))
+      continue;
+    const bool farther = distances[k++] > worst;
+    worst = farther ? distances[k - 1] : worst;
+    farthest = farther ? normals[j] : farthest;
+  }
   bool spans = false;
   for(Index j : neighbors)
     spans = spans || (!is_zero(normals[j]) && dot(farthest, normals[j]) < thin_sheet_dot);
@@ -229,7 +250,7 @@ inline bool spans_a_thin_sheet(const Vec3& farthest, Index_row neighbors, const 
 
 inline Face_statistics face_statistics(std::size_t i, Index_row neighbors, const std::vector<Vec3>& normals,
                                        const std::vector<double>& areas, std::vector<double>& overflow,
-                                       Feature_side side = Feature_side::NEAREST_NORMAL)
+                                       Feature_side side = Feature_side::NEAREST_NORMAL, bool thin_sheets = false)
 {
   const Vec3& ni = normals[i];
   Face_statistics result;
@@ -239,8 +260,8 @@ inline Face_statistics face_statistics(std::size_t i, Index_row neighbors, const
   double* distances = distance_buffer(neighbors.size(), local, overflow);
   Vec3 sum = areas[i] * ni;
   double total_area = areas[i];
-  double best = (std::numeric_limits<double>::max)(), worst = -1.0;
-  std::size_t nearest = i, farthest = i, n = 0;
+  double best = (std::numeric_limits<double>::max)();
+  std::size_t nearest = i, n = 0;
   for(Index j : neighbors)
   {
     const Vec3& nj = normals[j];
@@ -252,13 +273,12 @@ inline Face_statistics face_statistics(std::size_t i, Index_row neighbors, const
     const bool closer = d < best; // without a branch, as in nearest_normal()
     best = closer ? d : best;
     nearest = closer ? j : nearest;
-    const bool farther = d > worst;
-    worst = farther ? d : worst;
-    farthest = farther ? j : farthest;
     distances[n++] = d;
   }
   for(std::size_t k = 0; k < n; ++k) // apart, so that the square roots vectorise
     distances[k] = std::sqrt(distances[k]);
+  // before the median sorts the distances
+  result.across_sheet = thin_sheets && spans_a_thin_sheet(neighbors, normals, distances, n);
   const Vec3 m = normalized_or_zero(sum, min_normal_length * total_area);
   result.mean = is_zero(m) ? ni : m;
   result.nearest = normals[nearest];
@@ -269,7 +289,6 @@ inline Face_statistics face_statistics(std::size_t i, Index_row neighbors, const
     result.nearest = is_zero(near) ? result.nearest : near;
   }
   result.folded = is_folded_against(ni, areas[i], sum);
-  result.across_sheet = n > 0 && spans_a_thin_sheet(normals[farthest], neighbors, normals);
   return result;
 }
 
@@ -296,7 +315,8 @@ inline Vec3 feature_weighted_normal(const Vec3& mean, const Vec3& nearest, doubl
 }
 
 // What one feature-weighted pass gives face i: its filtered normal (eqs. 10-11, the
-// feature side by `side`), its feature measure s (eq. 8) and its fold flag.
+// feature side by `side`), its feature measure s (eq. 8), its fold flag and, with
+// `thin_sheets`, its thin-sheet flag (spans_a_thin_sheet()).
 struct Filtered_face
 {
   Vec3 target;
@@ -307,9 +327,9 @@ struct Filtered_face
 
 inline Filtered_face filtered_face(std::size_t i, Index_row neighbors, const std::vector<Vec3>& normals,
                                    const std::vector<double>& areas, std::vector<double>& overflow, Feature_side side,
-                                   double sigma)
+                                   double sigma, bool thin_sheets = false)
 {
-  const Face_statistics statistics = face_statistics(i, neighbors, normals, areas, overflow, side);
+  const Face_statistics statistics = face_statistics(i, neighbors, normals, areas, overflow, side, thin_sheets);
   return {feature_weighted_normal(statistics.mean, statistics.nearest, statistics.measure, sigma),
           statistics.measure, statistics.folded, statistics.across_sheet};
 }

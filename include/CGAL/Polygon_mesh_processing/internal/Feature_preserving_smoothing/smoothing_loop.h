@@ -256,26 +256,21 @@ double residual_correlation(const std::vector<Triangle>& triangles, const std::v
 }
 
 // Thin sheets in the residual correlation (doc/algorithm.md, "Thin sheets in the
-// residual correlation"): marks in `marked` the vertices of the faces `sheet_faces`
-// flags (spans_a_thin_sheet()), so that residual_correlation() leaves out every face
-// whose neighbourhood holds such a face. False, with nothing marked, when no face is
-// flagged.
-template <typename ConcurrencyTag>
-bool thin_sheet_vertices(const Compressed_rows& vertex_faces, const std::vector<unsigned char>& sheet_faces,
-                         std::vector<unsigned char>& marked)
+// residual correlation"): marks in `marked` (one per vertex of the `number_of_vertices`)
+// the corners of the faces `sheet_faces` flags (spans_a_thin_sheet()), so that
+// residual_correlation() leaves out every face whose neighbourhood holds such a face.
+// False, with nothing marked, when no face is flagged. Sequential: the flagged faces are
+// few, and the scan for them is one pass over a byte per face.
+inline bool thin_sheet_vertices(const std::vector<Triangle>& triangles, const std::vector<unsigned char>& sheet_faces,
+                                std::size_t number_of_vertices, std::vector<unsigned char>& marked)
 {
   if(std::find(sheet_faces.begin(), sheet_faces.end(), 1) == sheet_faces.end())
     return false;
-  marked.resize(vertex_faces.number_of_rows());
-  parallel_for<ConcurrencyTag>(marked.size(), [&](std::size_t first, std::size_t last) {
-    for(std::size_t v = first; v < last; ++v)
-    {
-      bool by_a_sheet = false;
-      for(Index t : vertex_faces.row(v))
-        by_a_sheet = by_a_sheet || sheet_faces[t] != 0;
-      marked[v] = by_a_sheet ? 1 : 0;
-    }
-  });
+  marked.assign(number_of_vertices, 0);
+  for(std::size_t t = 0; t < triangles.size(); ++t)
+    if(sheet_faces[t])
+      for(Index v : triangles[t])
+        marked[v] = 1;
   return true;
 }
 
@@ -544,8 +539,8 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
     }
     if(correlation_stop)
     {
-      const bool by_sheets =
-        leave_out_sheets && thin_sheet_vertices<ConcurrencyTag>(wm.vertex_faces, buffers.sheet_faces, buffers.sheet_vertices);
+      const bool by_sheets = leave_out_sheets && thin_sheet_vertices(wm.triangles, buffers.sheet_faces,
+                                                                     wm.positions.size(), buffers.sheet_vertices);
       outcome.residual_correlation = residual_correlation<ConcurrencyTag>(
         wm.triangles, wm.positions, anchors, buffers.untangling_moves, buffers.targets,
         by_sheets ? &buffers.sheet_vertices : nullptr);
