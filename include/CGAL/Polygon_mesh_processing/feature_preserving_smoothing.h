@@ -229,8 +229,9 @@ namespace Polygon_mesh_processing {
 ///                           facets), every face counts, as without it}
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{`true`}
-///     \cgalParamExtra{the feature-weighted pass flags the faces as it walks the neighbourhoods; one pass
-///                     over the vertices marks theirs}
+///     \cgalParamExtra{the first feature-weighted pass of each iteration flags the faces as it walks the
+///                     neighbourhoods (skipped where no normal lies more than 67 degrees from the
+///                     face's); the flagged faces mark their corners; a byte per face and per vertex}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{count_untangling_in_bounds}
 ///     \cgalParamDescription{whether both displacement bounds count the fold untangling's moves. By default

@@ -229,19 +229,17 @@ constexpr double thin_sheet_least_farthest_distance = 1.09;
 inline bool spans_a_thin_sheet(Index_row neighbors, const std::vector<Vec3>& normals, const double* distances,
                                std::size_t usable)
 {
-  if(usable == 0 || !(*std::max_element(distances, distances + usable) > thin_sheet_least_farthest_distance))
+  const double* largest = std::max_element(distances, distances + usable); // the first of the largest
+  if(usable == 0 || !(*largest > thin_sheet_least_farthest_distance))
     return false;
-  double worst = -1.0;
   Vec3 farthest;
-  std::size_t k = 0;
+  std::size_t rank = std::size_t(largest - distances); // among the usable neighbours
   for(Index j : neighbors)
-  {
-    if(is_zero(normals[j]))
-      continue;
-    const bool farther = distances[k++] > worst;
-    worst = farther ? distances[k - 1] : worst;
-    farthest = farther ? normals[j] : farthest;
-  }
+    if(!is_zero(normals[j]) && rank-- == 0)
+    {
+      farthest = normals[j];
+      break;
+    }
   bool spans = false;
   for(Index j : neighbors)
     spans = spans || (!is_zero(normals[j]) && dot(farthest, normals[j]) < thin_sheet_dot);

@@ -264,14 +264,18 @@ double residual_correlation(const std::vector<Triangle>& triangles, const std::v
 inline bool thin_sheet_vertices(const std::vector<Triangle>& triangles, const std::vector<unsigned char>& sheet_faces,
                                 std::size_t number_of_vertices, std::vector<unsigned char>& marked)
 {
-  if(std::find(sheet_faces.begin(), sheet_faces.end(), 1) == sheet_faces.end())
-    return false;
-  marked.assign(number_of_vertices, 0);
+  bool any = false;
   for(std::size_t t = 0; t < triangles.size(); ++t)
-    if(sheet_faces[t])
-      for(Index v : triangles[t])
-        marked[v] = 1;
-  return true;
+  {
+    if(!sheet_faces[t])
+      continue;
+    if(!any)
+      marked.assign(number_of_vertices, 0);
+    any = true;
+    for(Index v : triangles[t])
+      marked[v] = 1;
+  }
+  return any;
 }
 
 // Steps 1-4 of section 3, `normal_passes` times: each pass filters the normals the one
