@@ -117,6 +117,9 @@ METHODS = {
                                     fpsmooth_args("--no-correlation-stop"), None),
     "default_correlation_over_thin_sheets": ("the default with the residual correlation over the faces by thin "
                                              "sheets too", fpsmooth_args("--correlation-over-thin-sheets"), None),
+    "default_no_curvature_flow": ("the default without its curvature-flow fallback (where the loops took every "
+                                  "move back, or their result reads as a mesh too coarse for its creases)",
+                                  fpsmooth_args("--no-curvature-flow"), None),
     "default_no_bound_raise": ("the default without its white-residual bound raise",
                                fpsmooth_args("--no-bound-raise"), None),
     "default_no_curved_rerun": ("the default without its curved-surface rerun",

@@ -163,7 +163,8 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
                            std::optional<bool> rerun_at_iteration_limit,
                            std::optional<bool> rms_along_normals, std::optional<bool> near_mean,
                            std::optional<bool> tangential_along_features, std::optional<bool> bound_raise,
-                           std::optional<bool> thin_sheets_out_of_correlation)
+                           std::optional<bool> thin_sheets_out_of_correlation,
+                           std::optional<bool> curvature_flow)
 {
   Mesh mesh = checked_mesh(v, f);
   fpsmooth::Smoothing_request a;
@@ -202,6 +203,7 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
   a.tangential_along_features = tangential_along_features;
   a.white_residual_bound_raise = bound_raise;
   a.correlation_leaves_out_thin_sheets = thin_sheets_out_of_correlation;
+  a.curvature_flow_fallback = curvature_flow;
   if(filter)
   {
     const auto named = fpsmooth::filter_names().find(*filter);
@@ -291,7 +293,8 @@ PYBIND11_MODULE(_fpsmooth, m)
         py::arg("low_pass") = py::none(), py::arg("rerun_at_iteration_limit") = py::none(),
         py::arg("rms_along_normals") = py::none(),
         py::arg("near_mean") = py::none(), py::arg("tangential_along_features") = py::none(),
-        py::arg("bound_raise") = py::none(), py::arg("thin_sheets_out_of_correlation") = py::none());
+        py::arg("bound_raise") = py::none(), py::arg("thin_sheets_out_of_correlation") = py::none(),
+        py::arg("curvature_flow") = py::none());
   m.def("feature_measure", &feature_measure, py::arg("V"), py::arg("F"));
   m.def("add_noise", &add_noise, py::arg("V"), py::arg("F"), py::arg("level"), py::arg("seed") = 1,
         py::arg("direction") = "normal");

@@ -210,6 +210,9 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
       std::cerr << ", " << result.folded_faces << " folded faces untangled";
     if(result.iterations > 0 && !result.moved_vertices())
       std::cerr << ", every move taken back (what the estimate read is the surface's own shape)";
+    if(result.curvature_flow_steps > 0)
+      std::cerr << ", every move of the loops taken back, then " << result.curvature_flow_steps
+                << " steps of the curvature-flow fallback";
     if(result.noise_level > 0 || (result.iterations == 0 && o.iterations > 0))
     {
       std::cerr << " (estimated noise level " << std::setprecision(6) << result.noise_level;
@@ -357,7 +360,7 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     bool in_place = false, triangulate = false, unbounded = false, rms_unbounded = false, count_untangling = false,
          no_correlation_stop = false, no_low_pass = false, no_rerun_at_iteration_limit = false,
          rms_as_distances = false, nearest_normal = false, no_bound_raise = false,
-         correlation_over_thin_sheets = false, tangential_along_features = false;
+         correlation_over_thin_sheets = false, tangential_along_features = false, no_curvature_flow = false;
   };
   auto a = std::make_shared<Arguments>();
   Smooth_options& so = a->options;
@@ -417,6 +420,11 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
                    "the residual correlation counts the faces by thin sheets too (by default it leaves out every "
                    "face beside one whose neighbourhood holds normals more than 134 degrees apart, the two sides "
                    "of a part thinner than it, while those are at most half of the faces)");
+  smooth->add_flag("--no-curvature-flow", a->no_curvature_flow,
+                   "where the loops take every move back from an input the estimate reads noise on, return it "
+                   "as it was (by default the curvature-flow fallback then runs an implicit mean curvature flow "
+                   "until the vertices moved by the estimated noise level, unless its first step's residual is "
+                   "not white)");
   smooth->add_flag("--tangential-along-features", a->tangential_along_features,
                    "the tangential smoothing keeps to the features: a vertex beside a crease moves along it "
                    "rather than across it, a corner hardly moves (by default it moves anywhere orthogonal to the "
@@ -508,6 +516,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
       a->options.request.white_residual_bound_raise = false;
     if(a->correlation_over_thin_sheets)
       a->options.request.correlation_leaves_out_thin_sheets = false;
+    if(a->no_curvature_flow)
+      a->options.request.curvature_flow_fallback = false;
     if(a->tangential_along_features)
       a->options.request.tangential_along_features = true;
     if(!a->encoding.empty())

@@ -1182,6 +1182,78 @@ struct Flat_grid_residuals
   {}
 };
 
+TEST(CurvatureFlow, CornerCotangentKnownAnswers)
+{
+  EXPECT_NEAR(fps::corner_cotangent({1, 0, 0}, {0, 2, 0}), 0.0, 1e-15);
+  EXPECT_NEAR(fps::corner_cotangent({1, 0, 0}, {1, 1, 0}), 1.0, 1e-15);
+  EXPECT_NEAR(fps::corner_cotangent({1, 0, 0}, {0.5, std::sqrt(3.0) / 2, 0}), 1 / std::sqrt(3.0), 1e-15);
+  EXPECT_NEAR(fps::corner_cotangent({0, 0, 3}, {-1, 0, 1}), 1.0, 1e-15);
+  EXPECT_NEAR(fps::corner_cotangent({1, 0, 0}, {-1, 1, 0}), -1.0, 1e-15); // 135 degrees
+  // a degenerate corner weighs with the cap, not a division by its zero area
+  EXPECT_EQ(fps::corner_cotangent({1, 0, 0}, {2, 0, 0}), fps::curvature_flow_largest_cotangent);
+  EXPECT_EQ(fps::corner_cotangent({1, 0, 0}, {-2, 0, 0}), -fps::curvature_flow_largest_cotangent);
+  EXPECT_EQ(fps::corner_cotangent({0, 0, 0}, {1, 0, 0}), 0.0); // a zero-length edge
+}
+
+TEST(CurvatureFlow, FlowStepKnownAnswersOnAGrid)
+{
+  const int n = 8;
+  const Flat_soup flat(grid(n));
+  const std::size_t vertices = flat.positions.size(), middle = std::size_t(n / 2 * (n + 1) + n / 2);
+  const fps::Compressed_rows vertex_faces = fps::incident_faces(flat.triangles, vertices);
+  std::vector<unsigned char> held(vertices, 0);
+  for(std::size_t v = 0; v < vertices; ++v)
+    held[v] = v % (n + 1) == 0 || v % (n + 1) == std::size_t(n) || v <= std::size_t(n) || v >= vertices - n - 1;
+  std::vector<fps::Vec3> next;
+  // a plane is a fixed point: the cotangent Laplacian has linear precision
+  ASSERT_TRUE(fps::curvature_flow_step(flat.triangles, vertex_faces, flat.positions, held, 1e-3, next));
+  for(std::size_t v = 0; v < vertices; ++v)
+    EXPECT_NEAR(fps::length(next[v] - flat.positions[v]), 0.0, 1e-12) << v;
+  // one vertex raised: the step takes it down and its neighbours up, the border stays,
+  // the positions solve (M + dt K) p' = M p, and a longer step goes farther
+  std::vector<fps::Vec3> bump = flat.positions;
+  bump[middle].z = 0.1;
+  const double dt = 1e-3;
+  ASSERT_TRUE(fps::curvature_flow_step(flat.triangles, vertex_faces, bump, held, dt, next));
+  EXPECT_LT(next[middle].z, 0.1);
+  EXPECT_GT(next[middle].z, 0.0);
+  EXPECT_GT(next[middle + 1].z, 0.0);
+  EXPECT_GT(next[middle + n + 1].z, 0.0);
+  for(std::size_t v = 0; v < vertices; ++v)
+  {
+    if(held[v])
+    {
+      EXPECT_EQ(next[v].z, 0.0) << v;
+    }
+  }
+  const fps::Flow_system system = fps::flow_system(flat.triangles, vertex_faces, bump, held, dt);
+  for(std::size_t v = 0; v < vertices; ++v)
+  {
+    double row = system.diagonal[v] * next[v].z;
+    for(std::size_t e = system.offsets[v]; e < system.offsets[v + 1]; ++e)
+      row += system.values[e] * next[system.columns[e]].z;
+    EXPECT_NEAR(row, system.rhs[v].z, 1e-12) << v;
+  }
+  std::vector<fps::Vec3> farther;
+  ASSERT_TRUE(fps::curvature_flow_step(flat.triangles, vertex_faces, bump, held, 4 * dt, farther));
+  EXPECT_LT(farther[middle].z, next[middle].z);
+}
+
+TEST(CurvatureFlow, FlowStepKeepsDegenerateAndIsolatedVerticesFinite)
+{
+  Flat_soup flat(grid(4));
+  const std::size_t vertices = flat.positions.size();
+  flat.positions[6] = flat.positions[7]; // two corners of faces merged: zero-area faces
+  flat.positions.push_back({5, 5, 5});   // a vertex on no face
+  const fps::Compressed_rows vertex_faces = fps::incident_faces(flat.triangles, vertices + 1);
+  std::vector<unsigned char> held(vertices + 1, 0);
+  std::vector<fps::Vec3> next;
+  ASSERT_TRUE(fps::curvature_flow_step(flat.triangles, vertex_faces, flat.positions, held, 1e-2, next));
+  for(const fps::Vec3& p : next)
+    EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
+  EXPECT_EQ(fps::length(next[vertices] - flat.positions[vertices]), 0.0); // no area: kept
+}
+
 TEST(ResidualCorrelationStop, KnownAnswersOnAFlatGrid)
 {
   const int n = 64; // 8192 faces: two blocks of the sums

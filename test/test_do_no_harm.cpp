@@ -340,6 +340,62 @@ TEST(ThinSheetsInTheResidualCorrelation, LeavesMeshesWithFewOrMostlyThinSheetsAs
   }
 }
 
+TEST(CurvatureFlowFallback, SmoothsANoisyThinTriangleMeshWhoseMovesWereTakenBack)
+{
+  // joint at 0.1: every move of the loops is taken back; the flow moves the vertices by
+  // the estimated noise level along their normals, never farther than the vertex bound
+  const auto [clean, noisy] = data_mesh_and_noisy_copy("joint.off", 0.1, fpsmooth::Noise_direction::NORMAL);
+  fpsmooth::Mesh flowed = noisy, taken_back = noisy;
+  const auto result = PMP::feature_preserving_smoothing(flowed);
+  const auto without = PMP::feature_preserving_smoothing(taken_back, dp::curvature_flow_fallback(false));
+  EXPECT_FALSE(without.moved_vertices());
+  EXPECT_EQ(largest_move(noisy, taken_back), 0.0);
+  EXPECT_GT(result.curvature_flow_steps, 0u);
+  EXPECT_TRUE(result.moved_vertices());
+  EXPECT_LE(largest_move(noisy, flowed), result.displacement_bound * (1 + 1e-12));
+  const double error = fpsmooth::compare_meshes(clean, flowed).mean_normal_angle_degrees;
+  const double error_without = fpsmooth::compare_meshes(clean, taken_back).mean_normal_angle_degrees;
+  EXPECT_LT(error, 0.6 * error_without) << error << " against " << error_without;
+}
+
+TEST(CurvatureFlowFallback, ReplacesTheResultOfAMeshTooCoarseForItsCreases)
+{
+  // part at 0.3, seed 2: the loops' result moved, but its feature tail ratio is below 3
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/part.off");
+  const fpsmooth::Mesh noisy =
+    with_noise(clean, 0.3, fpsmooth::mean_edge_length(clean), 2, fpsmooth::Noise_direction::NORMAL);
+  fpsmooth::Mesh flowed = noisy, looped = noisy;
+  const auto result = PMP::feature_preserving_smoothing(flowed);
+  const auto without = PMP::feature_preserving_smoothing(looped, dp::curvature_flow_fallback(false));
+  ASSERT_TRUE(without.moved_vertices());
+  EXPECT_GT(result.curvature_flow_steps, 0u);
+  EXPECT_GT(result.feature_tail_ratio, 0.0);
+  EXPECT_LT(result.feature_tail_ratio, 3.0);
+  const double error = fpsmooth::compare_meshes(clean, flowed).mean_normal_angle_degrees;
+  const double error_without = fpsmooth::compare_meshes(clean, looped).mean_normal_angle_degrees;
+  EXPECT_LT(error, 0.8 * error_without) << error << " against " << error_without;
+}
+
+TEST(CurvatureFlowFallback, LeavesCleanAndWellSmoothedMeshesAsTheyWere)
+{
+  // clean elephant: every move is taken back, and the flow's first step takes away the
+  // surface's curvature, not white noise; noisy fandisk: the loops' result has crisp creases
+  const fpsmooth::Mesh elephant = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");
+  const auto [clean_fandisk, noisy_fandisk] =
+    data_mesh_and_noisy_copy("fandisk.off", 0.2, fpsmooth::Noise_direction::NORMAL);
+  for(const fpsmooth::Mesh* input : {&elephant, &noisy_fandisk})
+  {
+    fpsmooth::Mesh with = *input, without = *input;
+    const auto result = PMP::feature_preserving_smoothing(with, dp::number_of_iterations(10));
+    PMP::feature_preserving_smoothing(without, dp::number_of_iterations(10).curvature_flow_fallback(false));
+    EXPECT_EQ(result.curvature_flow_steps, 0u);
+    EXPECT_EQ(positions(with), positions(without));
+  }
+  fpsmooth::Mesh mesh = elephant;
+  EXPECT_FALSE(PMP::feature_preserving_smoothing(mesh).moved_vertices());
+  EXPECT_EQ(largest_move(elephant, mesh), 0.0);
+}
+
 TEST(CurvedSurfaceRerun, RerunsACurvedMeshAtTwiceTheSigma)
 {
   const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");

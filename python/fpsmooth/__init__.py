@@ -24,7 +24,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
            untangle=None, noise_corrections=None, surface_reading=None, count_untangling_in_bounds=None,
            correlation_stop=None, curved_sigma_factor=None, low_pass=None, rerun_at_iteration_limit=None,
            rms_along_normals=None, near_mean=None, tangential_along_features=None, bound_raise=None,
-           thin_sheets_out_of_correlation=None):
+           thin_sheets_out_of_correlation=None, curvature_flow=None):
     """Smooth a triangle mesh, keeping its sharp edges and corners.
 
     Filters the face normals over 1-ring face neighbourhoods and moves the vertices to fit
@@ -118,6 +118,11 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
         the faces beside a part thinner than their neighbourhood (two of its normals more
         than 134 degrees apart), whose vertices the filter moves together, while those are
         at most half of the faces (default True)
+    curvature_flow : bool, whether the call runs the curvature-flow fallback where its loops
+        took every move back from an input it read noise on, or left a result too coarse for
+        its creases (feature tail ratio below 3): an implicit mean curvature flow from the
+        input until the vertices moved by the estimated noise level, unless its first step
+        takes away something other than white noise (default True)
 
     Returns
     -------
@@ -134,7 +139,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
                    rerun_at_iteration_limit=rerun_at_iteration_limit,
                    rms_along_normals=rms_along_normals, near_mean=near_mean,
                    tangential_along_features=tangential_along_features, bound_raise=bound_raise,
-                   thin_sheets_out_of_correlation=thin_sheets_out_of_correlation)
+                   thin_sheets_out_of_correlation=thin_sheets_out_of_correlation, curvature_flow=curvature_flow)
 
 
 def feature_measure(V, F):

@@ -107,6 +107,7 @@ def test_default_call_matches_the_tool_on_a_noisy_fandisk(noisy_fandisk):
     ({"tangential_along_features": True}, ["--tangential-along-features"]),
     ({"bound_raise": False}, ["--no-bound-raise"]),
     ({"thin_sheets_out_of_correlation": False}, ["--correlation-over-thin-sheets"]),
+    ({"curvature_flow": False}, ["--no-curvature-flow"]),
     ({"rms_displacement_bound": float("inf"), "iterations": 3}, ["--rms-unbounded", "--iterations", 3]),
     ({"filter": "bilateral", "spatial_sigma": 0.03, "range_sigma": 0.3, "iterations": 2},
      ["--filter", "bilateral", "--spatial-sigma", 0.03, "--range-sigma", 0.3, "--iterations", 2]),
@@ -116,6 +117,15 @@ def test_arguments_match_the_tool_options(noisy_fandisk, arguments, options):
     folder, noisy, v, f = noisy_fandisk
     expected = tool_smooth(folder, noisy, *options)
     assert np.abs(fpsmooth.smooth(v, f, **arguments) - expected).max() <= 1e-9 * diagonal(v)
+
+
+def test_curvature_flow_smooths_a_noisy_thin_triangle_mesh():
+    # joint at 0.1: every move of the loops is taken back; the fallback's flow is what moves
+    v, f = read_off(os.path.join(DATA, "joint.off"))
+    noisy = fpsmooth.add_noise(v, f, 0.1, seed=1)
+    assert np.array_equal(fpsmooth.smooth(noisy, f, curvature_flow=False), noisy)
+    error = fpsmooth.compare(v, fpsmooth.smooth(noisy, f), f)["mean_normal_angle_degrees"]
+    assert error < 0.6 * fpsmooth.compare(v, noisy, f)["mean_normal_angle_degrees"]
 
 
 def test_add_noise_matches_the_tool(tmp_path):

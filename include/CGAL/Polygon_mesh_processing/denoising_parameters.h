@@ -89,12 +89,16 @@ struct Feature_preserving_smoothing_result
   /// whether the residual correlation stop ended the loop of the near mean (`near_mean`) and the call
   /// ran again from the input with the nearest normal of eq. 9 (the other fields are that run's)
   bool nearest_normal_rerun = false;
+  /// the steps of the implicit mean curvature flow the call returned, having taken every move of its loops
+  /// back from an input it read noise on (`curvature_flow_fallback`; 0: no such flow)
+  unsigned int curvature_flow_steps = 0;
 
   /// \brief whether the call moved any vertex.
   /// \return `true` when an iteration ran and the root mean square bound let the vertices
-  /// move; `false` otherwise (a bound of 0, which the residual-noise correction leaves on a
-  /// clean coarse mesh, takes every move back), and then the positions stay bit for bit
-  bool moved_vertices() const { return iterations > 0 && rms_displacement_bound > 0; }
+  /// move, or the curvature-flow fallback moved them; `false` otherwise (a bound of 0,
+  /// which the residual-noise correction leaves on a clean coarse mesh, takes every move
+  /// back), and then the positions stay bit for bit
+  bool moved_vertices() const { return (iterations > 0 && rms_displacement_bound > 0) || curvature_flow_steps > 0; }
 };
 
 /// Tags of the package's own named parameters. They live here, not in
@@ -140,6 +144,8 @@ enum near_mean_t { near_mean /**< the tag's only value */ };
 enum white_residual_bound_raise_t { white_residual_bound_raise /**< the tag's only value */ };
 /// tag of the named parameter `correlation_leaves_out_thin_sheets`
 enum correlation_leaves_out_thin_sheets_t { correlation_leaves_out_thin_sheets /**< the tag's only value */ };
+/// tag of the named parameter `curvature_flow_fallback`
+enum curvature_flow_fallback_t { curvature_flow_fallback /**< the tag's only value */ };
 /// tag of the named parameter `displacement_bound`
 enum displacement_bound_t { displacement_bound /**< the tag's only value */ };
 /// tag of the named parameter `rms_displacement_bound`
@@ -182,6 +188,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
   X(CGAL::Polygon_mesh_processing::denoising_np::white_residual_bound_raise_t, white_residual_bound_raise) \
   X(CGAL::Polygon_mesh_processing::denoising_np::correlation_leaves_out_thin_sheets_t,   \
     correlation_leaves_out_thin_sheets)                                                  \
+  X(CGAL::Polygon_mesh_processing::denoising_np::curvature_flow_fallback_t, curvature_flow_fallback) \
   X(CGAL::Polygon_mesh_processing::denoising_np::face_feature_measure_map_t,             \
     face_feature_measure_map)
 
@@ -209,7 +216,8 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 /// `rms_displacement_bound()`, `count_untangling_in_bounds()`, `residual_noise_correction()`, `clean_surface_reading_factor()`,
 /// `residual_correlation_stop()`, `curved_surface_sigma_factor()`, `curved_surface_low_pass()`,
 /// `curved_surface_rerun_at_iteration_limit()`, `rms_bound_along_normals()`,
-/// `near_mean()`, `white_residual_bound_raise()`, `correlation_leaves_out_thin_sheets()` and
+/// `near_mean()`, `white_residual_bound_raise()`, `correlation_leaves_out_thin_sheets()`,
+/// `curvature_flow_fallback()` and
 /// `face_feature_measure_map()`, and CGAL's
 /// `number_of_iterations()`, `vertex_point_map()`, `geom_traits()`,
 /// `vertex_is_constrained_map()`, `edge_is_constrained_map()`, `face_index_map()`,

@@ -80,6 +80,10 @@ constexpr bool default_white_residual_bound_raise = true;
 // (doc/algorithm.md, "Thin sheets in the residual correlation").
 constexpr bool default_correlation_leaves_out_thin_sheets = true;
 
+// Whether the default call runs the curvature-flow fallback where its loops took every
+// move back (doc/algorithm.md, "The curvature-flow fallback").
+constexpr bool default_curvature_flow_fallback = true;
+
 // Whether the displacement bounds of the default call count the fold untangling's
 // moves (doc/algorithm.md, "Fold untangling": they are left out, up to the vertex bound).
 constexpr bool default_count_untangling_in_bounds = false;
@@ -134,6 +138,8 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
   settings.correlation_leaves_out_thin_sheets =
     parameter_or(get_parameter(np, denoising_np::correlation_leaves_out_thin_sheets),
                  default_correlation_leaves_out_thin_sheets);
+  settings.curvature_flow_fallback =
+    parameter_or(get_parameter(np, denoising_np::curvature_flow_fallback), default_curvature_flow_fallback);
   settings.tolerance = parameter_or(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
   settings.want_measures =
     !parameters::is_default_parameter<NamedParameters, denoising_np::face_feature_measure_map_t>::value;

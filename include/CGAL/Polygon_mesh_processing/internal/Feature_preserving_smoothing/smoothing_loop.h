@@ -9,6 +9,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/filter_pass.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/fold_untangling.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/guided_filter.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/curvature_flow.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/low_pass_filter.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/noise_estimate.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vertex_update.h>
@@ -52,6 +53,7 @@ struct Smoothing_settings
   bool near_mean = false;                   // the feature-weighted filter's feature side is the near mean
   bool white_residual_bound_raise = false;  // the automatic bounds grow once where the estimate read the noise low
   bool correlation_leaves_out_thin_sheets = false; // the residual correlation leaves out faces by thin sheets
+  bool curvature_flow_fallback = false;     // a curvature flow where the loops took every move back
   double tangential_feature_spread = 0;     // > 0: the tangential relaxation along the features
   double tolerance = 0;                     // relative to the mean edge length; 0: run every iteration
   bool want_measures = false;
@@ -714,15 +716,123 @@ run_with_curved_surface_rerun(Working_arrays& wm, const Compressed_rows& neighbo
   return rerun_curved_surface<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, anchors, outcome);
 }
 
-// The call: run_with_curved_surface_rerun(), after the near mean's loop (doc/algorithm.md,
-// "The near mean"): where the call may run again (may_run_again()) with the near mean,
-// its loop runs first. Where the residual correlation stop ended it, the call runs again
-// from the input with eq. 9's nearest normal, its curved-surface rerun as before; where
-// every iteration ran (with `curved_surface_rerun_at_iteration_limit`), the near mean's
-// result gets the curved-surface rerun; else it is the call's. The bounds measure the moves from `input_points` (by
-// local vertex, the points the positions were made of: positions[v] = input_points[v] -
-// origin) when given, else from a copy of the positions, taken before the loop when a
-// rerun may need it and by the loop when its bounds do.
+// The near mean's loop and what follows it (doc/algorithm.md, "The near mean"): where the
+// call may run again (may_run_again()) with the near mean, its loop runs first. Where the
+// residual correlation stop ended it, the call runs again from the input (`anchors`)
+// with eq. 9's nearest normal, its curved-surface rerun as before; where every iteration
+// ran (with `curved_surface_rerun_at_iteration_limit`), the near mean's result gets the
+// curved-surface rerun; else it is the call's. Without the near mean,
+// run_with_curved_surface_rerun().
+template <typename ConcurrencyTag>
+Feature_preserving_smoothing_result run_near_mean_first(Working_arrays& wm, const Compressed_rows& neighbors,
+                                                        const std::vector<unsigned char>& on_border,
+                                                        const Smoothing_settings& settings,
+                                                        std::vector<double>& measures, const Anchors* anchors)
+{
+  if(!(may_run_again(settings) && settings.near_mean))
+    return run_with_curved_surface_rerun<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, anchors);
+  const bool may_rerun = may_rerun_curved_surface(settings);
+  Loop_end end;
+  const Feature_preserving_smoothing_result near_mean_outcome =
+    run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, anchors, end);
+  if(end != Loop_end::CORRELATION_STOP)
+    return may_rerun && stopped_short_of_the_noise(end, settings.curved_surface_rerun_at_iteration_limit)
+             ? rerun_curved_surface<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, anchors,
+                                                    near_mean_outcome)
+             : near_mean_outcome;
+  wm.positions = anchors->positions(wm.positions.size());
+  Smoothing_settings nearest_normal = settings;
+  nearest_normal.near_mean = false;
+  Feature_preserving_smoothing_result outcome =
+    run_with_curved_surface_rerun<ConcurrencyTag>(wm, neighbors, on_border, nearest_normal, measures, anchors);
+  outcome.nearest_normal_rerun = true;
+  return outcome;
+}
+
+// The curvature-flow fallback (doc/algorithm.md, "The curvature-flow fallback"): its
+// first step is curvature_flow_first_step times the squared mean edge length long, each
+// next one curvature_flow_step_growth times longer, at most curvature_flow_most_steps.
+constexpr double curvature_flow_first_step = 1e-3;
+constexpr double curvature_flow_step_growth = 1.5;
+constexpr unsigned int curvature_flow_most_steps = 40;
+// What the first step takes away is noise only when it is white: above this residual
+// correlation it is the surface's own curvature (clean curved meshes read 0.5 to 0.9).
+constexpr double curvature_flow_most_first_correlation = 0.1;
+
+// The curvature-flow fallback, from the input positions (`anchors`) of a call that
+// estimated their noise level above 0 (`outcome`): the implicit mean curvature flow
+// (curvature_flow_step()), the border and fixed vertices held, stops at the first step
+// whose root mean square displacement (along the vertex normals with `along_normals`, as
+// the loop's bound) reaches the noise level, and the positions go back along that step
+// to where the displacement equals it (the discrepancy principle); a vertex farther from
+// its input position than the displacement bound is brought back onto it. The positions are
+// left as they are (and no step counted) when the first step's residual correlation
+// (residual_correlation() against the faces' normals) is above
+// curvature_flow_most_first_correlation. Records the steps taken in the outcome.
+template <typename ConcurrencyTag>
+void run_curvature_flow_fallback(Working_arrays& wm, const std::vector<unsigned char>& on_border,
+                                 const Anchors& anchors, bool along_normals, Feature_preserving_smoothing_result& outcome)
+{
+  const std::size_t n = wm.positions.size();
+  std::vector<unsigned char> held(n);
+  for(std::size_t v = 0; v < n; ++v)
+    held[v] = wm.is_fixed[v] || on_border[v];
+  const auto displacement = [&](const std::vector<Vec3>& positions) {
+    return along_normals
+             ? rms_normal_displacement(positions, anchors, {},
+                                       vertex_normals<ConcurrencyTag>(wm.triangles, wm.vertex_faces, positions),
+                                       on_border, wm.is_fixed)
+             : rms_displacement(positions, anchors, {}, wm.is_fixed);
+  };
+  std::vector<Vec3> current = anchors.positions(n), next;
+  double moved = 0.0, dt = curvature_flow_first_step * wm.mean_edge_length * wm.mean_edge_length;
+  unsigned int steps = 0;
+  for(; steps < curvature_flow_most_steps; ++steps, dt *= curvature_flow_step_growth)
+  {
+    if(!curvature_flow_step(wm.triangles, wm.vertex_faces, current, held, dt, next))
+      break;
+    if(steps == 0)
+    {
+      Face_geometry geometry;
+      compute_face_geometry<ConcurrencyTag>(wm.triangles, next, geometry, false);
+      if(residual_correlation<ConcurrencyTag>(wm.triangles, next, anchors, {}, geometry.normals) >
+         curvature_flow_most_first_correlation)
+        break;
+    }
+    const double next_moved = displacement(next);
+    if(next_moved >= outcome.noise_level)
+    {
+      const double share = next_moved > moved ? (outcome.noise_level - moved) / (next_moved - moved) : 1.0;
+      for(std::size_t v = 0; v < n; ++v)
+        current[v] += share * (next[v] - current[v]);
+      ++steps;
+      break;
+    }
+    current.swap(next);
+    moved = next_moved;
+  }
+  if(steps == 0)
+    return;
+  for(std::size_t v = 0; v < n; ++v)
+  {
+    const Vec3 move = current[v] - anchors[v];
+    const double distance = length(move);
+    if(distance > outcome.displacement_bound)
+      current[v] = anchors[v] + (outcome.displacement_bound / distance) * move;
+  }
+  wm.positions = std::move(current);
+  outcome.curvature_flow_steps = steps;
+}
+
+// The call: run_near_mean_first(), then, where the call may run again (may_run_again())
+// with `curvature_flow_fallback` on an input it read noise on, the curvature-flow
+// fallback (run_curvature_flow_fallback()) where the loops took every move back or
+// their result's feature tail ratio is below curved_surface_least_tail_ratio (a mesh too
+// coarse for its creases, each face's neighbourhood spanning one). The bounds
+// measure the moves from `input_points` (by local vertex, the points the positions were
+// made of: positions[v] = input_points[v] - origin) when given, else from a copy of the
+// positions, taken before the loop when a rerun or the fallback may need it and by the
+// loop when its bounds do.
 template <typename ConcurrencyTag>
 Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Compressed_rows& neighbors,
                                                   const Smoothing_settings& settings, std::vector<double>& measures,
@@ -730,39 +840,35 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
 {
   const bool may_rerun = may_rerun_curved_surface(settings);
   const bool near_mean_first = may_run_again(settings) && settings.near_mean;
-  // the measure along the normals reads them: the loop's with the automatic bounds, and
-  // the low-pass candidate's hold
+  const bool may_flow = may_run_again(settings) && settings.curvature_flow_fallback;
+  // the measure along the normals reads them: the loop's with the automatic bounds, the
+  // low-pass candidate's hold, and the fallback, which holds them too
   const bool reads_border = (settings.rms_bound_along_normals && !settings.displacement_bound &&
                              !settings.rms_displacement_bound) ||
-                            (may_rerun && settings.curved_surface_low_pass);
+                            (may_rerun && settings.curved_surface_low_pass) || may_flow;
   const std::vector<unsigned char> on_border =
     reads_border ? border_vertices<ConcurrencyTag>(wm.triangles, wm.vertex_faces) : std::vector<unsigned char>{};
   std::vector<Vec3> input_positions;
   std::optional<Anchors> anchors;
   if(input_points)
     anchors = Anchors{input_points->data(), wm.origin};
-  else if(may_rerun || near_mean_first)
+  else if(may_rerun || near_mean_first || may_flow)
   {
     input_positions = wm.positions;
     anchors = Anchors{input_positions.data(), Vec3{}};
   }
-  if(!near_mean_first)
-    return run_with_curved_surface_rerun<ConcurrencyTag>(wm, neighbors, on_border, settings, measures,
-                                                         anchors ? &*anchors : nullptr);
-  Loop_end end;
-  const Feature_preserving_smoothing_result near_mean_outcome =
-    run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, &*anchors, end);
-  if(end != Loop_end::CORRELATION_STOP)
-    return may_rerun && stopped_short_of_the_noise(end, settings.curved_surface_rerun_at_iteration_limit)
-             ? rerun_curved_surface<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, &*anchors,
-                                                    near_mean_outcome)
-             : near_mean_outcome;
-  wm.positions = anchors->positions(wm.positions.size());
-  Smoothing_settings nearest_normal = settings;
-  nearest_normal.near_mean = false;
-  Feature_preserving_smoothing_result outcome =
-    run_with_curved_surface_rerun<ConcurrencyTag>(wm, neighbors, on_border, nearest_normal, measures, &*anchors);
-  outcome.nearest_normal_rerun = true;
+  Feature_preserving_smoothing_result outcome = run_near_mean_first<ConcurrencyTag>(
+    wm, neighbors, on_border, settings, measures, anchors ? &*anchors : nullptr);
+  if(!(may_flow && outcome.noise_level > 0.0))
+    return outcome;
+  if(outcome.moved_vertices())
+  {
+    const double tail_ratio = feature_tail_ratio_of<ConcurrencyTag>(wm, neighbors);
+    if(!(tail_ratio < curved_surface_least_tail_ratio))
+      return outcome;
+    outcome.feature_tail_ratio = tail_ratio;
+  }
+  run_curvature_flow_fallback<ConcurrencyTag>(wm, on_border, *anchors, settings.rms_bound_along_normals, outcome);
   return outcome;
 }
 
