@@ -396,6 +396,20 @@ TEST(CurvatureFlowFallback, LeavesCleanAndWellSmoothedMeshesAsTheyWere)
   EXPECT_EQ(largest_move(elephant, mesh), 0.0);
 }
 
+TEST(CurvatureFlowFallback, LeavesAMeshWhoseNoiseReadsBelowAHundredthOfItsEdgesAsItWas)
+{
+  // CGAL's clean patch-23: the loops take every move back, the flow's first step reads as
+  // white (rho -0.20), but the estimate reads 0.002 mean edge lengths: no flow
+  const fpsmooth::Mesh patch = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/patch-23.off");
+  fpsmooth::Mesh mesh = patch;
+  const auto result = PMP::feature_preserving_smoothing(mesh);
+  EXPECT_GT(result.noise_level, 0.0);
+  EXPECT_LT(result.noise_level, 0.01 * fpsmooth::mean_edge_length(patch));
+  EXPECT_EQ(result.curvature_flow_steps, 0u);
+  EXPECT_FALSE(result.moved_vertices());
+  EXPECT_EQ(largest_move(patch, mesh), 0.0);
+}
+
 TEST(CurvedSurfaceRerun, RerunsACurvedMeshAtTwiceTheSigma)
 {
   const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/elephant.off");

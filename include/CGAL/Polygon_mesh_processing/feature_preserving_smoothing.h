@@ -65,6 +65,11 @@ namespace Polygon_mesh_processing {
 /// that result against Taubin's lambda|mu low-pass filter from the input by generalised
 /// cross-validation, the filter's steps chosen by an estimate of its normal error
 /// (`curved_surface_low_pass`).
+/// Where the loops take every move back from an input whose noise they estimated at 1%
+/// of the mean edge length or more, or leave a result too coarse for its creases (long thin triangles whose
+/// neighbourhoods span several facets), an implicit mean curvature flow from the input
+/// smooths it until the vertices moved by the estimated noise level, unless its first
+/// step takes away something other than white noise (`curvature_flow_fallback`).
 /// Faces folded over by the noise are turned
 /// back (`fold_untangling`). The paper's method lets vertices move freely
 /// (`displacement_bound(infinity)`) and has neither `tangential_smoothing` nor
@@ -232,6 +237,24 @@ namespace Polygon_mesh_processing {
 ///     \cgalParamExtra{the first feature-weighted pass of each iteration flags the faces as it walks the
 ///                     neighbourhoods (skipped where no normal lies more than 67 degrees from the
 ///                     face's); the flagged faces mark their corners; a byte per face and per vertex}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{curvature_flow_fallback}
+///     \cgalParamDescription{whether, with the feature-weighted filter and the automatic sigma, bounds and
+///                           residual correlation stop, the call runs the curvature-flow fallback where its
+///                           loops took every move back from an input whose estimated noise level is at
+///                           least 1% of the mean edge length, or where their result's feature tail ratio (the 90th percentile of s over its
+///                           median) is below 3, a mesh too coarse for its creases: implicit mean curvature
+///                           flow steps (Desbrun et al. 1999, cotangent weights, lumped areas, border and
+///                           constrained vertices held) from the input, each 1.5 times longer than the one
+///                           before, until the root mean square move of the vertices (along their normals
+///                           with `rms_bound_along_normals`) reaches the estimated noise level, then back
+///                           along the last step to that level, no vertex farther than `displacement_bound`.
+///                           Nothing changes where the first step's residual correlation is above 0.1 (the
+///                           flow would take away the surface's own curvature, not white noise)}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`true`}
+///     \cgalParamExtra{each step solves a sparse system of the vertices by conjugate gradients; typically
+///                     8 to 12 steps where it runs, one where its first step stops it}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{count_untangling_in_bounds}
 ///     \cgalParamDescription{whether both displacement bounds count the fold untangling's moves. By default
@@ -405,7 +428,8 @@ namespace Polygon_mesh_processing {
 /// (k is about 13 on a regular mesh; the angle-median filter is O(F k^2)), O(F k) memory;
 /// at most 3 `number_of_iterations` iterations with the curved-surface rerun and its
 /// low-pass candidate (the rerun, its probe run), plus up to 200 low-pass steps of O(V)
-/// each for V vertices.
+/// each for V vertices; where the curvature-flow fallback runs, up to 40 flow steps, each
+/// a conjugate-gradient solve of O(V) per iteration (at most 1000 iterations).
 ///
 /// \pre `tmesh` is a triangle mesh; the kernel has inexact constructions (e.g.
 ///      `Exact_predicates_inexact_constructions_kernel`).

@@ -758,6 +758,10 @@ constexpr unsigned int curvature_flow_most_steps = 40;
 // What the first step takes away is noise only when it is white: above this residual
 // correlation it is the surface's own curvature (clean curved meshes read 0.5 to 0.9).
 constexpr double curvature_flow_most_first_correlation = 0.1;
+// The fallback runs only where the estimated noise level is at least this fraction of the
+// mean edge length: below it noise tilts a face by about a degree at most, and the estimate
+// reads mostly the clean surface's own variation (clean bunny00 0.008).
+constexpr double curvature_flow_least_noise_level = 0.01;
 
 // The curvature-flow fallback, from the input positions (`anchors`) of a call that
 // estimated their noise level above 0 (`outcome`): the implicit mean curvature flow
@@ -825,7 +829,8 @@ void run_curvature_flow_fallback(Working_arrays& wm, const std::vector<unsigned 
 }
 
 // The call: run_near_mean_first(), then, where the call may run again (may_run_again())
-// with `curvature_flow_fallback` on an input it read noise on, the curvature-flow
+// with `curvature_flow_fallback` on an input whose noise level it estimated at
+// curvature_flow_least_noise_level mean edge lengths or more, the curvature-flow
 // fallback (run_curvature_flow_fallback()) where the loops took every move back or
 // their result's feature tail ratio is below curved_surface_least_tail_ratio (a mesh too
 // coarse for its creases, each face's neighbourhood spanning one). The bounds
@@ -859,7 +864,8 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
   }
   Feature_preserving_smoothing_result outcome = run_near_mean_first<ConcurrencyTag>(
     wm, neighbors, on_border, settings, measures, anchors ? &*anchors : nullptr);
-  if(!(may_flow && outcome.noise_level > 0.0))
+  if(!(may_flow && outcome.noise_level >= curvature_flow_least_noise_level * wm.mean_edge_length &&
+       outcome.noise_level > 0.0))
     return outcome;
   if(outcome.moved_vertices())
   {
