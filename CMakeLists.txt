@@ -119,7 +119,7 @@ option(FPSMOOTH_EXAMPLES "Build the examples and run them as tests" ON)
 set(CGAL_DATA_ARCHIVE /usr/share/doc/libcgal-dev/data.tar.gz)
 set(FPS_TEST_DATA ${CMAKE_BINARY_DIR}/data)
 set(FPS_DATA_MESHES fandisk fandisk_large anchor_dense joint turbine part mech-holes-shark bunny00 armadillo elephant cube
-                    tetrahedron patch-13 patch-23)
+                    tetrahedron patch-13 patch-23 retinal)
 list(TRANSFORM FPS_DATA_MESHES REPLACE "(.+)" "data/meshes/\\1.off" OUTPUT_VARIABLE FPS_DATA_PATTERNS)
 set(FPS_DATA_MISSING FALSE)
 foreach(pattern IN LISTS FPS_DATA_PATTERNS)

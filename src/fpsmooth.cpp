@@ -421,10 +421,11 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
                    "face beside one whose neighbourhood holds normals more than 134 degrees apart, the two sides "
                    "of a part thinner than it, while those are at most half of the faces)");
   smooth->add_flag("--no-curvature-flow", a->no_curvature_flow,
-                   "where the loops take every move back from an input the estimate reads noise on, return it "
-                   "as it was (by default the curvature-flow fallback then runs an implicit mean curvature flow "
-                   "until the vertices moved by the estimated noise level, unless its first step's residual is "
-                   "not white)");
+                   "where the loops take every move back from an input the estimate reads noise on, or leave "
+                   "a result too coarse for its creases that still reads a quarter of that noise, keep what they "
+                   "did (by default the curvature-flow fallback then runs an implicit mean curvature flow from "
+                   "the input until the vertices moved by the estimated noise level, unless its first step's "
+                   "residual is not white)");
   smooth->add_flag("--tangential-along-features", a->tangential_along_features,
                    "the tangential smoothing keeps to the features: a vertex beside a crease moves along it "
                    "rather than across it, a corner hardly moves (by default it moves anywhere orthogonal to the "

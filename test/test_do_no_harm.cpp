@@ -396,6 +396,20 @@ TEST(CurvatureFlowFallback, LeavesCleanAndWellSmoothedMeshesAsTheyWere)
   EXPECT_EQ(largest_move(elephant, mesh), 0.0);
 }
 
+TEST(CurvatureFlowFallback, KeepsTheLoopsResultWhereItReadsLittleOfTheNoise)
+{
+  // CGAL's retinal at 0.3: the loops' result reads as too coarse for its creases (feature
+  // tail ratio 2.1), but the estimate on it reads 0.04 of the input's: the noise is gone
+  const auto [clean, noisy] = data_mesh_and_noisy_copy("retinal.off", 0.3, fpsmooth::Noise_direction::NORMAL);
+  fpsmooth::Mesh with = noisy, without = noisy;
+  const auto result = PMP::feature_preserving_smoothing(with);
+  PMP::feature_preserving_smoothing(without, dp::curvature_flow_fallback(false));
+  EXPECT_GT(result.feature_tail_ratio, 0.0);
+  EXPECT_LT(result.feature_tail_ratio, 3.0);
+  EXPECT_EQ(result.curvature_flow_steps, 0u);
+  EXPECT_EQ(positions(with), positions(without));
+}
+
 TEST(CurvatureFlowFallback, LeavesAMeshWhoseNoiseReadsBelowAHundredthOfItsEdgesAsItWas)
 {
   // CGAL's clean patch-23: the loops take every move back, the flow's first step reads as

@@ -120,7 +120,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
         at most half of the faces (default True)
     curvature_flow : bool, whether the call runs the curvature-flow fallback where its loops
         took every move back from an input it read noise on, or left a result too coarse for
-        its creases (feature tail ratio below 3): an implicit mean curvature flow from the
+        its creases (feature tail ratio below 3) that still reads a quarter of the noise: an implicit mean curvature flow from the
         input until the vertices moved by the estimated noise level, unless its first step
         takes away something other than white noise (default True)
 

@@ -66,8 +66,9 @@ namespace Polygon_mesh_processing {
 /// cross-validation, the filter's steps chosen by an estimate of its normal error
 /// (`curved_surface_low_pass`).
 /// Where the loops take every move back from an input whose noise they estimated at 1%
-/// of the mean edge length or more, or leave a result too coarse for its creases (long thin triangles whose
-/// neighbourhoods span several facets), an implicit mean curvature flow from the input
+/// of the mean edge length or more, or leave a result too coarse for its creases (long thin
+/// triangles whose neighbourhoods span several facets) that still reads a quarter of that
+/// noise, an implicit mean curvature flow from the input
 /// smooths it until the vertices moved by the estimated noise level, unless its first
 /// step takes away something other than white noise (`curvature_flow_fallback`).
 /// Faces folded over by the noise are turned
@@ -243,7 +244,8 @@ namespace Polygon_mesh_processing {
 ///                           residual correlation stop, the call runs the curvature-flow fallback where its
 ///                           loops took every move back from an input whose estimated noise level is at
 ///                           least 1% of the mean edge length, or where their result's feature tail ratio (the 90th percentile of s over its
-///                           median) is below 3, a mesh too coarse for its creases: implicit mean curvature
+///                           median) is below 3, a mesh too coarse for its creases, and the noise level
+///                           estimated on it is still a quarter of the input's or more: implicit mean curvature
 ///                           flow steps (Desbrun et al. 1999, cotangent weights, lumped areas, border and
 ///                           constrained vertices held) from the input, each 1.5 times longer than the one
 ///                           before, until the root mean square move of the vertices (along their normals

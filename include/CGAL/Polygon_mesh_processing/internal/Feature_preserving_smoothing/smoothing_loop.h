@@ -588,6 +588,15 @@ double feature_tail_ratio_of(const Working_arrays& wm, const Compressed_rows& ne
   return sampled_feature_tail_ratio<ConcurrencyTag>(neighbors, geometry.normals);
 }
 
+// The noise level estimated on the mesh at its current positions (estimate_noise_level()).
+template <typename ConcurrencyTag>
+double noise_level_of(const Working_arrays& wm, const Compressed_rows& neighbors)
+{
+  Face_geometry geometry;
+  compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry, false);
+  return estimate_noise_level<ConcurrencyTag>(wm.triangles, wm.positions, neighbors, wm.vertex_faces, geometry);
+}
+
 // The low-pass candidate of the curved-surface rerun (doc/algorithm.md, "The low-pass
 // candidate"): its probe moves each input vertex by this multiple of the estimated noise
 // level along its normal, a small change that the loop's stops and bounds follow.
@@ -833,7 +842,9 @@ void run_curvature_flow_fallback(Working_arrays& wm, const std::vector<unsigned 
 // curvature_flow_least_noise_level mean edge lengths or more, the curvature-flow
 // fallback (run_curvature_flow_fallback()) where the loops took every move back or
 // their result's feature tail ratio is below curved_surface_least_tail_ratio (a mesh too
-// coarse for its creases, each face's neighbourhood spanning one). The bounds
+// coarse for its creases, each face's neighbourhood spanning one) while the result still
+// reads white_residual_most_reading of the input's noise level or more (below it the
+// loops took the noise away, as on a smooth organic mesh). The bounds
 // measure the moves from `input_points` (by local vertex, the points the positions were
 // made of: positions[v] = input_points[v] - origin) when given, else from a copy of the
 // positions, taken before the loop when a rerun or the fallback may need it and by the
@@ -870,7 +881,8 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
   if(outcome.moved_vertices())
   {
     const double tail_ratio = feature_tail_ratio_of<ConcurrencyTag>(wm, neighbors);
-    if(!(tail_ratio < curved_surface_least_tail_ratio))
+    if(!(tail_ratio < curved_surface_least_tail_ratio) ||
+       noise_level_of<ConcurrencyTag>(wm, neighbors) < white_residual_most_reading * outcome.noise_level)
       return outcome;
     outcome.feature_tail_ratio = tail_ratio;
   }
