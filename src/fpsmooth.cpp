@@ -211,8 +211,10 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
     if(result.iterations > 0 && !result.moved_vertices())
       std::cerr << ", every move taken back (what the estimate read is the surface's own shape)";
     if(result.curvature_flow_steps > 0)
-      std::cerr << ", every move of the loops taken back, then " << result.curvature_flow_steps
-                << " steps of the curvature-flow fallback";
+      std::cerr << (result.iterations > 0 && result.rms_displacement_bound > 0
+                      ? ", the loops' result too coarse for its creases, replaced by "
+                      : ", every move of the loops taken back, then ")
+                << result.curvature_flow_steps << " steps of the curvature-flow fallback from the input";
     if(result.noise_level > 0 || (result.iterations == 0 && o.iterations > 0))
     {
       std::cerr << " (estimated noise level " << std::setprecision(6) << result.noise_level;

@@ -89,8 +89,9 @@ struct Feature_preserving_smoothing_result
   /// whether the residual correlation stop ended the loop of the near mean (`near_mean`) and the call
   /// ran again from the input with the nearest normal of eq. 9 (the other fields are that run's)
   bool nearest_normal_rerun = false;
-  /// the steps of the implicit mean curvature flow the call returned, having taken every move of its loops
-  /// back from an input it read noise on (`curvature_flow_fallback`; 0: no such flow)
+  /// the steps of the implicit mean curvature flow from the input whose result the call returned, its loops
+  /// having taken every move back from an input it read noise on, or left a result too coarse for its
+  /// creases that still read noise (`curvature_flow_fallback`; 0: no such flow)
   unsigned int curvature_flow_steps = 0;
 
   /// \brief whether the call moved any vertex.
