@@ -9,9 +9,8 @@
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace CGAL {

@@ -827,12 +827,7 @@ void run_curvature_flow_fallback(Working_arrays& wm, const std::vector<unsigned 
   if(steps == 0)
     return;
   for(std::size_t v = 0; v < n; ++v)
-  {
-    const Vec3 move = current[v] - anchors[v];
-    const double distance = length(move);
-    if(distance > outcome.displacement_bound)
-      current[v] = anchors[v] + (outcome.displacement_bound / distance) * move;
-  }
+    current[v] = within_bound(current[v], anchors[v], outcome.displacement_bound);
   wm.positions = std::move(current);
   outcome.curvature_flow_steps = steps;
 }
