@@ -105,6 +105,8 @@ METHODS = {
                               fpsmooth_args("--rms-unbounded"), None),
     "default_1_pass": ("the default with 1 filter pass per vertex update instead of 2",
                        fpsmooth_args("--normal-passes", "1"), None),
+    "default_2_vertex_steps": ("the default with 2 vertex-update steps per iteration instead of 1",
+                               fpsmooth_args("--vertex-steps", "2"), None),
     "feature_3": ("feature-weighted, 3 passes", fpsmooth_args("--filter", "feature", "--normal-passes", "3"), None),
     "default_no_tangential": ("the default without its tangential relaxation", fpsmooth_args("--tangential", "0"), None),
     "default_tangential_along_features": ("the default with its tangential relaxation along the features "
