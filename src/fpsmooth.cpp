@@ -189,6 +189,9 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
       std::cerr << ", sigma " << std::setprecision(17) << result.sigma;
     if(result.nearest_normal_rerun)
       std::cerr << ", the correlation stop ended the near mean's loop (rerun from the input with the nearest normal)";
+    if(result.high_noise_guidance > 0)
+      std::cerr << ", guidance normals " << std::setprecision(3) << result.high_noise_guidance
+                << " of the feature side (high noise)";
     if(result.feature_tail_ratio > 0)
       std::cerr << ", feature tail ratio " << std::setprecision(3) << result.feature_tail_ratio
                 << (result.curved_surface_rerun ? " (a smoothly curved surface: rerun from the input at the curved-surface sigma)"
@@ -362,7 +365,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     bool in_place = false, triangulate = false, unbounded = false, rms_unbounded = false, count_untangling = false,
          no_correlation_stop = false, no_low_pass = false, no_rerun_at_iteration_limit = false,
          rms_as_distances = false, nearest_normal = false, no_bound_raise = false,
-         correlation_over_thin_sheets = false, tangential_along_features = false, no_curvature_flow = false;
+         correlation_over_thin_sheets = false, tangential_along_features = false, no_curvature_flow = false,
+         no_high_noise_guidance = false;
   };
   auto a = std::make_shared<Arguments>();
   Smooth_options& so = a->options;
@@ -428,6 +432,11 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
                    "did (by default the curvature-flow fallback then runs an implicit mean curvature flow from "
                    "the input until the vertices moved by the estimated noise level, unless its first step's "
                    "residual is not white)");
+  smooth->add_flag("--no-high-noise-guidance", a->no_high_noise_guidance,
+                   "keep the near mean on the feature side at every noise level (by default, where the estimated "
+                   "noise level is above 0.3 mean edge lengths, each face's guidance normal takes its place, "
+                   "wholly from 0.35 on: the mean normal of the most consistent patch around the face, as in the "
+                   "guided filter)");
   smooth->add_flag("--tangential-along-features", a->tangential_along_features,
                    "the tangential smoothing keeps to the features: a vertex beside a crease moves along it "
                    "rather than across it, a corner hardly moves (by default it moves anywhere orthogonal to the "
@@ -521,6 +530,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
       a->options.request.correlation_leaves_out_thin_sheets = false;
     if(a->no_curvature_flow)
       a->options.request.curvature_flow_fallback = false;
+    if(a->no_high_noise_guidance)
+      a->options.request.high_noise_guidance = false;
     if(a->tangential_along_features)
       a->options.request.tangential_along_features = true;
     if(!a->encoding.empty())

@@ -513,6 +513,60 @@ TEST(NearMean, TheCorrelationStopSendsTheCallBackToTheNearestNormal)
             fpsmooth::compare_meshes(clean, near_alone).mean_normal_angle_degrees);
 }
 
+// Guidance normals at high noise (doc/algorithm.md, "Guidance normals at high noise"):
+// their share of the feature side grows linearly from 0 at an estimated noise level of
+// 0.3 mean edge lengths to 1 at 0.35, in the near mean's loop of the feature-weighted
+// filter only.
+TEST(HighNoiseGuidance, ShareGrowsFromThreeTenthsToSevenTwentiethsOfTheEdgeLength)
+{
+  namespace fps = PMP::internal::Feature_preserving_smoothing;
+  fps::Smoothing_settings settings;
+  settings.near_mean = true;
+  settings.high_noise_guidance = true;
+  fps::Working_arrays wm;
+  wm.mean_edge_length = 2.0;
+  PMP::Feature_preserving_smoothing_result outcome;
+  auto share_at = [&](double level) {
+    outcome.noise_level = level * wm.mean_edge_length;
+    return fps::high_noise_guidance_share(settings, wm, outcome);
+  };
+  EXPECT_EQ(share_at(0.0), 0.0);
+  EXPECT_EQ(share_at(0.3), 0.0);
+  EXPECT_NEAR(share_at(0.325), 0.5, 1e-12);
+  EXPECT_EQ(share_at(0.35), 1.0);
+  EXPECT_EQ(share_at(0.6), 1.0);
+  settings.near_mean = false;
+  EXPECT_EQ(share_at(0.6), 0.0);
+  settings.near_mean = true;
+  settings.filter = PMP::Normal_filter::BILATERAL;
+  EXPECT_EQ(share_at(0.6), 0.0);
+  settings.filter = PMP::Normal_filter::FEATURE_WEIGHTED;
+  settings.high_noise_guidance = false;
+  EXPECT_EQ(share_at(0.6), 0.0);
+}
+
+// On fandisk at 0.6 mean edge lengths of noise the estimate reads 0.34 of them and the
+// guidance normals take most of the near mean's place, with a sixth less error or more; at
+// 0.3 (the estimate reads 0.24) the call is, bit for bit, the one without them.
+TEST(HighNoiseGuidance, SmoothsAVeryNoisyFandiskCloserToTheCleanOne)
+{
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/fandisk.off");
+  const double edge = fpsmooth::mean_edge_length(clean);
+  fpsmooth::Mesh guided = with_noise(clean, 0.6, edge, 1, fpsmooth::Noise_direction::NORMAL), near = guided;
+  const auto result = PMP::feature_preserving_smoothing(guided);
+  PMP::feature_preserving_smoothing(near, dp::high_noise_guidance(false));
+  EXPECT_GT(result.high_noise_guidance, 0.5);
+  const double error = fpsmooth::compare_meshes(clean, guided).mean_normal_angle_degrees;
+  const double near_error = fpsmooth::compare_meshes(clean, near).mean_normal_angle_degrees;
+  EXPECT_LT(error, 0.85 * near_error) << error << " against " << near_error;
+
+  fpsmooth::Mesh by_default = with_noise(clean, 0.3, edge, 1, fpsmooth::Noise_direction::NORMAL),
+                 without = by_default;
+  EXPECT_EQ(PMP::feature_preserving_smoothing(by_default).high_noise_guidance, 0.0);
+  PMP::feature_preserving_smoothing(without, dp::high_noise_guidance(false));
+  EXPECT_EQ(positions(by_default), positions(without));
+}
+
 // Where the correlation stop ends the nearest normal's loop on `noisy` (the loop that runs
 // where it ended the near mean's) and the result's feature tail ratio lies in [lowest,
 // highest], outside the curved-surface band, the call keeps it.

@@ -10,29 +10,42 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 #include <random>
 #include <vector>
 
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-TEST(FeatureWeightedFilterEq10Eq11, FilteredFacesBlockEqualsFilteredFaceBitForBit)
+namespace fps = PMP::internal::Feature_preserving_smoothing;
+
+namespace {
+
+// 64 blocks of faces with random normals (a tenth degenerate), areas and neighbourhoods of
+// up to 12, 16, 32 and 40 faces, by block.
+struct Random_faces
 {
-  namespace fps = PMP::internal::Feature_preserving_smoothing;
-  std::mt19937 engine(5);
+  std::vector<fps::Vec3> normals;
+  std::vector<double> areas;
+  fps::Compressed_rows rows;
+};
+
+Random_faces random_faces(unsigned int seed)
+{
+  std::mt19937 engine(seed);
   std::normal_distribution<double> gaussian(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   const std::size_t faces = 64 * fps::statistics_lanes;
-  std::vector<fps::Vec3> normals(faces);
-  std::vector<double> areas(faces);
+  Random_faces r;
+  r.normals.resize(faces);
+  r.areas.resize(faces);
   for(std::size_t i = 0; i < faces; ++i)
   {
     const bool degenerate = uniform(engine) < 0.1;
     const fps::Vec3 v{gaussian(engine), gaussian(engine), 1.0 + gaussian(engine)};
-    normals[i] = degenerate ? fps::Vec3{} : (1.0 / fps::length(v)) * v;
-    areas[i] = degenerate ? 0.0 : uniform(engine);
+    r.normals[i] = degenerate ? fps::Vec3{} : (1.0 / fps::length(v)) * v;
+    r.areas[i] = degenerate ? 0.0 : uniform(engine);
   }
-  fps::Compressed_rows rows;
   std::uniform_int_distribution<std::size_t> face(0, faces - 1);
   for(std::size_t i = 0; i < faces; ++i)
   {
@@ -41,11 +54,25 @@ TEST(FeatureWeightedFilterEq10Eq11, FilteredFacesBlockEqualsFilteredFaceBitForBi
     std::vector<fps::Index> row(std::uniform_int_distribution<std::size_t>(0, longest)(engine));
     for(fps::Index& j : row)
       j = fps::Index(face(engine));
-    rows.push_row(row.begin(), row.end());
+    r.rows.push_row(row.begin(), row.end());
   }
+  return r;
+}
+
+bool same_bits(const fps::Vec3& a, const fps::Vec3& b) { return std::memcmp(&a, &b, sizeof(a)) == 0; }
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(a)) == 0; }
+
+} // namespace
+
+TEST(FeatureWeightedFilterEq10Eq11, FilteredFacesBlockEqualsFilteredFaceBitForBit)
+{
+  const Random_faces r = random_faces(5);
+  const std::vector<fps::Vec3>& normals = r.normals;
+  const std::vector<double>& areas = r.areas;
+  const fps::Compressed_rows& rows = r.rows;
+  const std::size_t faces = normals.size();
   std::vector<double> overflow;
   fps::Filtered_face block[fps::statistics_lanes];
-  auto same_bits = [](const auto& a, const auto& b) { return std::memcmp(&a, &b, sizeof(a)) == 0; };
   std::size_t folded = 0, sheets = 0, near_means = 0, blends = 0;
   // sigma 0: eq. 11's weight is 0 or 1; 0.3: blends of the mean and the feature side; 100: the mean
   for(const double sigma : {0.0, 0.3, 100.0})
@@ -85,3 +112,56 @@ TEST(FeatureWeightedFilterEq10Eq11, FilteredFacesBlockEqualsFilteredFaceBitForBi
   EXPECT_GT(blends, faces / 2);
 }
 
+
+// Guidance normals at high noise: the feature side blended with a guidance normal per face
+// (guided_feature_side()), in the lanes as face by face, at a half and a whole share.
+TEST(GuidanceNormalsAtHighNoise, FilteredFacesBlockEqualsFilteredFaceBitForBit)
+{
+  const Random_faces r = random_faces(7);
+  const std::size_t faces = r.normals.size();
+  std::vector<fps::Vec3> guidance(faces);
+  for(std::size_t i = 0; i < faces; ++i) // a zero guidance normal on every seventh face
+    guidance[i] = i % 7 == 0 ? fps::Vec3{} : r.normals[(i * 31 + 3) % faces];
+  std::vector<double> overflow;
+  fps::Filtered_face block[fps::statistics_lanes];
+  std::size_t guided = 0;
+  for(const double share : {0.5, 1.0})
+    for(const fps::Feature_side side : {fps::Feature_side::NEAREST_NORMAL, fps::Feature_side::NEAR_MEAN})
+      for(std::size_t first = 0; first < faces; first += fps::statistics_lanes)
+      {
+        const fps::Guidance_blend blend{&guidance, share};
+        fps::filtered_faces_block(first, r.rows, r.normals, r.areas, overflow, side, 0.3, block, false, blend);
+        for(std::size_t l = 0; l < fps::statistics_lanes; ++l)
+        {
+          const fps::Filtered_face one =
+            fps::filtered_face(first + l, r.rows.row(first + l), r.normals, r.areas, overflow, side, 0.3, false, blend);
+          EXPECT_TRUE(same_bits(block[l].target, one.target)) << first + l;
+          EXPECT_TRUE(same_bits(block[l].measure, one.measure)) << first + l;
+          const fps::Filtered_face unguided =
+            fps::filtered_face(first + l, r.rows.row(first + l), r.normals, r.areas, overflow, side, 0.3, false);
+          guided += !same_bits(one.target, unguided.target);
+        }
+      }
+  // the guidance changes the target of most faces (not those with a zero guidance normal or a
+  // zero normal of their own)
+  EXPECT_GT(guided, 4 * faces / 2);
+}
+
+TEST(GuidanceNormalsAtHighNoise, GuidedFeatureSideKnownAnswers)
+{
+  const fps::Vec3 x{1, 0, 0}, y{0, 1, 0};
+  // a zero guidance normal leaves the side as it is
+  EXPECT_TRUE(same_bits(fps::guided_feature_side(x, fps::Vec3{}, 0.5), x));
+  // a whole share is the guidance normal
+  const fps::Vec3 whole = fps::guided_feature_side(x, y, 1.0);
+  EXPECT_NEAR(whole.x, 0.0, 1e-15);
+  EXPECT_NEAR(whole.y, 1.0, 1e-15);
+  // half of each, normalised: the bisector
+  const fps::Vec3 half = fps::guided_feature_side(x, y, 0.5);
+  EXPECT_NEAR(half.x, std::sqrt(0.5), 1e-15);
+  EXPECT_NEAR(half.y, std::sqrt(0.5), 1e-15);
+  EXPECT_NEAR(half.z, 0.0, 1e-15);
+  // opposite normals at half each cancel: the guidance normal
+  const fps::Vec3 minus_y{0, -1, 0};
+  EXPECT_TRUE(same_bits(fps::guided_feature_side(y, minus_y, 0.5), minus_y));
+}

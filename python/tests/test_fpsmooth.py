@@ -108,6 +108,7 @@ def test_default_call_matches_the_tool_on_a_noisy_fandisk(noisy_fandisk):
     ({"bound_raise": False}, ["--no-bound-raise"]),
     ({"thin_sheets_out_of_correlation": False}, ["--correlation-over-thin-sheets"]),
     ({"curvature_flow": False}, ["--no-curvature-flow"]),
+    ({"high_noise_guidance": False}, ["--no-high-noise-guidance"]),
     ({"rms_displacement_bound": float("inf"), "iterations": 3}, ["--rms-unbounded", "--iterations", 3]),
     ({"filter": "bilateral", "spatial_sigma": 0.03, "range_sigma": 0.3, "iterations": 2},
      ["--filter", "bilateral", "--spatial-sigma", 0.03, "--range-sigma", 0.3, "--iterations", 2]),
@@ -117,6 +118,17 @@ def test_arguments_match_the_tool_options(noisy_fandisk, arguments, options):
     folder, noisy, v, f = noisy_fandisk
     expected = tool_smooth(folder, noisy, *options)
     assert np.abs(fpsmooth.smooth(v, f, **arguments) - expected).max() <= 1e-9 * diagonal(v)
+
+
+def test_high_noise_guidance_keeps_a_very_noisy_fandisk_closer_to_the_clean_one():
+    # fandisk at 0.6 mean edge lengths: the estimate reads 0.34, so the guidance normals take
+    # most of the near mean's place; at 0.3 (0.24) they do not, and the keyword changes nothing
+    v, f = read_off(os.path.join(DATA, "fandisk.off"))
+    noisy = fpsmooth.add_noise(v, f, 0.6, seed=1)
+    error = lambda p: fpsmooth.compare(v, p, f)["mean_normal_angle_degrees"]
+    assert error(fpsmooth.smooth(noisy, f)) < 0.85 * error(fpsmooth.smooth(noisy, f, high_noise_guidance=False))
+    less_noisy = fpsmooth.add_noise(v, f, 0.3, seed=1)
+    assert np.array_equal(fpsmooth.smooth(less_noisy, f), fpsmooth.smooth(less_noisy, f, high_noise_guidance=False))
 
 
 def test_curvature_flow_smooths_a_noisy_thin_triangle_mesh():

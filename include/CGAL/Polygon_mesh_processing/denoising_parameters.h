@@ -89,6 +89,10 @@ struct Feature_preserving_smoothing_result
   /// whether the residual correlation stop ended the loop of the near mean (`near_mean`) and the call
   /// ran again from the input with the nearest normal of eq. 9 (the other fields are that run's)
   bool nearest_normal_rerun = false;
+  /// the share of the faces' guidance normals (the mean normal of the most consistent patch around each
+  /// face, as in the guided filter) in the feature side of the near mean's loop: 0 up to an estimated noise
+  /// level of 0.3 mean edge lengths, 1 from 0.35 on, linear between (`high_noise_guidance`)
+  double high_noise_guidance = 0;
   /// the steps of the implicit mean curvature flow from the input whose result the call returned, its loops
   /// having taken every move back from an input it read noise on, or left a result too coarse for its
   /// creases that still read noise (`curvature_flow_fallback`; 0: no such flow)
@@ -147,6 +151,8 @@ enum white_residual_bound_raise_t { white_residual_bound_raise /**< the tag's on
 enum correlation_leaves_out_thin_sheets_t { correlation_leaves_out_thin_sheets /**< the tag's only value */ };
 /// tag of the named parameter `curvature_flow_fallback`
 enum curvature_flow_fallback_t { curvature_flow_fallback /**< the tag's only value */ };
+/// tag of the named parameter `high_noise_guidance`
+enum high_noise_guidance_t { high_noise_guidance /**< the tag's only value */ };
 /// tag of the named parameter `displacement_bound`
 enum displacement_bound_t { displacement_bound /**< the tag's only value */ };
 /// tag of the named parameter `rms_displacement_bound`
@@ -190,6 +196,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
   X(CGAL::Polygon_mesh_processing::denoising_np::correlation_leaves_out_thin_sheets_t,   \
     correlation_leaves_out_thin_sheets)                                                  \
   X(CGAL::Polygon_mesh_processing::denoising_np::curvature_flow_fallback_t, curvature_flow_fallback) \
+  X(CGAL::Polygon_mesh_processing::denoising_np::high_noise_guidance_t, high_noise_guidance) \
   X(CGAL::Polygon_mesh_processing::denoising_np::face_feature_measure_map_t,             \
     face_feature_measure_map)
 
@@ -218,7 +225,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 /// `residual_correlation_stop()`, `curved_surface_sigma_factor()`, `curved_surface_low_pass()`,
 /// `curved_surface_rerun_at_iteration_limit()`, `rms_bound_along_normals()`,
 /// `near_mean()`, `white_residual_bound_raise()`, `correlation_leaves_out_thin_sheets()`,
-/// `curvature_flow_fallback()` and
+/// `curvature_flow_fallback()`, `high_noise_guidance()` and
 /// `face_feature_measure_map()`, and CGAL's
 /// `number_of_iterations()`, `vertex_point_map()`, `geom_traits()`,
 /// `vertex_is_constrained_map()`, `edge_is_constrained_map()`, `face_index_map()`,

@@ -71,6 +71,8 @@ namespace Polygon_mesh_processing {
 /// noise, an implicit mean curvature flow from the input
 /// smooths it until the vertices moved by the estimated noise level, unless its first
 /// step takes away something other than white noise (`curvature_flow_fallback`).
+/// At high noise (an estimate above 0.3 mean edge lengths) the near mean gives way to the
+/// guided filter's guidance normals (`high_noise_guidance`).
 /// Faces folded over by the noise are turned
 /// back (`fold_untangling`). The paper's method lets vertices move freely
 /// (`displacement_bound(infinity)`) and has neither `tangential_smoothing` nor
@@ -257,6 +259,22 @@ namespace Polygon_mesh_processing {
 ///     \cgalParamDefault{`true`}
 ///     \cgalParamExtra{each step solves a sparse system of the vertices by conjugate gradients; typically
 ///                     8 to 12 steps where it runs, one where its first step stops it}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{high_noise_guidance}
+///     \cgalParamDescription{whether, with the feature-weighted filter and the `near_mean`, the feature side of
+///                           eq. 10 takes in each face's guidance normal where the noise level estimated from
+///                           the input is above 0.3 mean edge lengths: the area-weighted mean normal of the
+///                           most consistent of the patches (a face and its neighbourhood) around the face, as
+///                           the guided filter of Zhang et al. 2015 chooses it, blended with the near mean,
+///                           its share growing linearly from 0 at 0.3 to 1 at 0.35 mean edge lengths. At
+///                           such levels the noise tilts a face by 30 degrees or more and the nearest third
+///                           of its neighbours' normals is mostly noise; the most consistent patch lies on
+///                           one side of a crease. Up to 0.3 nothing changes}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`true`}
+///     \cgalParamExtra{where it is used, each filter pass first rates every face's patch (all pairs of its
+///                     about 13 normals) and picks each face's guidance normal: the call takes about 5
+///                     times as long; below 0.3 mean edge lengths of noise it costs nothing}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{count_untangling_in_bounds}
 ///     \cgalParamDescription{whether both displacement bounds count the fold untangling's moves. By default

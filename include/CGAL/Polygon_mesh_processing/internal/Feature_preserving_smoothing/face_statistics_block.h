@@ -318,10 +318,12 @@ inline Lane_vectors normalized_or_zero(const Lane_vectors& v, Block min_length)
 
 // Step 3, the feature side of eq. 10 of every lane: e(T) by its slot, or, from `near`
 // when not null, the near mean where the lane has a usable neighbour and the mean does
-// not vanish. e(T) is looked up only in the lanes that take it.
+// not vanish; then, with `guidance`, blended with each face's guidance normal
+// (guided_feature_side()). e(T) is looked up only in the lanes that take it.
 template <std::size_t width>
 Lane_vectors feature_side_normals(std::size_t first, const Block_faces& b, const Lane_sums<width>& sums,
-                                  const Near_sums* near, const std::vector<Vec3>& normals)
+                                  const Near_sums* near, const std::vector<Vec3>& normals,
+                                  Guidance_blend guidance = {})
 {
   Lane_vectors side{};
   Block_mask takes_nearest = Block{} == Block{};
@@ -336,6 +338,13 @@ Lane_vectors feature_side_normals(std::size_t first, const Block_faces& b, const
       const double slot = sums.nearest_slot[l];
       const Vec3& e = slot < 0 ? normals[first + l] : normals[b.rows[l][std::size_t(slot)]];
       side.x[l] = e.x, side.y[l] = e.y, side.z[l] = e.z;
+    }
+  if(guidance.normals)
+    for(std::size_t l = 0; l < statistics_lanes; ++l)
+    {
+      const Vec3 g = guided_feature_side(Vec3{side.x[l], side.y[l], side.z[l]}, (*guidance.normals)[first + l],
+                                         guidance.share);
+      side.x[l] = g.x, side.y[l] = g.y, side.z[l] = g.z;
     }
   return side;
 }
@@ -377,7 +386,7 @@ void write_filtered_faces(const Block_faces& b, const Lane_sums<width>& sums, Bl
 template <std::size_t width>
 void filtered_block(std::size_t first, const Compressed_rows& neighbors, const std::vector<Vec3>& normals,
                     const std::vector<double>& areas, Feature_side side, double sigma, bool thin_sheets,
-                    Filtered_face* out)
+                    Guidance_blend guidance, Filtered_face* out)
 {
   const Block_faces b = load_block(first, neighbors, normals, areas);
   Lane_sums<width> sums = walk_neighborhoods<width>(first, b, normals, areas);
@@ -386,36 +395,39 @@ void filtered_block(std::size_t first, const Compressed_rows& neighbors, const s
   if(side == Feature_side::NEAR_MEAN)
   {
     const Near_sums near = near_mean_sums(b, sums);
-    write_filtered_faces(b, sums, deviation, feature_side_normals(first, b, sums, &near, normals), sigma, sheet,
-                         out);
+    write_filtered_faces(b, sums, deviation, feature_side_normals(first, b, sums, &near, normals, guidance), sigma,
+                         sheet, out);
   }
   else
-    write_filtered_faces(b, sums, deviation, feature_side_normals(first, b, sums, nullptr, normals), sigma, sheet,
-                         out);
+    write_filtered_faces(b, sums, deviation, feature_side_normals(first, b, sums, nullptr, normals, guidance), sigma,
+                         sheet, out);
 }
 
 #pragma GCC diagnostic pop
 #endif // CGAL_FPS_HAS_BLOCK_STATISTICS
 
 // filtered_face() of faces first .. first + statistics_lanes - 1 with `sigma` (and
-// `thin_sheets`), the same bit for bit, into out[0 .. statistics_lanes - 1]. A
+// `thin_sheets`, `guidance`), the same bit for bit, into out[0 .. statistics_lanes - 1]. A
 // neighbourhood of more than max_network_input faces sends the block through
 // filtered_face(), with `overflow` as its scratch.
 inline void filtered_faces_block(std::size_t first, const Compressed_rows& neighbors, const std::vector<Vec3>& normals,
                                  const std::vector<double>& areas, std::vector<double>& overflow, Feature_side side,
-                                 double sigma, Filtered_face* out, bool thin_sheets = false)
+                                 double sigma, Filtered_face* out, bool thin_sheets = false,
+                                 Guidance_blend guidance = {})
 {
 #if defined(CGAL_FPS_HAS_BLOCK_STATISTICS)
   std::size_t longest = 0;
   for(std::size_t l = 0; l < statistics_lanes; ++l)
     longest = (std::max)(longest, neighbors.row(first + l).size());
   if(longest <= 16)
-    return filtered_block<16>(first, neighbors, normals, areas, side, sigma, thin_sheets, out);
+    return filtered_block<16>(first, neighbors, normals, areas, side, sigma, thin_sheets, guidance, out);
   if(longest <= max_network_input)
-    return filtered_block<max_network_input>(first, neighbors, normals, areas, side, sigma, thin_sheets, out);
+    return filtered_block<max_network_input>(first, neighbors, normals, areas, side, sigma, thin_sheets, guidance,
+                                             out);
 #endif
   for(std::size_t l = 0; l < statistics_lanes; ++l)
-    out[l] = filtered_face(first + l, neighbors.row(first + l), normals, areas, overflow, side, sigma, thin_sheets);
+    out[l] =
+      filtered_face(first + l, neighbors.row(first + l), normals, areas, overflow, side, sigma, thin_sheets, guidance);
 }
 
 } // namespace Feature_preserving_smoothing

@@ -152,12 +152,13 @@ inline double median_nearest_normal_distance(const Compressed_rows& neighbors, c
 // face by face, the feature side by `side`. Which faces go through a block depends on
 // their numbers only, never on how the range was split between threads. The measures
 // go into `measures`, the fold flags into `folded` and the thin-sheet flags
-// (spans_a_thin_sheet()) into `sheets` when they are not null.
+// (spans_a_thin_sheet()) into `sheets` when they are not null. The feature side is
+// blended with the faces' guidance normals of `guidance` when it has them.
 inline void feature_weighted_normals(std::size_t first_block, std::size_t last_block,
                                      const Compressed_rows& neighbors, const Face_geometry& geometry,
                                      double sigma, Feature_side side, std::vector<double>* measures,
                                      std::vector<unsigned char>* folded, std::vector<Vec3>& targets,
-                                     std::vector<unsigned char>* sheets = nullptr)
+                                     std::vector<unsigned char>* sheets = nullptr, Guidance_blend guidance = {})
 {
   std::vector<double> overflow;
   Filtered_face filtered[statistics_lanes];
@@ -168,11 +169,11 @@ inline void feature_weighted_normals(std::size_t first_block, std::size_t last_b
     const std::size_t block = (std::min)(statistics_lanes, faces - first);
     if(block == statistics_lanes)
       filtered_faces_block(first, neighbors, geometry.normals, geometry.areas, overflow, side, sigma, filtered,
-                           sheets != nullptr);
+                           sheets != nullptr, guidance);
     else
       for(std::size_t l = 0; l < block; ++l)
         filtered[l] = filtered_face(first + l, neighbors.row(first + l), geometry.normals, geometry.areas, overflow,
-                                    side, sigma, sheets != nullptr);
+                                    side, sigma, sheets != nullptr, guidance);
     for(std::size_t l = 0; l < block; ++l)
     {
       if(measures)
@@ -193,11 +194,14 @@ inline void feature_weighted_normals(std::size_t first_block, std::size_t last_b
 // one walk over each neighbourhood gives m, e and s (face_statistics()), and the flags
 // of flag_folded_faces() into `folded` and those of spans_a_thin_sheet() into `sheets`
 // (when not null; the other filters leave them alone). Degenerate faces get a zero target.
+// The feature-weighted filter blends its feature side with the guidance normals of
+// `guidance` when it has them.
 template <typename ConcurrencyTag>
 void filter_face_normals_pass(Normal_filter filter, const Compressed_rows& neighbors,
                               const Face_geometry& geometry, const Feature_preserving_smoothing_result& sigmas,
                               Feature_side side, std::vector<double>* measures, std::vector<unsigned char>* folded,
-                              std::vector<Vec3>& targets, std::vector<unsigned char>* sheets = nullptr)
+                              std::vector<Vec3>& targets, std::vector<unsigned char>* sheets = nullptr,
+                              Guidance_blend guidance = {})
 {
   const std::vector<Vec3>& normals = geometry.normals;
   targets.resize(normals.size());
@@ -211,7 +215,8 @@ void filter_face_normals_pass(Normal_filter filter, const Compressed_rows& neigh
       sheets->resize(normals.size());
     const std::size_t blocks = (normals.size() + statistics_lanes - 1) / statistics_lanes;
     parallel_for<ConcurrencyTag>(blocks, [&](std::size_t first, std::size_t last) {
-      feature_weighted_normals(first, last, neighbors, geometry, sigmas.sigma, side, measures, folded, targets, sheets);
+      feature_weighted_normals(first, last, neighbors, geometry, sigmas.sigma, side, measures, folded, targets, sheets,
+                               guidance);
     });
     return;
   }

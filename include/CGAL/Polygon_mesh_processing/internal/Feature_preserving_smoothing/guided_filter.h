@@ -118,17 +118,15 @@ struct Guidance_buffers
   std::vector<Vec3> guidance;
 };
 
-// One pass of the guided filter over every face: the consistency of every patch, then
-// the guidance normals, then the filtered normals into `targets`.
+// The guidance normal of every face into `buffers.guidance`: the consistency of every
+// patch, then the mean normal of the most consistent patch around each face.
 template <typename ConcurrencyTag>
-void guided_filter_pass(const std::vector<Triangle>& triangles, const Compressed_rows& neighbors,
-                        const Face_geometry& geometry, double sigma_spatial, double sigma_range,
-                        Guidance_buffers& buffers, std::vector<Vec3>& targets)
+void compute_guidance_normals(const std::vector<Triangle>& triangles, const Compressed_rows& neighbors,
+                              const Face_geometry& geometry, Guidance_buffers& buffers)
 {
   const std::size_t faces = geometry.normals.size();
   buffers.patches.resize(faces);
   buffers.guidance.resize(faces);
-  targets.resize(faces);
   parallel_for<ConcurrencyTag>(faces, [&](std::size_t first, std::size_t last) {
     std::vector<Index> patch;
     for(std::size_t i = first; i < last; ++i)
@@ -138,6 +136,18 @@ void guided_filter_pass(const std::vector<Triangle>& triangles, const Compressed
     for(std::size_t i = first; i < last; ++i)
       buffers.guidance[i] = guidance_normal(i, neighbors.row(i), geometry.normals, buffers.patches);
   });
+}
+
+// One pass of the guided filter over every face: the guidance normals
+// (compute_guidance_normals()), then the filtered normals into `targets`.
+template <typename ConcurrencyTag>
+void guided_filter_pass(const std::vector<Triangle>& triangles, const Compressed_rows& neighbors,
+                        const Face_geometry& geometry, double sigma_spatial, double sigma_range,
+                        Guidance_buffers& buffers, std::vector<Vec3>& targets)
+{
+  const std::size_t faces = geometry.normals.size();
+  compute_guidance_normals<ConcurrencyTag>(triangles, neighbors, geometry, buffers);
+  targets.resize(faces);
   parallel_for<ConcurrencyTag>(faces, [&](std::size_t first, std::size_t last) {
     for(std::size_t i = first; i < last; ++i)
       targets[i] = guided_normal(i, neighbors.row(i), geometry, buffers.guidance, sigma_spatial, sigma_range);

@@ -84,6 +84,10 @@ constexpr bool default_correlation_leaves_out_thin_sheets = true;
 // move back (doc/algorithm.md, "The curvature-flow fallback").
 constexpr bool default_curvature_flow_fallback = true;
 
+// Whether the default call's near mean gives way to the guidance normals at high noise
+// (doc/algorithm.md, "Guidance normals at high noise").
+constexpr bool default_high_noise_guidance = true;
+
 // Whether the displacement bounds of the default call count the fold untangling's
 // moves (doc/algorithm.md, "Fold untangling": they are left out, up to the vertex bound).
 constexpr bool default_count_untangling_in_bounds = false;
@@ -140,6 +144,8 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
                  default_correlation_leaves_out_thin_sheets);
   settings.curvature_flow_fallback =
     parameter_or(get_parameter(np, denoising_np::curvature_flow_fallback), default_curvature_flow_fallback);
+  settings.high_noise_guidance =
+    parameter_or(get_parameter(np, denoising_np::high_noise_guidance), default_high_noise_guidance);
   settings.tolerance = parameter_or(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
   settings.want_measures =
     !parameters::is_default_parameter<NamedParameters, denoising_np::face_feature_measure_map_t>::value;

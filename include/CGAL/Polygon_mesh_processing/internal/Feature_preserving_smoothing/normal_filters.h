@@ -199,6 +199,25 @@ enum class Feature_side
   NEAR_MEAN       // near_mean_normal()
 };
 
+// The guidance normals a feature-weighted pass blends into the feature side of eq. 10 at
+// high noise (doc/algorithm.md, "Guidance normals at high noise"): none while `normals`
+// is null.
+struct Guidance_blend
+{
+  const std::vector<Vec3>* normals = nullptr; // by face (guidance_normal())
+  double share = 0;                           // the guidance normal's weight in the blend, in (0, 1]
+};
+
+// The feature side `side` of a face blended with its guidance normal `g`:
+// (1 - share) side + share g, normalised; g where that vanishes, `side` where g is zero.
+inline Vec3 guided_feature_side(const Vec3& side, const Vec3& g, double share)
+{
+  if(is_zero(g))
+    return side;
+  const Vec3 blend = normalized_or_zero((1.0 - share) * side + share * g, min_normal_length);
+  return is_zero(blend) ? g : blend;
+}
+
 // Fold untangling, step 1 (doc/algorithm.md, "Fold untangling"): face T, of normal `n`
 // and area `area`, is folded when its normal points away from the area-weighted sum of
 // the normals of its neighbourhood N(T): n . sum_{U in N(T)} A(U) n(U) < 0, tested on
@@ -248,7 +267,8 @@ inline bool spans_a_thin_sheet(Index_row neighbors, const std::vector<Vec3>& nor
 
 inline Face_statistics face_statistics(std::size_t i, Index_row neighbors, const std::vector<Vec3>& normals,
                                        const std::vector<double>& areas, std::vector<double>& overflow,
-                                       Feature_side side = Feature_side::NEAREST_NORMAL, bool thin_sheets = false)
+                                       Feature_side side = Feature_side::NEAREST_NORMAL, bool thin_sheets = false,
+                                       Guidance_blend guidance = {})
 {
   const Vec3& ni = normals[i];
   Face_statistics result;
@@ -286,6 +306,8 @@ inline Face_statistics face_statistics(std::size_t i, Index_row neighbors, const
     const Vec3 near = near_mean_normal(i, neighbors, normals, areas, near_mean_cut(distances, n));
     result.nearest = is_zero(near) ? result.nearest : near;
   }
+  if(guidance.normals)
+    result.nearest = guided_feature_side(result.nearest, (*guidance.normals)[i], guidance.share);
   result.folded = is_folded_against(ni, areas[i], sum);
   return result;
 }
@@ -325,9 +347,10 @@ struct Filtered_face
 
 inline Filtered_face filtered_face(std::size_t i, Index_row neighbors, const std::vector<Vec3>& normals,
                                    const std::vector<double>& areas, std::vector<double>& overflow, Feature_side side,
-                                   double sigma, bool thin_sheets = false)
+                                   double sigma, bool thin_sheets = false, Guidance_blend guidance = {})
 {
-  const Face_statistics statistics = face_statistics(i, neighbors, normals, areas, overflow, side, thin_sheets);
+  const Face_statistics statistics =
+    face_statistics(i, neighbors, normals, areas, overflow, side, thin_sheets, guidance);
   return {feature_weighted_normal(statistics.mean, statistics.nearest, statistics.measure, sigma),
           statistics.measure, statistics.folded, statistics.across_sheet};
 }

@@ -54,6 +54,7 @@ struct Smoothing_settings
   bool white_residual_bound_raise = false;  // the automatic bounds grow once where the estimate read the noise low
   bool correlation_leaves_out_thin_sheets = false; // the residual correlation leaves out faces by thin sheets
   bool curvature_flow_fallback = false;     // a curvature flow where the loops took every move back
+  bool high_noise_guidance = false;         // the near mean gives way to the guidance normals at high noise
   double tangential_feature_spread = 0;     // > 0: the tangential relaxation along the features
   double tolerance = 0;                     // relative to the mean edge length; 0: run every iteration
   bool want_measures = false;
@@ -297,16 +298,21 @@ void filter_normals(const Smoothing_settings& settings, const std::vector<Triang
                     std::vector<unsigned char>* sheets = nullptr)
 {
   Face_geometry& geometry = buffers.geometry;
+  const Feature_side side = settings.near_mean ? Feature_side::NEAR_MEAN : Feature_side::NEAREST_NORMAL;
+  const bool guided = sigmas.high_noise_guidance > 0.0;
   auto pass = [&](std::vector<double>* pass_measures, std::vector<unsigned char>* pass_folded,
                   std::vector<unsigned char>* pass_sheets) {
     if(settings.filter == Normal_filter::GUIDED)
       guided_filter_pass<ConcurrencyTag>(triangles, neighbors, geometry, sigmas.spatial_sigma, sigmas.range_sigma,
                                          buffers.guidance, buffers.targets);
     else
-      filter_face_normals_pass<ConcurrencyTag>(settings.filter, neighbors, geometry, sigmas,
-                                               settings.near_mean ? Feature_side::NEAR_MEAN
-                                                                  : Feature_side::NEAREST_NORMAL,
-                                               pass_measures, pass_folded, buffers.targets, pass_sheets);
+    {
+      if(guided)
+        compute_guidance_normals<ConcurrencyTag>(triangles, neighbors, geometry, buffers.guidance);
+      filter_face_normals_pass<ConcurrencyTag>(
+        settings.filter, neighbors, geometry, sigmas, side, pass_measures, pass_folded, buffers.targets, pass_sheets,
+        guided ? Guidance_blend{&buffers.guidance.guidance, sigmas.high_noise_guidance} : Guidance_blend{});
+    }
   };
   pass(measures, folded, sheets);
   for(unsigned int p = 1; p < settings.normal_passes; ++p)
@@ -413,6 +419,30 @@ inline bool stopped_short_of_the_noise(Loop_end end, bool at_iteration_limit)
   return end == Loop_end::CORRELATION_STOP || (at_iteration_limit && end == Loop_end::EVERY_ITERATION);
 }
 
+// Guidance normals at high noise (doc/algorithm.md, "Guidance normals at high noise"): the
+// guidance normals' share of the feature side grows from 0 at the first of these estimated
+// noise levels to 1 at the second, in mean edge lengths.
+constexpr double high_noise_guidance_first_noise_level = 0.3;
+constexpr double high_noise_guidance_full_noise_level = 0.35;
+
+// The share of the faces' guidance normals in the feature side of a loop with the near
+// mean: with `high_noise_guidance`, 0 up to high_noise_guidance_first_noise_level mean edge
+// lengths of noise estimated from the input (`outcome`), 1 from
+// high_noise_guidance_full_noise_level on, linear between. At such levels the noise tilts a
+// face by 30 degrees or more, and the nearest third of its neighbours' normals is mostly
+// noise too.
+inline double high_noise_guidance_share(const Smoothing_settings& settings, const Working_arrays& wm,
+                                        const Feature_preserving_smoothing_result& outcome)
+{
+  if(!(settings.high_noise_guidance && settings.near_mean && settings.filter == Normal_filter::FEATURE_WEIGHTED &&
+       wm.mean_edge_length > 0.0))
+    return 0.0;
+  const double level = outcome.noise_level / wm.mean_edge_length;
+  return std::clamp((level - high_noise_guidance_first_noise_level) /
+                      (high_noise_guidance_full_noise_level - high_noise_guidance_first_noise_level),
+                    0.0, 1.0);
+}
+
 // The iteration of section 3: filter the face normals (steps 1-4), fit the vertices
 // to them (step 5, `vertex_steps` Jacobi steps with the same targets), until
 // `iterations` passes ran or the largest move fell below the tolerance (step 6).
@@ -450,6 +480,7 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
     if(it == 0)
     {
       choose_displacement_bounds<ConcurrencyTag>(settings, wm, neighbors, geometry, outcome);
+      outcome.high_noise_guidance = high_noise_guidance_share(settings, wm, outcome);
       if(!(outcome.displacement_bound > 0.0 && outcome.rms_displacement_bound > 0.0)) // nothing may move
       {
         end = Loop_end::NOTHING_MOVED;
