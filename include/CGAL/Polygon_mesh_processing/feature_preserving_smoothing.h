@@ -272,8 +272,8 @@ namespace Polygon_mesh_processing {
 ///                           one side of a crease. Up to 0.3 nothing changes}
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{`true`}
-///     \cgalParamExtra{where it is used, each filter pass first rates every face's patch (all pairs of its
-///                     about 13 normals) and picks each face's guidance normal: the call takes about 5
+///     \cgalParamExtra{where it is used, each iteration first rates every face's patch (all pairs of its
+///                     about 13 normals) and picks each face's guidance normal: the call takes about 3
 ///                     times as long; below 0.3 mean edge lengths of noise it costs nothing}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{count_untangling_in_bounds}

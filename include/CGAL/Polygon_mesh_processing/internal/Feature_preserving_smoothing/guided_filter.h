@@ -17,6 +17,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 CGAL_FPS_BEGIN_UNFUSED_ARITHMETIC
@@ -65,7 +66,9 @@ inline Patch_consistency patch_consistency(std::size_t i, Index_row neighbors,
       patch.push_back(j);
   Patch_consistency result;
   Vec3 sum;
-  double total_area = 0, largest = 0, largest_across_edges = 0, across_edges = 0;
+  // the largest differences as squares, their roots taken once (the square root is
+  // monotonic and correctly rounded: the same bits as the largest root)
+  double total_area = 0, largest_squared = 0, largest_across_edges_squared = 0, across_edges = 0;
   for(std::size_t a = 0; a < patch.size(); ++a)
   {
     const Index k = patch[a];
@@ -74,16 +77,17 @@ inline Patch_consistency patch_consistency(std::size_t i, Index_row neighbors,
     for(std::size_t b = a + 1; b < patch.size(); ++b)
     {
       const Index l = patch[b];
-      const double difference = length(normals[k] - normals[l]);
-      largest = (std::max)(largest, difference);
+      const double squared = squared_length(normals[k] - normals[l]);
+      largest_squared = (std::max)(largest_squared, squared);
       if(share_an_edge(triangles[k], triangles[l]))
       {
-        largest_across_edges = (std::max)(largest_across_edges, difference);
-        across_edges += difference;
+        largest_across_edges_squared = (std::max)(largest_across_edges_squared, squared);
+        across_edges += std::sqrt(squared);
       }
     }
   }
-  result.inconsistency = largest * largest_across_edges / (across_edges + patch_variation_floor);
+  result.inconsistency = std::sqrt(largest_squared) * std::sqrt(largest_across_edges_squared) /
+                         (across_edges + patch_variation_floor);
   result.mean = normalized_or_zero(sum, min_normal_length * total_area);
   return result;
 }

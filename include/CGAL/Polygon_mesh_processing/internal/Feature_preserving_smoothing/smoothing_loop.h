@@ -290,7 +290,9 @@ inline bool thin_sheet_vertices(const std::vector<Triangle>& triangles, const st
 // (flag_folded_faces()) and in `sheets` (when not null, likewise) the thin-sheet flags
 // of the current normals (spans_a_thin_sheet()). After more than one pass the normals of
 // `buffers.geometry` are those the last pass filtered: the vertex update reads only
-// areas, centroids and targets, and the next iteration recomputes the geometry.
+// areas, centroids and targets, and the next iteration recomputes the geometry. With the
+// guidance normals at high noise (`sigmas.high_noise_guidance` > 0) the first pass
+// computes them from the current normals, and every pass blends with those.
 template <typename ConcurrencyTag>
 void filter_normals(const Smoothing_settings& settings, const std::vector<Triangle>& triangles,
                     const Compressed_rows& neighbors, const Feature_preserving_smoothing_result& sigmas,
@@ -301,24 +303,24 @@ void filter_normals(const Smoothing_settings& settings, const std::vector<Triang
   const Feature_side side = settings.near_mean ? Feature_side::NEAR_MEAN : Feature_side::NEAREST_NORMAL;
   const bool guided = sigmas.high_noise_guidance > 0.0;
   auto pass = [&](std::vector<double>* pass_measures, std::vector<unsigned char>* pass_folded,
-                  std::vector<unsigned char>* pass_sheets) {
+                  std::vector<unsigned char>* pass_sheets, bool first) {
     if(settings.filter == Normal_filter::GUIDED)
       guided_filter_pass<ConcurrencyTag>(triangles, neighbors, geometry, sigmas.spatial_sigma, sigmas.range_sigma,
                                          buffers.guidance, buffers.targets);
     else
     {
-      if(guided)
+      if(guided && first) // the later passes blend with the iteration's guidance normals
         compute_guidance_normals<ConcurrencyTag>(triangles, neighbors, geometry, buffers.guidance);
       filter_face_normals_pass<ConcurrencyTag>(
         settings.filter, neighbors, geometry, sigmas, side, pass_measures, pass_folded, buffers.targets, pass_sheets,
         guided ? Guidance_blend{&buffers.guidance.guidance, sigmas.high_noise_guidance} : Guidance_blend{});
     }
   };
-  pass(measures, folded, sheets);
+  pass(measures, folded, sheets, true);
   for(unsigned int p = 1; p < settings.normal_passes; ++p)
   {
     geometry.normals.swap(buffers.targets);
-    pass(nullptr, nullptr, nullptr);
+    pass(nullptr, nullptr, nullptr, false);
   }
 }
 
