@@ -291,8 +291,8 @@ inline bool thin_sheet_vertices(const std::vector<Triangle>& triangles, const st
 // of the current normals (spans_a_thin_sheet()). After more than one pass the normals of
 // `buffers.geometry` are those the last pass filtered: the vertex update reads only
 // areas, centroids and targets, and the next iteration recomputes the geometry. With the
-// guidance normals at high noise (`sigmas.high_noise_guidance` > 0) the first pass
-// computes them from the current normals, and every pass blends with those.
+// guidance normals at high noise (`sigmas.high_noise_guidance` > 0) they are computed
+// once from the current normals, before the first pass, and every pass blends with them.
 template <typename ConcurrencyTag>
 void filter_normals(const Smoothing_settings& settings, const std::vector<Triangle>& triangles,
                     const Compressed_rows& neighbors, const Feature_preserving_smoothing_result& sigmas,
@@ -301,26 +301,24 @@ void filter_normals(const Smoothing_settings& settings, const std::vector<Triang
 {
   Face_geometry& geometry = buffers.geometry;
   const Feature_side side = settings.near_mean ? Feature_side::NEAR_MEAN : Feature_side::NEAREST_NORMAL;
-  const bool guided = sigmas.high_noise_guidance > 0.0;
+  const bool guided = sigmas.high_noise_guidance > 0.0; // only with the feature-weighted filter
+  if(guided) // every pass blends with the guidance normals of the iteration's current normals
+    compute_guidance_normals<ConcurrencyTag>(triangles, neighbors, geometry, buffers.guidance);
   auto pass = [&](std::vector<double>* pass_measures, std::vector<unsigned char>* pass_folded,
-                  std::vector<unsigned char>* pass_sheets, bool first) {
+                  std::vector<unsigned char>* pass_sheets) {
     if(settings.filter == Normal_filter::GUIDED)
       guided_filter_pass<ConcurrencyTag>(triangles, neighbors, geometry, sigmas.spatial_sigma, sigmas.range_sigma,
                                          buffers.guidance, buffers.targets);
     else
-    {
-      if(guided && first) // the later passes blend with the iteration's guidance normals
-        compute_guidance_normals<ConcurrencyTag>(triangles, neighbors, geometry, buffers.guidance);
       filter_face_normals_pass<ConcurrencyTag>(
         settings.filter, neighbors, geometry, sigmas, side, pass_measures, pass_folded, buffers.targets, pass_sheets,
         guided ? Guidance_blend{&buffers.guidance.guidance, sigmas.high_noise_guidance} : Guidance_blend{});
-    }
   };
-  pass(measures, folded, sheets, true);
+  pass(measures, folded, sheets);
   for(unsigned int p = 1; p < settings.normal_passes; ++p)
   {
     geometry.normals.swap(buffers.targets);
-    pass(nullptr, nullptr, nullptr, false);
+    pass(nullptr, nullptr, nullptr);
   }
 }
 
