@@ -193,7 +193,8 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
       std::cerr << ", guidance normals " << std::setprecision(3) << result.high_noise_guidance
                 << " of the feature side (high noise)";
     if(result.feature_tail_ratio > 0)
-      std::cerr << ", feature tail ratio " << std::setprecision(3) << result.feature_tail_ratio
+      std::cerr << ", feature tail ratio " << std::setprecision(3) << result.feature_tail_ratio << " rising "
+                << result.feature_tail_rise
                 << (result.curved_surface_rerun ? " (a smoothly curved surface: rerun from the input at the curved-surface sigma)"
                                                 : "");
     if(result.low_pass_steps > 0)

@@ -1397,10 +1397,11 @@ TEST(ThinSheetsInTheResidualCorrelation, TheCorrelationLeavesOutTheFacesBesideAF
   EXPECT_EQ(fps::residual_correlation<CGAL::Sequential_tag>(triangles, moved, anchors, none, normals, &marked), all);
 }
 
-// The feature tail ratio of doc/algorithm.md, "The curved-surface rerun": the element of
-// rank floor(0.9 (n - 1)) of the measures of the faces with a normal over the element of
-// rank floor((n - 1) / 2), worked out by hand.
-TEST(CurvedSurfaceRerun, FeatureTailRatioKnownAnswers)
+// The feature tail of doc/algorithm.md, "The curved-surface rerun": its ratio, the
+// element of rank floor(0.9 (n - 1)) of the measures of the faces with a normal over the
+// element of rank floor((n - 1) / 2), and its rise, the element of rank floor(0.95 (n -
+// 1)) over that of rank floor(0.9 (n - 1)), worked out by hand.
+TEST(CurvedSurfaceRerun, FeatureTailKnownAnswers)
 {
   std::vector<double> values{5, 1, 4, 2, 3};
   EXPECT_EQ(fps::lower_quantile(values, 0.0), 1.0);
@@ -1410,28 +1411,54 @@ TEST(CurvedSurfaceRerun, FeatureTailRatioKnownAnswers)
   const fps::Vec3 up{0, 0, 1}, none{0, 0, 0};
   std::vector<double> measures;
   std::vector<fps::Vec3> normals;
-  for(int i = 1; i <= 10; ++i) // 1 .. 10: the 90th percentile is 9 (rank 8), the median 5 (rank 4)
+  for(int i = 1; i <= 20; ++i) // 1 .. 20: the 95th percentile is 19 (rank 18), the 90th 18 (rank 17), the median 10 (rank 9)
   {
     measures.push_back(i);
     normals.push_back(up);
   }
-  EXPECT_DOUBLE_EQ(fps::feature_tail_ratio(measures, normals), 9.0 / 5.0);
+  EXPECT_DOUBLE_EQ(fps::feature_tail(measures, normals).ratio, 18.0 / 10.0);
+  EXPECT_DOUBLE_EQ(fps::feature_tail(measures, normals).rise, 19.0 / 18.0);
   measures.push_back(1000); // a degenerate face's measure is not counted
   normals.push_back(none);
-  EXPECT_DOUBLE_EQ(fps::feature_tail_ratio(measures, normals), 9.0 / 5.0);
-  // crease faces (4 of 20: more than a tenth) over flat ones: the tail over a zero median is infinite
+  EXPECT_DOUBLE_EQ(fps::feature_tail(measures, normals).ratio, 18.0 / 10.0);
+  EXPECT_DOUBLE_EQ(fps::feature_tail(measures, normals).rise, 19.0 / 18.0);
+  // crease faces (4 of 20: more than a tenth) over flat ones: the tail over a zero median is
+  // infinite, and the 95th percentile is the 90th
   std::vector<double> creases(20, 0.0);
   creases[0] = creases[5] = creases[10] = creases[15] = 0.5;
-  EXPECT_EQ(fps::feature_tail_ratio(creases, std::vector<fps::Vec3>(20, up)), std::numeric_limits<double>::infinity());
-  EXPECT_EQ(fps::feature_tail_ratio(std::vector<double>(20, 0.0), std::vector<fps::Vec3>(20, up)), 0.0); // flat
-  EXPECT_EQ(fps::feature_tail_ratio({}, {}), 0.0);                                                  // no face
+  const std::vector<fps::Vec3> ups(20, up);
+  EXPECT_EQ(fps::feature_tail(creases, ups).ratio, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(fps::feature_tail(creases, ups).rise, 1.0);
+  // two crease faces in 20 over faces whose measures are 1 .. 18: the 90th percentile falls
+  // on those (18 over the median 10), the 95th on a crease (500 / 18)
+  std::vector<double> two_creases(measures.begin(), measures.begin() + 18);
+  two_creases.insert(two_creases.end(), {500.0, 500.0});
+  EXPECT_DOUBLE_EQ(fps::feature_tail(two_creases, ups).ratio, 18.0 / 10.0);
+  EXPECT_DOUBLE_EQ(fps::feature_tail(two_creases, ups).rise, 500.0 / 18.0);
+  EXPECT_EQ(fps::feature_tail(std::vector<double>(20, 0.0), ups).ratio, 0.0); // flat
+  EXPECT_EQ(fps::feature_tail(std::vector<double>(20, 0.0), ups).rise, 0.0);
+  EXPECT_EQ(fps::feature_tail({}, {}).ratio, 0.0); // no face
+  EXPECT_EQ(fps::feature_tail({}, {}).rise, 0.0);
 }
 
-// The feature tail ratio of a result read on evenly spread faces (doc/algorithm.md, "The
+// Which feature tails read a smoothly curved surface: a ratio between 3 and 12 and a rise
+// of at most 100 (doc/algorithm.md, "The curved-surface rerun").
+TEST(CurvedSurfaceRerun, ReadsASmoothlyCurvedSurfaceKnownAnswers)
+{
+  EXPECT_TRUE(fps::reads_a_smoothly_curved_surface({5.0, 2.0}));    // an organic model
+  EXPECT_TRUE(fps::reads_a_smoothly_curved_surface({10.0, 14.0}));  // the turbine's blades
+  EXPECT_TRUE(fps::reads_a_smoothly_curved_surface({5.0, 100.0}));
+  EXPECT_FALSE(fps::reads_a_smoothly_curved_surface({5.0, 101.0})); // a few sharp edges between flat bands
+  EXPECT_FALSE(fps::reads_a_smoothly_curved_surface({5.0, std::numeric_limits<double>::infinity()}));
+  EXPECT_FALSE(fps::reads_a_smoothly_curved_surface({12.0, 1.5})); // crisp creases
+  EXPECT_FALSE(fps::reads_a_smoothly_curved_surface({3.0, 1.5}));  // too coarse for its creases
+}
+
+// The feature tail of a result read on evenly spread faces (doc/algorithm.md, "The
 // curved-surface rerun"): within the sample size, every face, the same bits as from the
 // measures of all; beyond it the faces 0, k, 2k, ... with k the least stride that keeps
 // them within it (1000 faces within 300: k = 4, faces 0, 4, ..., 996).
-TEST(CurvedSurfaceRerun, SampledFeatureTailRatioReadsEvenlySpreadFaces)
+TEST(CurvedSurfaceRerun, SampledFeatureTailReadsEvenlySpreadFaces)
 {
   const std::size_t n = 1000;
   fps::Compressed_rows rows;
@@ -1449,10 +1476,15 @@ TEST(CurvedSurfaceRerun, SampledFeatureTailRatioReadsEvenlySpreadFaces)
   }
   std::vector<double> measures;
   fps::compute_feature_measures<CGAL::Sequential_tag>(rows, normals, measures);
-  const double all = fps::feature_tail_ratio(measures, normals);
-  EXPECT_GT(all, 1.0);
-  EXPECT_EQ(fps::sampled_feature_tail_ratio<CGAL::Sequential_tag>(rows, normals, n), all);
-  EXPECT_EQ(fps::sampled_feature_tail_ratio<CGAL::Parallel_if_available_tag>(rows, normals), all);
+  const fps::Feature_tail all = fps::feature_tail(measures, normals);
+  EXPECT_GT(all.ratio, 1.0);
+  EXPECT_GT(all.rise, 1.0);
+  for(const fps::Feature_tail& tail : {fps::sampled_feature_tail<CGAL::Sequential_tag>(rows, normals, n),
+                                       fps::sampled_feature_tail<CGAL::Parallel_if_available_tag>(rows, normals)})
+  {
+    EXPECT_EQ(tail.ratio, all.ratio);
+    EXPECT_EQ(tail.rise, all.rise);
+  }
   std::vector<double> every_fourth_measure;
   std::vector<fps::Vec3> every_fourth_normal;
   for(std::size_t t = 0; t < n; t += 4)
@@ -1460,9 +1492,11 @@ TEST(CurvedSurfaceRerun, SampledFeatureTailRatioReadsEvenlySpreadFaces)
     every_fourth_measure.push_back(measures[t]);
     every_fourth_normal.push_back(normals[t]);
   }
-  EXPECT_EQ(fps::sampled_feature_tail_ratio<CGAL::Sequential_tag>(rows, normals, 300),
-            fps::feature_tail_ratio(every_fourth_measure, every_fourth_normal));
-  EXPECT_EQ(fps::sampled_feature_tail_ratio<CGAL::Sequential_tag>(rows, std::vector<fps::Vec3>{}, 300), 0.0);
+  const fps::Feature_tail sampled = fps::sampled_feature_tail<CGAL::Sequential_tag>(rows, normals, 300);
+  const fps::Feature_tail every_fourth = fps::feature_tail(every_fourth_measure, every_fourth_normal);
+  EXPECT_EQ(sampled.ratio, every_fourth.ratio);
+  EXPECT_EQ(sampled.rise, every_fourth.rise);
+  EXPECT_EQ(fps::sampled_feature_tail<CGAL::Sequential_tag>(rows, std::vector<fps::Vec3>{}, 300).ratio, 0.0);
 }
 
 // The low-pass candidate (doc/algorithm.md, "The low-pass candidate"): the umbrella

@@ -126,6 +126,39 @@ inline Soup cube_corner(int n)
   return soup;
 }
 
+// A torus of square cross-section, as bench/square_torus.py makes it: four flat bands
+// meeting at four circular sharp edges, a closed grid of nu = 8 k vertices around the axis
+// by nv = 4 k around the square (vertex (i, j) at i nv + j), 64 k^2 triangles, the square's
+// side chosen so that both edge directions have the same length on the middle circle
+// (radius 1). The faces with a vertex on an edge are 2 / k of all.
+inline Soup square_torus(int k)
+{
+  const int nu = 8 * k, nv = 4 * k;
+  const double pi = 3.14159265358979323846, half = pi * nv / (4.0 * nu);
+  const std::array<std::array<double, 2>, 4> corners{{{1 + half, -half}, {1 + half, half}, {1 - half, half}, {1 - half, -half}}};
+  Soup soup;
+  for(int i = 0; i < nu; ++i)
+  {
+    const double u = 2.0 * pi * i / nu;
+    for(int j = 0; j < nv; ++j)
+    {
+      const int side = j / k;
+      const double f = double(j % k) / k;
+      const std::array<double, 2>&a = corners[side], &b = corners[(side + 1) % 4];
+      const double r = a[0] + f * (b[0] - a[0]), z = a[1] + f * (b[1] - a[1]);
+      soup.points.push_back({std::cos(u) * r, std::sin(u) * r, z});
+    }
+  }
+  auto id = [nu, nv](int i, int j) { return std::size_t((i % nu) * nv + j % nv); };
+  for(int i = 0; i < nu; ++i)
+    for(int j = 0; j < nv; ++j)
+    {
+      soup.triangles.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+      soup.triangles.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+    }
+  return soup;
+}
+
 // Moves each point by Gaussian noise of deviation `sigma` along z only (for planes) or
 // along all axes.
 inline void perturb(Soup& soup, double sigma, unsigned seed, bool z_only)

@@ -75,6 +75,10 @@ struct Feature_preserving_smoothing_result
   /// feature measure s over its median; 0 when not measured: no such stop, `curved_surface_sigma_factor`
   /// 1, another filter, a given sigma or bound)
   double feature_tail_ratio = 0;
+  /// the rise of that result's feature tail, its 95th percentile over its 90th (measured with
+  /// `feature_tail_ratio`; 0 when not measured). Above 100 the call does not rerun: flat patches meet
+  /// at a few sharp edges, whose faces, fewer than a tenth of all, hold the tail
+  double feature_tail_rise = 0;
   /// whether the call ran again from the input with `curved_surface_sigma_factor` times the automatic
   /// sigma (`sigma` is then that multiple), the feature tail ratio having read a smoothly curved surface
   bool curved_surface_rerun = false;

@@ -327,7 +327,8 @@ namespace Polygon_mesh_processing {
 ///                           smoothly curved surface (its feature tail ratio, the 90th percentile of the
 ///                           feature measure s over its median, between 3 and 12: `feature_tail_ratio` in
 ///                           the result; crisp creases make it larger, a mesh too coarse for its creases
-///                           smaller),
+///                           smaller; and its 95th percentile at most 100 times the 90th:
+///                           `feature_tail_rise`, larger where a few sharp edges part flat patches),
 ///                           the call takes that result back and runs again from the input with this
 ///                           multiple of the automatic sigma: on a smoothly curved surface the automatic
 ///                           sigma takes the curvature for features and keeps noise. The result's

@@ -66,22 +66,38 @@ inline double automatic_sigma(const std::vector<double>& measures, const std::ve
   return values.empty() ? 0.0 : automatic_sigma_factor * lower_median(values);
 }
 
-// The feature tail ratio (doc/algorithm.md, "The curved-surface rerun"): the 90th
-// percentile of the feature measures of the faces with a normal over their median.
-// Where flat or gently curved patches meet at crisp creases, the faces along the
-// creases hold the tail and the ratio is large; on a smoothly curved surface the
-// measure spreads evenly over the faces. Infinity when the median is 0 and the
-// percentile is not, 0 without faces or when both are 0.
-inline double feature_tail_ratio(const std::vector<double>& measures, const std::vector<Vec3>& normals)
+// a / b for two quantiles of the feature measures: infinity when b is 0 and a is not, 0
+// when both are.
+inline double quantile_ratio(double a, double b)
+{
+  if(b > 0.0)
+    return a / b;
+  return a > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
+}
+
+// The feature tail (doc/algorithm.md, "The curved-surface rerun") of the faces with a
+// normal: `ratio`, the 90th percentile of their feature measures over their median, and
+// `rise`, the 95th percentile over the 90th. Where flat or gently curved patches meet at
+// crisp creases, the faces along the creases hold the tail and the ratio is large; on a
+// smoothly curved surface the measure spreads evenly over the faces and rises evenly into
+// its tail. Where the creases' faces are fewer than a tenth of the faces, the 90th
+// percentile falls on the patches, but the 95th or beyond on the creases: the tail rises
+// steeply. Both 0 without faces.
+struct Feature_tail
+{
+  double ratio = 0;
+  double rise = 0;
+};
+
+inline Feature_tail feature_tail(const std::vector<double>& measures, const std::vector<Vec3>& normals)
 {
   std::vector<double> values = measures_of_faces_with_a_normal(measures, normals);
   if(values.empty())
-    return 0.0;
-  const double tail = lower_quantile(values, 0.9);
+    return {};
+  const double p95 = lower_quantile(values, 0.95);
+  const double p90 = lower_quantile(values, 0.9);
   const double median = lower_median(values);
-  if(median > 0.0)
-    return tail / median;
-  return tail > 0.0 ? std::numeric_limits<double>::infinity() : 0.0;
+  return {quantile_ratio(p90, median), quantile_ratio(p95, p90)};
 }
 
 // The feature tail ratio of a result is read on at most this many faces, evenly spread
@@ -89,11 +105,11 @@ inline double feature_tail_ratio(const std::vector<double>& measures, const std:
 // as from all, and on a scan of millions of faces the measures cost a filter pass.
 constexpr std::size_t tail_ratio_sample_faces = std::size_t(1) << 18;
 
-// feature_tail_ratio() of the faces 0, k, 2k, ... with their feature measures (eqs. 7-8)
+// feature_tail() of the faces 0, k, 2k, ... with their feature measures (eqs. 7-8)
 // over `neighbors`, k the least stride that keeps them within `max_faces`: every face
 // (the same bits as from compute_feature_measures()) when there are no more.
 template <typename ConcurrencyTag>
-double sampled_feature_tail_ratio(const Compressed_rows& neighbors, const std::vector<Vec3>& normals,
+Feature_tail sampled_feature_tail(const Compressed_rows& neighbors, const std::vector<Vec3>& normals,
                                   std::size_t max_faces = tail_ratio_sample_faces)
 {
   const std::size_t n = normals.size();
@@ -110,7 +126,7 @@ double sampled_feature_tail_ratio(const Compressed_rows& neighbors, const std::v
       sample_normals[s] = normals[t];
     }
   });
-  return feature_tail_ratio(measures, sample_normals);
+  return feature_tail(measures, sample_normals);
 }
 
 // The mean distance between the centroid of a face and those of its neighbours, over

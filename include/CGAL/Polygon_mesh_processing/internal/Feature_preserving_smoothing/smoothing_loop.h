@@ -610,13 +610,27 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
 constexpr double curved_surface_least_tail_ratio = 3.0;
 constexpr double curved_surface_greatest_tail_ratio = 12.0;
 
-// The feature tail ratio of the mesh at its current positions (sampled_feature_tail_ratio()).
+// Nor does it take a result whose feature tail rises more steeply than this from its
+// 90th to its 95th percentile: flat patches meeting at a few sharp edges, whose faces are
+// fewer than a tenth of all and hold the tail above the 95th percentile, orders of
+// magnitude above the flat faces (the square torus: 900 to 1 800; organic models up to
+// 2.8, the turbine's curved blades, which gain from the rerun, up to 14).
+constexpr double curved_surface_greatest_tail_rise = 100.0;
+
+// Whether a result's feature tail reads a smoothly curved surface (the curved-surface rerun).
+inline bool reads_a_smoothly_curved_surface(const Feature_tail& tail)
+{
+  return tail.ratio > curved_surface_least_tail_ratio && tail.ratio < curved_surface_greatest_tail_ratio &&
+         tail.rise <= curved_surface_greatest_tail_rise;
+}
+
+// The feature tail of the mesh at its current positions (sampled_feature_tail()).
 template <typename ConcurrencyTag>
-double feature_tail_ratio_of(const Working_arrays& wm, const Compressed_rows& neighbors)
+Feature_tail feature_tail_of(const Working_arrays& wm, const Compressed_rows& neighbors)
 {
   Face_geometry geometry;
   compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry, false);
-  return sampled_feature_tail_ratio<ConcurrencyTag>(neighbors, geometry.normals);
+  return sampled_feature_tail<ConcurrencyTag>(neighbors, geometry.normals);
 }
 
 // The noise level estimated on the mesh at its current positions (estimate_noise_level()).
@@ -711,28 +725,29 @@ inline bool may_rerun_curved_surface(const Smoothing_settings& settings)
 
 // The curved-surface rerun (doc/algorithm.md, "The curved-surface rerun") of a loop
 // run with `settings` that stopped short of the noise (stopped_short_of_the_noise()),
-// its result in `wm.positions`, its `outcome` given: a result whose feature tail ratio
-// reads a smoothly curved surface (between `curved_surface_least_tail_ratio` and
-// `curved_surface_greatest_tail_ratio`) is taken back and the loop runs again from the
-// input positions (`anchors`) with `curved_surface_sigma_factor` times that sigma; its
-// result, weighed against the low-pass candidate, is the call's. Any other is kept.
+// its result in `wm.positions`, its `outcome` given: a result whose feature tail reads a
+// smoothly curved surface (reads_a_smoothly_curved_surface()) is taken back and the loop
+// runs again from the input positions (`anchors`) with `curved_surface_sigma_factor`
+// times that sigma; its result, weighed against the low-pass candidate, is the call's.
+// Any other is kept.
 template <typename ConcurrencyTag>
 Feature_preserving_smoothing_result
 rerun_curved_surface(Working_arrays& wm, const Compressed_rows& neighbors, const std::vector<unsigned char>& on_border,
                      const Smoothing_settings& settings, std::vector<double>& measures, const Anchors* anchors,
                      Feature_preserving_smoothing_result outcome)
 {
-  const double tail_ratio = feature_tail_ratio_of<ConcurrencyTag>(wm, neighbors);
-  outcome.feature_tail_ratio = tail_ratio;
-  if(!(tail_ratio > curved_surface_least_tail_ratio && tail_ratio < curved_surface_greatest_tail_ratio &&
-       outcome.sigma > 0.0))
+  const Feature_tail tail = feature_tail_of<ConcurrencyTag>(wm, neighbors);
+  outcome.feature_tail_ratio = tail.ratio;
+  outcome.feature_tail_rise = tail.rise;
+  if(!(reads_a_smoothly_curved_surface(tail) && outcome.sigma > 0.0))
     return outcome;
   wm.positions = anchors->positions(wm.positions.size());
   Smoothing_settings rerun = settings;
   rerun.sigma = settings.curved_surface_sigma_factor * outcome.sigma;
   Loop_end end;
   outcome = run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, rerun, measures, anchors, end);
-  outcome.feature_tail_ratio = tail_ratio;
+  outcome.feature_tail_ratio = tail.ratio;
+  outcome.feature_tail_rise = tail.rise;
   outcome.curved_surface_rerun = true;
   if(settings.curved_surface_low_pass)
     weigh_low_pass_against_rerun<ConcurrencyTag>(wm, neighbors, on_border, rerun, *anchors, outcome);
@@ -906,11 +921,12 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
     return outcome;
   if(outcome.moved_vertices())
   {
-    const double tail_ratio = feature_tail_ratio_of<ConcurrencyTag>(wm, neighbors);
-    if(!(tail_ratio < curved_surface_least_tail_ratio) ||
+    const Feature_tail tail = feature_tail_of<ConcurrencyTag>(wm, neighbors);
+    if(!(tail.ratio < curved_surface_least_tail_ratio) ||
        noise_level_of<ConcurrencyTag>(wm, neighbors) < white_residual_most_reading * outcome.noise_level)
       return outcome;
-    outcome.feature_tail_ratio = tail_ratio;
+    outcome.feature_tail_ratio = tail.ratio;
+    outcome.feature_tail_rise = tail.rise;
   }
   run_curvature_flow_fallback<ConcurrencyTag>(wm, on_border, *anchors, settings.rms_bound_along_normals, outcome);
   return outcome;
