@@ -196,6 +196,7 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
       std::cerr << ", feature tail ratio " << std::setprecision(3) << result.feature_tail_ratio << " rising "
                 << result.feature_tail_rise
                 << (result.curved_surface_rerun ? " (a smoothly curved surface: rerun from the input at the curved-surface sigma)"
+                    : result.flat_patch_rerun   ? " (flat patches at a few sharp edges: rerun from the input with 3 vertex steps)"
                                                 : "");
     if(result.low_pass_steps > 0)
       std::cerr << ", " << result.low_pass_steps << " low-pass steps (scored better than the rerun's result)";

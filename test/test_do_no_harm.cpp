@@ -604,29 +604,38 @@ TEST(CurvedSurfaceRerun, KeepsTheResultOfAMeshTooCoarseForItsCreases)
   expect_first_result_kept(noisy, std::numeric_limits<double>::min(), 3.0); // measured, so above 0
 }
 
-// Flat bands meeting at a few sharp edges (doc/algorithm.md, "The curved-surface rerun"):
-// on the square torus of 50 176 faces at 0.3 mean edge lengths of noise the loop runs
-// every iteration, and the faces with a vertex on an edge are 1 / 14 of all, fewer than
-// the tenth above the 90th percentile: the feature tail ratio reads a curved surface, but
-// the tail rises steeply from the 90th to the 95th percentile, and the call keeps its
-// result, with less error than twice the sigma, which rounds the edges.
-TEST(CurvedSurfaceRerun, KeepsTheResultOfFlatBandsMeetingAtAFewSharpEdges)
+// Flat bands meeting at a few sharp edges (doc/algorithm.md, "The curved-surface rerun"
+// and "Flat bands: more vertex steps"): on the square torus of 50 176 faces at 0.3 mean
+// edge lengths of noise the loop runs every iteration, and the faces with a vertex on an
+// edge are 1 / 14 of all, fewer than the tenth above the 90th percentile: the feature
+// tail ratio reads a curved surface, but the tail rises steeply from the 90th to the 95th
+// percentile. The call does not rerun at twice the sigma, which rounds the edges, but
+// with 3 vertex steps per iteration: bit for bit a call with them, with less error than
+// the first result, and that with less than twice the sigma.
+TEST(CurvedSurfaceRerun, FlatBandsMeetingAtAFewSharpEdgesRerunWithMoreVertexSteps)
 {
   const fpsmooth::Mesh clean = to_mesh<fpsmooth::Mesh>(square_torus(28));
   const fpsmooth::Mesh noisy = with_noise(clean, 0.3, fpsmooth::mean_edge_length(clean), 1, fpsmooth::Noise_direction::NORMAL);
-  fpsmooth::Mesh mesh = noisy, once = noisy, twice = noisy;
+  fpsmooth::Mesh mesh = noisy, once = noisy, three_steps = noisy, twice = noisy;
   const auto result = PMP::feature_preserving_smoothing(mesh);
   const auto first = PMP::feature_preserving_smoothing(once, dp::curved_surface_sigma_factor(1.0));
-  EXPECT_EQ(result.iterations, 30u);
+  EXPECT_EQ(first.iterations, 30u);
+  EXPECT_FALSE(first.flat_patch_rerun);
   EXPECT_GT(result.feature_tail_ratio, 3.0);
   EXPECT_LT(result.feature_tail_ratio, 12.0);
-  EXPECT_GT(result.feature_tail_rise, 10.0);
+  EXPECT_GT(result.feature_tail_rise, 100.0);
   EXPECT_FALSE(result.curved_surface_rerun);
-  EXPECT_EQ(positions(mesh), positions(once));
+  EXPECT_TRUE(result.flat_patch_rerun);
+  EXPECT_EQ(result.sigma, first.sigma);
+  const auto given = PMP::feature_preserving_smoothing(three_steps, dp::vertex_update_iterations(3));
+  EXPECT_FALSE(given.flat_patch_rerun); // 3 steps already: no rerun
+  EXPECT_EQ(positions(mesh), positions(three_steps));
   PMP::feature_preserving_smoothing(twice, dp::sigma(2 * first.sigma));
   const double error = fpsmooth::compare_meshes(clean, mesh).mean_normal_angle_degrees;
+  const double error_first = fpsmooth::compare_meshes(clean, once).mean_normal_angle_degrees;
   const double error_twice = fpsmooth::compare_meshes(clean, twice).mean_normal_angle_degrees;
-  EXPECT_LT(error, 0.7 * error_twice) << error << " against " << error_twice;
+  EXPECT_LT(error, 0.7 * error_first) << error << " against " << error_first;
+  EXPECT_LT(error_first, 0.7 * error_twice) << error_first << " against " << error_twice;
 }
 
 // A threshold the first iteration already reaches stops the loop after it.

@@ -82,6 +82,10 @@ struct Feature_preserving_smoothing_result
   /// whether the call ran again from the input with `curved_surface_sigma_factor` times the automatic
   /// sigma (`sigma` is then that multiple), the feature tail ratio having read a smoothly curved surface
   bool curved_surface_rerun = false;
+  /// whether the call ran again from the input with 3 vertex-update steps per iteration instead, the
+  /// feature tail having risen above 100 (flat patches meeting at a few sharp edges; the same
+  /// conditions as the curved-surface rerun, and not when `vertex_update_iterations` was already 3 or more)
+  bool flat_patch_rerun = false;
   /// the steps of the low-pass filter the call returned instead of the rerun's result (0: the rerun's
   /// result, or no rerun), the generalised cross-validation having scored the filter better, its steps
   /// those of least normal-error risk (`curved_surface_low_pass`)

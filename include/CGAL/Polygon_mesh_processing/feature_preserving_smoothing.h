@@ -332,7 +332,10 @@ namespace Polygon_mesh_processing {
 ///                           the call takes that result back and runs again from the input with this
 ///                           multiple of the automatic sigma: on a smoothly curved surface the automatic
 ///                           sigma takes the curvature for features and keeps noise. The result's
-///                           `curved_surface_rerun` tells whether it ran; `sigma` is then the multiple}
+///                           `curved_surface_rerun` tells whether it ran; `sigma` is then the multiple.
+///                           Where the rise is above 100 instead, the call runs again with 3 vertex-update
+///                           steps per iteration (`flat_patch_rerun`: flat patches, which more steps
+///                           smooth without rounding); `1` turns both reruns off}
 ///     \cgalParamType{double, positive}
 ///     \cgalParamDefault{`2` (measured in doc/results.md); `1`: no rerun. Only with the feature-weighted
 ///                       filter, the automatic sigma and both bounds automatic}

@@ -624,6 +624,13 @@ inline bool reads_a_smoothly_curved_surface(const Feature_tail& tail)
          tail.rise <= curved_surface_greatest_tail_rise;
 }
 
+// Where the feature tail rises above curved_surface_greatest_tail_rise (flat patches
+// meeting at a few sharp edges) the call runs again with this many vertex-update steps
+// per iteration (doc/algorithm.md, "Flat bands: more vertex steps"): the centroid planes
+// of eqs. 4-5 bias no vertex of a flat patch, and one step per iteration leaves them
+// short of the noise.
+constexpr unsigned int flat_patch_vertex_steps = 3;
+
 // The feature tail of the mesh at its current positions (sampled_feature_tail()).
 template <typename ConcurrencyTag>
 Feature_tail feature_tail_of(const Working_arrays& wm, const Compressed_rows& neighbors)
@@ -723,13 +730,35 @@ inline bool may_rerun_curved_surface(const Smoothing_settings& settings)
   return may_run_again(settings) && std::isfinite(factor) && factor > 0.0 && factor != 1.0;
 }
 
+// The flat-patch rerun (doc/algorithm.md, "Flat bands: more vertex steps"): the loop runs
+// again from the input positions (`anchors`) with flat_patch_vertex_steps vertex-update
+// steps per iteration, the result of the first run read as `tail`.
+template <typename ConcurrencyTag>
+Feature_preserving_smoothing_result
+rerun_with_more_vertex_steps(Working_arrays& wm, const Compressed_rows& neighbors,
+                             const std::vector<unsigned char>& on_border, const Smoothing_settings& settings,
+                             std::vector<double>& measures, const Anchors* anchors, const Feature_tail& tail)
+{
+  wm.positions = anchors->positions(wm.positions.size());
+  Smoothing_settings rerun = settings;
+  rerun.vertex_steps = flat_patch_vertex_steps;
+  Loop_end end;
+  Feature_preserving_smoothing_result outcome =
+    run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, rerun, measures, anchors, end);
+  outcome.feature_tail_ratio = tail.ratio;
+  outcome.feature_tail_rise = tail.rise;
+  outcome.flat_patch_rerun = true;
+  return outcome;
+}
+
 // The curved-surface rerun (doc/algorithm.md, "The curved-surface rerun") of a loop
 // run with `settings` that stopped short of the noise (stopped_short_of_the_noise()),
 // its result in `wm.positions`, its `outcome` given: a result whose feature tail reads a
 // smoothly curved surface (reads_a_smoothly_curved_surface()) is taken back and the loop
 // runs again from the input positions (`anchors`) with `curved_surface_sigma_factor`
 // times that sigma; its result, weighed against the low-pass candidate, is the call's.
-// Any other is kept.
+// A result whose tail rises above curved_surface_greatest_tail_rise gets the flat-patch
+// rerun (rerun_with_more_vertex_steps()) instead. Any other is kept.
 template <typename ConcurrencyTag>
 Feature_preserving_smoothing_result
 rerun_curved_surface(Working_arrays& wm, const Compressed_rows& neighbors, const std::vector<unsigned char>& on_border,
@@ -739,6 +768,8 @@ rerun_curved_surface(Working_arrays& wm, const Compressed_rows& neighbors, const
   const Feature_tail tail = feature_tail_of<ConcurrencyTag>(wm, neighbors);
   outcome.feature_tail_ratio = tail.ratio;
   outcome.feature_tail_rise = tail.rise;
+  if(tail.rise > curved_surface_greatest_tail_rise && settings.vertex_steps < flat_patch_vertex_steps)
+    return rerun_with_more_vertex_steps<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, anchors, tail);
   if(!(reads_a_smoothly_curved_surface(tail) && outcome.sigma > 0.0))
     return outcome;
   wm.positions = anchors->positions(wm.positions.size());
