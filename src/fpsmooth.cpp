@@ -411,8 +411,10 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
     ->excludes(correlation_stop);
   smooth->add_option("--curved-sigma-factor", sr.curved_surface_sigma_factor,
                      "when the correlation stop ended the loop, or it ran every iteration short of the root mean "
-                     "square bound, on a smoothly curved surface (feature tail ratio between 3 and 12: no crisp creases), run again from the input with this multiple of the automatic sigma (default "
-                     "2; 1: no rerun)")
+                     "square bound, on a smoothly curved surface (feature tail ratio between 3 and 12: no crisp creases; its "
+                     "95th percentile at most 100 times its 90th), run again from the input with this multiple of the "
+                     "automatic sigma; where that rise is above 100 (flat patches at a few sharp edges), with 3 "
+                     "vertex-update steps per iteration instead (default 2; 1: neither rerun)")
     ->check(finite_number(1, 100));
   smooth->add_flag("--no-low-pass", a->no_low_pass,
                    "in that rerun, do not weigh the low-pass filter (Taubin's lambda|mu, its steps chosen by an "

@@ -76,8 +76,9 @@ struct Feature_preserving_smoothing_result
   /// 1, another filter, a given sigma or bound)
   double feature_tail_ratio = 0;
   /// the rise of that result's feature tail, its 95th percentile over its 90th (measured with
-  /// `feature_tail_ratio`; 0 when not measured). Above 100 the call does not rerun: flat patches meet
-  /// at a few sharp edges, whose faces, fewer than a tenth of all, hold the tail
+  /// `feature_tail_ratio`; 0 when not measured). Above 100 flat patches meet at a few sharp edges,
+  /// whose faces, fewer than a tenth of all, hold the tail: the call does not rerun at the
+  /// curved-surface sigma but with more vertex-update steps (`flat_patch_rerun`)
   double feature_tail_rise = 0;
   /// whether the call ran again from the input with `curved_surface_sigma_factor` times the automatic
   /// sigma (`sigma` is then that multiple), the feature tail ratio having read a smoothly curved surface

@@ -730,24 +730,20 @@ inline bool may_rerun_curved_surface(const Smoothing_settings& settings)
   return may_run_again(settings) && std::isfinite(factor) && factor > 0.0 && factor != 1.0;
 }
 
-// The flat-patch rerun (doc/algorithm.md, "Flat bands: more vertex steps"): the loop runs
-// again from the input positions (`anchors`) with flat_patch_vertex_steps vertex-update
-// steps per iteration, the result of the first run read as `tail`.
+// The loop run again from the input positions (`anchors`) with `rerun`, the result of
+// the first run read as `tail` (the curved-surface and flat-patch reruns).
 template <typename ConcurrencyTag>
 Feature_preserving_smoothing_result
-rerun_with_more_vertex_steps(Working_arrays& wm, const Compressed_rows& neighbors,
-                             const std::vector<unsigned char>& on_border, const Smoothing_settings& settings,
-                             std::vector<double>& measures, const Anchors* anchors, const Feature_tail& tail)
+rerun_from_the_input(Working_arrays& wm, const Compressed_rows& neighbors, const std::vector<unsigned char>& on_border,
+                     const Smoothing_settings& rerun, std::vector<double>& measures, const Anchors* anchors,
+                     const Feature_tail& tail)
 {
   wm.positions = anchors->positions(wm.positions.size());
-  Smoothing_settings rerun = settings;
-  rerun.vertex_steps = flat_patch_vertex_steps;
   Loop_end end;
   Feature_preserving_smoothing_result outcome =
     run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, rerun, measures, anchors, end);
   outcome.feature_tail_ratio = tail.ratio;
   outcome.feature_tail_rise = tail.rise;
-  outcome.flat_patch_rerun = true;
   return outcome;
 }
 
@@ -758,7 +754,8 @@ rerun_with_more_vertex_steps(Working_arrays& wm, const Compressed_rows& neighbor
 // runs again from the input positions (`anchors`) with `curved_surface_sigma_factor`
 // times that sigma; its result, weighed against the low-pass candidate, is the call's.
 // A result whose tail rises above curved_surface_greatest_tail_rise gets the flat-patch
-// rerun (rerun_with_more_vertex_steps()) instead. Any other is kept.
+// rerun instead: the loop runs again from the input with flat_patch_vertex_steps
+// vertex-update steps per iteration (unless it had as many). Any other is kept.
 template <typename ConcurrencyTag>
 Feature_preserving_smoothing_result
 rerun_curved_surface(Working_arrays& wm, const Compressed_rows& neighbors, const std::vector<unsigned char>& on_border,
@@ -768,17 +765,18 @@ rerun_curved_surface(Working_arrays& wm, const Compressed_rows& neighbors, const
   const Feature_tail tail = feature_tail_of<ConcurrencyTag>(wm, neighbors);
   outcome.feature_tail_ratio = tail.ratio;
   outcome.feature_tail_rise = tail.rise;
+  Smoothing_settings rerun = settings;
   if(tail.rise > curved_surface_greatest_tail_rise && settings.vertex_steps < flat_patch_vertex_steps)
-    return rerun_with_more_vertex_steps<ConcurrencyTag>(wm, neighbors, on_border, settings, measures, anchors, tail);
+  { // the flat-patch rerun (doc/algorithm.md, "Flat bands: more vertex steps")
+    rerun.vertex_steps = flat_patch_vertex_steps;
+    outcome = rerun_from_the_input<ConcurrencyTag>(wm, neighbors, on_border, rerun, measures, anchors, tail);
+    outcome.flat_patch_rerun = true;
+    return outcome;
+  }
   if(!(reads_a_smoothly_curved_surface(tail) && outcome.sigma > 0.0))
     return outcome;
-  wm.positions = anchors->positions(wm.positions.size());
-  Smoothing_settings rerun = settings;
   rerun.sigma = settings.curved_surface_sigma_factor * outcome.sigma;
-  Loop_end end;
-  outcome = run_smoothing_once<ConcurrencyTag>(wm, neighbors, on_border, rerun, measures, anchors, end);
-  outcome.feature_tail_ratio = tail.ratio;
-  outcome.feature_tail_rise = tail.rise;
+  outcome = rerun_from_the_input<ConcurrencyTag>(wm, neighbors, on_border, rerun, measures, anchors, tail);
   outcome.curved_surface_rerun = true;
   if(settings.curved_surface_low_pass)
     weigh_low_pass_against_rerun<ConcurrencyTag>(wm, neighbors, on_border, rerun, *anchors, outcome);
