@@ -122,6 +122,9 @@ METHODS = {
     "default_no_curvature_flow": ("the default without its curvature-flow fallback (where the loops took every "
                                   "move back, or their result reads as a mesh too coarse for its creases)",
                                   fpsmooth_args("--no-curvature-flow"), None),
+    "default_no_thin_sheet_fairing": ("the default without its thin-sheet fairing (where the loops moved the "
+                                      "vertices by thin sheets beyond the noise)",
+                                      fpsmooth_args("--no-thin-sheet-fairing"), None),
     "default_no_high_noise_guidance": ("the default without its guidance normals at high noise (the near mean at "
                                        "every noise level)", fpsmooth_args("--no-high-noise-guidance"), None),
     "default_no_bound_raise": ("the default without its white-residual bound raise",

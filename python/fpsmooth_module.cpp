@@ -164,7 +164,8 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
                            std::optional<bool> rms_along_normals, std::optional<bool> near_mean,
                            std::optional<bool> tangential_along_features, std::optional<bool> bound_raise,
                            std::optional<bool> thin_sheets_out_of_correlation,
-                           std::optional<bool> curvature_flow, std::optional<bool> high_noise_guidance)
+                           std::optional<bool> curvature_flow, std::optional<bool> thin_sheet_fairing,
+                           std::optional<bool> high_noise_guidance)
 {
   Mesh mesh = checked_mesh(v, f);
   fpsmooth::Smoothing_request a;
@@ -204,6 +205,7 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
   a.white_residual_bound_raise = bound_raise;
   a.correlation_leaves_out_thin_sheets = thin_sheets_out_of_correlation;
   a.curvature_flow_fallback = curvature_flow;
+  a.thin_sheet_fairing = thin_sheet_fairing;
   a.high_noise_guidance = high_noise_guidance;
   if(filter)
   {
@@ -295,7 +297,8 @@ PYBIND11_MODULE(_fpsmooth, m)
         py::arg("rms_along_normals") = py::none(),
         py::arg("near_mean") = py::none(), py::arg("tangential_along_features") = py::none(),
         py::arg("bound_raise") = py::none(), py::arg("thin_sheets_out_of_correlation") = py::none(),
-        py::arg("curvature_flow") = py::none(), py::arg("high_noise_guidance") = py::none());
+        py::arg("curvature_flow") = py::none(), py::arg("thin_sheet_fairing") = py::none(),
+        py::arg("high_noise_guidance") = py::none());
   m.def("feature_measure", &feature_measure, py::arg("V"), py::arg("F"));
   m.def("add_noise", &add_noise, py::arg("V"), py::arg("F"), py::arg("level"), py::arg("seed") = 1,
         py::arg("direction") = "normal");

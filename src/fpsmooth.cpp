@@ -220,6 +220,9 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
                       ? ", the loops' result too coarse for its creases, replaced by "
                       : ", every move of the loops taken back, then ")
                 << result.curvature_flow_steps << " steps of the curvature-flow fallback from the input";
+    if(result.thin_sheet_faired_vertices > 0)
+      std::cerr << ", " << result.thin_sheet_faired_vertices
+                << " vertices by thin sheets faired from the input (the loops moved them beyond the noise)";
     if(result.noise_level > 0 || (result.iterations == 0 && o.iterations > 0))
     {
       std::cerr << " (estimated noise level " << std::setprecision(6) << result.noise_level;
@@ -368,7 +371,7 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
          no_correlation_stop = false, no_low_pass = false, no_rerun_at_iteration_limit = false,
          rms_as_distances = false, nearest_normal = false, no_bound_raise = false,
          correlation_over_thin_sheets = false, tangential_along_features = false, no_curvature_flow = false,
-         no_high_noise_guidance = false;
+         no_thin_sheet_fairing = false, no_high_noise_guidance = false;
   };
   auto a = std::make_shared<Arguments>();
   Smooth_options& so = a->options;
@@ -436,6 +439,11 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
                    "did (by default the curvature-flow fallback then runs an implicit mean curvature flow from "
                    "the input until the vertices moved by the estimated noise level, unless its first step's "
                    "residual is not white)");
+  smooth->add_flag("--no-thin-sheet-fairing", a->no_thin_sheet_fairing,
+                   "keep the loops' result by thin sheets (by default, where the vertices of the faces whose "
+                   "neighbourhood holds normals more than 134 degrees apart moved, as a group, farther from the "
+                   "input than the displacement bound, they go back to the input and one implicit curvature-flow "
+                   "step fairs them, every other vertex held, until they moved by the root mean square bound)");
   smooth->add_flag("--no-high-noise-guidance", a->no_high_noise_guidance,
                    "keep the near mean on the feature side at every noise level (by default, where the estimated "
                    "noise level is above 0.3 mean edge lengths, each face's guidance normal takes its place, "
@@ -534,6 +542,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
       a->options.request.correlation_leaves_out_thin_sheets = false;
     if(a->no_curvature_flow)
       a->options.request.curvature_flow_fallback = false;
+    if(a->no_thin_sheet_fairing)
+      a->options.request.thin_sheet_fairing = false;
     if(a->no_high_noise_guidance)
       a->options.request.high_noise_guidance = false;
     if(a->tangential_along_features)

@@ -59,6 +59,7 @@ auto named_parameters(const Smoothing_request& r)
     .white_residual_bound_raise(r.white_residual_bound_raise)
     .correlation_leaves_out_thin_sheets(r.correlation_leaves_out_thin_sheets)
     .curvature_flow_fallback(r.curvature_flow_fallback)
+    .thin_sheet_fairing(r.thin_sheet_fairing)
     .high_noise_guidance(r.high_noise_guidance)
     .tangential_along_features(r.tangential_along_features)
     .callback(r.callback);

@@ -1342,6 +1342,39 @@ TEST(ThinSheetsInTheResidualCorrelation, SpansAThinSheetKnownAnswers)
                  .across_sheet);
 }
 
+TEST(ThinSheetFairing, ThinSheetFacesKnownAnswers)
+{
+  // thin_sheet_faces() flags what the filter's walk flags (spans_a_thin_sheet()): a face
+  // whose neighbourhood holds both sides, one across the rim at right angles to both
+  // sides; none at a cube's corner or 120 degrees apart, none with a degenerate normal
+  const fps::Vec3 x{1, 0, 0}, y{0, 1, 0}, z{0, 0, 1}, zero{};
+  const fps::Vec3 within{0, std::sqrt(0.75), -0.5}; // 120 degrees from +z
+  const std::vector<fps::Vec3> normals{z, z, x, y, -1.0 * z, zero, within};
+  const std::vector<double> areas(normals.size(), 1.0);
+  const std::vector<std::vector<fps::Index>> neighborhoods{
+    {1, 2, 4}, // +z beside -z: a sheet
+    {0, 2, 3}, // +z, x and y: a cube's corner
+    {0, 4, 3}, // x across the rim between +z and -z
+    {0, 6},    // 120 degrees apart
+    {1, 2},    // -z beside +z and x: the pair lies in N(T), the face's own normal not in it
+    {0, 4},    // a degenerate face spans nothing
+    {3},       // 90 degrees
+  };
+  fps::Compressed_rows rows;
+  for(const auto& row : neighborhoods)
+    rows.push_row(row.begin(), row.end());
+  const std::vector<unsigned char> flags = fps::thin_sheet_faces<CGAL::Sequential_tag>(rows, normals);
+  EXPECT_EQ(flags, (std::vector<unsigned char>{1, 0, 1, 0, 0, 0, 0}));
+  for(std::size_t i = 0; i < normals.size(); ++i)
+  {
+    std::vector<double> overflow;
+    EXPECT_EQ(flags[i] == 1, fps::face_statistics(i, rows.row(i), normals, areas, overflow,
+                                                  fps::Feature_side::NEAREST_NORMAL, true)
+                               .across_sheet)
+      << i;
+  }
+}
+
 // thin_sheet_vertices() marks the vertices of the flagged faces, and the residual
 // correlation then leaves out every face with a marked corner, unless those are more than
 // half of the faces; on the flat grid of KnownAnswersOnAFlatGrid, by hand.

@@ -396,6 +396,54 @@ TEST(CurvatureFlowFallback, LeavesCleanAndWellSmoothedMeshesAsTheyWere)
   EXPECT_EQ(largest_move(elephant, mesh), 0.0);
 }
 
+TEST(ThinSheetFairing, FairsTheTurbineRimsTheLoopsMovedBeyondTheNoise)
+{
+  // the turbine at 0.2: the loops move the vertices by its blades' rims farther than the
+  // displacement bound (in root mean square); faired from the input, every other vertex
+  // where the loops left it, the rims and the whole mesh have less error and fewer folds
+  const auto [clean, noisy] = data_mesh_and_noisy_copy("turbine.off", 0.2, fpsmooth::Noise_direction::NORMAL);
+  fpsmooth::Mesh faired = noisy, looped = noisy;
+  const auto result = PMP::feature_preserving_smoothing(faired);
+  const auto without = PMP::feature_preserving_smoothing(looped, dp::thin_sheet_fairing(false));
+  EXPECT_EQ(without.thin_sheet_faired_vertices, 0u);
+  EXPECT_GT(result.thin_sheet_faired_vertices, 100u);
+  EXPECT_LT(result.thin_sheet_faired_vertices, noisy.number_of_vertices() / 5);
+  std::size_t moved = 0;
+  for(const auto v : noisy.vertices())
+    if(faired.point(v) != looped.point(v))
+    {
+      ++moved;
+      EXPECT_LE(std::sqrt(CGAL::squared_distance(faired.point(v), noisy.point(v))),
+                result.displacement_bound * (1 + 1e-12));
+    }
+  EXPECT_GT(moved, 0u);
+  EXPECT_LE(moved, result.thin_sheet_faired_vertices);
+  const fpsmooth::Comparison with_fairing = fpsmooth::compare_meshes(clean, faired);
+  const fpsmooth::Comparison loops_only = fpsmooth::compare_meshes(clean, looped);
+  EXPECT_LT(with_fairing.mean_normal_angle_degrees, 0.9 * loops_only.mean_normal_angle_degrees)
+    << with_fairing.mean_normal_angle_degrees << " against " << loops_only.mean_normal_angle_degrees;
+  EXPECT_LT(with_fairing.faces_flipped, loops_only.faces_flipped / 2);
+}
+
+TEST(ThinSheetFairing, LeavesMeshesWhoseSheetsMovedWithinTheBoundAsTheyWere)
+{
+  // fandisk (4 faces by thin sheets) and elephant (a few dozen on its result) at 0.2: the
+  // loops moved those vertices by about the noise; the clean turbine does not move at all
+  for(const char* name : {"fandisk.off", "elephant.off"})
+  {
+    const fpsmooth::Mesh noisy = data_mesh_and_noisy_copy(name, 0.2, fpsmooth::Noise_direction::NORMAL).second;
+    fpsmooth::Mesh with = noisy, without = noisy;
+    const auto result = PMP::feature_preserving_smoothing(with);
+    PMP::feature_preserving_smoothing(without, dp::thin_sheet_fairing(false));
+    EXPECT_EQ(result.thin_sheet_faired_vertices, 0u) << name;
+    EXPECT_EQ(positions(with), positions(without)) << name;
+  }
+  const fpsmooth::Mesh turbine = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/turbine.off");
+  fpsmooth::Mesh mesh = turbine;
+  EXPECT_EQ(PMP::feature_preserving_smoothing(mesh).thin_sheet_faired_vertices, 0u);
+  EXPECT_EQ(largest_move(turbine, mesh), 0.0);
+}
+
 TEST(CurvatureFlowFallback, KeepsTheLoopsResultWhereItReadsLittleOfTheNoise)
 {
   // CGAL's retinal at 0.3: the loops' result reads as too coarse for its creases (feature

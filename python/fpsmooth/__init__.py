@@ -24,7 +24,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
            untangle=None, noise_corrections=None, surface_reading=None, count_untangling_in_bounds=None,
            correlation_stop=None, curved_sigma_factor=None, low_pass=None, rerun_at_iteration_limit=None,
            rms_along_normals=None, near_mean=None, tangential_along_features=None, bound_raise=None,
-           thin_sheets_out_of_correlation=None, curvature_flow=None,
+           thin_sheets_out_of_correlation=None, curvature_flow=None, thin_sheet_fairing=None,
            high_noise_guidance=None):
     """Smooth a triangle mesh, keeping its sharp edges and corners.
 
@@ -124,6 +124,11 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
         its creases (feature tail ratio below 3) that still reads a quarter of the noise: an implicit mean curvature flow from the
         input until the vertices moved by the estimated noise level, unless its first step
         takes away something other than white noise (default True)
+    thin_sheet_fairing : bool, whether, where the loops moved the vertices of the faces beside
+        a part thinner than their neighbourhood, as a group, farther from the input than the
+        displacement bound, those vertices go back to the input and one implicit curvature-flow
+        step fairs them, every other vertex held, until they moved by the root mean square
+        bound (default True)
     high_noise_guidance : bool, whether, where the estimated noise level is above 0.3 mean
         edge lengths, the feature-weighted filter blends with each face's guidance normal (the
         mean normal of the most consistent patch around it, as in the guided filter) instead of
@@ -145,7 +150,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
                    rms_along_normals=rms_along_normals, near_mean=near_mean,
                    tangential_along_features=tangential_along_features, bound_raise=bound_raise,
                    thin_sheets_out_of_correlation=thin_sheets_out_of_correlation, curvature_flow=curvature_flow,
-                   high_noise_guidance=high_noise_guidance)
+                   thin_sheet_fairing=thin_sheet_fairing, high_noise_guidance=high_noise_guidance)
 
 
 def feature_measure(V, F):

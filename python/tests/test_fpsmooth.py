@@ -108,6 +108,7 @@ def test_default_call_matches_the_tool_on_a_noisy_fandisk(noisy_fandisk):
     ({"bound_raise": False}, ["--no-bound-raise"]),
     ({"thin_sheets_out_of_correlation": False}, ["--correlation-over-thin-sheets"]),
     ({"curvature_flow": False}, ["--no-curvature-flow"]),
+    ({"thin_sheet_fairing": False}, ["--no-thin-sheet-fairing"]),
     ({"high_noise_guidance": False}, ["--no-high-noise-guidance"]),
     ({"rms_displacement_bound": float("inf"), "iterations": 3}, ["--rms-unbounded", "--iterations", 3]),
     ({"filter": "bilateral", "spatial_sigma": 0.03, "range_sigma": 0.3, "iterations": 2},

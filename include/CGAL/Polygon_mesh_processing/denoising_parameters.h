@@ -106,6 +106,9 @@ struct Feature_preserving_smoothing_result
   /// having taken every move back from an input it read noise on, or left a result too coarse for its
   /// creases that still read noise (`curvature_flow_fallback`; 0: no such flow)
   unsigned int curvature_flow_steps = 0;
+  /// the vertices by thin sheets that the call faired from their input positions after its loops, the loops
+  /// having moved them, as a group, farther than the displacement bound (`thin_sheet_fairing`; 0: none)
+  std::size_t thin_sheet_faired_vertices = 0;
 
   /// \brief whether the call moved any vertex.
   /// \return `true` when an iteration ran and the root mean square bound let the vertices
@@ -160,6 +163,8 @@ enum white_residual_bound_raise_t { white_residual_bound_raise /**< the tag's on
 enum correlation_leaves_out_thin_sheets_t { correlation_leaves_out_thin_sheets /**< the tag's only value */ };
 /// tag of the named parameter `curvature_flow_fallback`
 enum curvature_flow_fallback_t { curvature_flow_fallback /**< the tag's only value */ };
+/// tag of the named parameter `thin_sheet_fairing`
+enum thin_sheet_fairing_t { thin_sheet_fairing /**< the tag's only value */ };
 /// tag of the named parameter `high_noise_guidance`
 enum high_noise_guidance_t { high_noise_guidance /**< the tag's only value */ };
 /// tag of the named parameter `displacement_bound`
@@ -205,6 +210,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
   X(CGAL::Polygon_mesh_processing::denoising_np::correlation_leaves_out_thin_sheets_t,   \
     correlation_leaves_out_thin_sheets)                                                  \
   X(CGAL::Polygon_mesh_processing::denoising_np::curvature_flow_fallback_t, curvature_flow_fallback) \
+  X(CGAL::Polygon_mesh_processing::denoising_np::thin_sheet_fairing_t, thin_sheet_fairing) \
   X(CGAL::Polygon_mesh_processing::denoising_np::high_noise_guidance_t, high_noise_guidance) \
   X(CGAL::Polygon_mesh_processing::denoising_np::face_feature_measure_map_t,             \
     face_feature_measure_map)
@@ -234,7 +240,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 /// `residual_correlation_stop()`, `curved_surface_sigma_factor()`, `curved_surface_low_pass()`,
 /// `curved_surface_rerun_at_iteration_limit()`, `rms_bound_along_normals()`,
 /// `near_mean()`, `white_residual_bound_raise()`, `correlation_leaves_out_thin_sheets()`,
-/// `curvature_flow_fallback()`, `high_noise_guidance()` and
+/// `curvature_flow_fallback()`, `thin_sheet_fairing()`, `high_noise_guidance()` and
 /// `face_feature_measure_map()`, and CGAL's
 /// `number_of_iterations()`, `vertex_point_map()`, `geom_traits()`,
 /// `vertex_is_constrained_map()`, `edge_is_constrained_map()`, `face_index_map()`,

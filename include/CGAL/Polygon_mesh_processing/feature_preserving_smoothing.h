@@ -71,6 +71,10 @@ namespace Polygon_mesh_processing {
 /// noise, an implicit mean curvature flow from the input
 /// smooths it until the vertices moved by the estimated noise level, unless its first
 /// step takes away something other than white noise (`curvature_flow_fallback`).
+/// Where the loops moved the vertices beside a part thinner than their neighbourhood (the
+/// rims of thin blades), as a group, farther from the input than the displacement bound,
+/// those vertices go back to the input and one implicit flow step fairs them, every other
+/// vertex held (`thin_sheet_fairing`).
 /// At high noise (an estimate above 0.3 mean edge lengths) the near mean gives way to the
 /// guided filter's guidance normals (`high_noise_guidance`).
 /// Faces folded over by the noise are turned
@@ -259,6 +263,27 @@ namespace Polygon_mesh_processing {
 ///     \cgalParamDefault{`true`}
 ///     \cgalParamExtra{each step solves a sparse system of the vertices by conjugate gradients; typically
 ///                     8 to 12 steps where it runs, one where its first step stops it}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{thin_sheet_fairing}
+///     \cgalParamDescription{whether, with the feature-weighted filter and the automatic sigma, bounds and
+///                           residual correlation stop, where the loops' result is the call's (no
+///                           curvature-flow fallback), the call fairs the vertices of the faces whose
+///                           neighbourhood spans a thin sheet on that result (two of its normals more than
+///                           134 degrees apart, as for `correlation_leaves_out_thin_sheets`), border and
+///                           constrained vertices left out, where their root mean square distance from the
+///                           input is above `displacement_bound`: the loops moved them, as a group, beyond the
+///                           noise. They go back to their input positions, and one implicit mean curvature
+///                           flow step from there (cotangent weights of those positions, lumped areas, every
+///                           other vertex held where the loops left it) fairs them, its length growing from
+///                           0.001 squared mean edge lengths by 1.5 until their root mean square move from the
+///                           input (along their normals with `rms_bound_along_normals`) reaches the root mean
+///                           square bound, then back between the last two lengths to it, no vertex farther
+///                           than `displacement_bound`. The result's `thin_sheet_faired_vertices` counts them}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`true`}
+///     \cgalParamExtra{one pass over the faces' neighbourhoods flags the faces; where the fairing runs, each
+///                     length solves a sparse system of the vertices by conjugate gradients, typically 15
+///                     to 20 lengths}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{high_noise_guidance}
 ///     \cgalParamDescription{whether, with the feature-weighted filter and the `near_mean`, the feature side of

@@ -163,6 +163,29 @@ inline double median_nearest_normal_distance(const Compressed_rows& neighbors, c
   return values.empty() ? 0.0 : lower_median(values);
 }
 
+// The thin-sheet flags (spans_a_thin_sheet()) of every face at the unit `normals`, alone:
+// the flags the feature-weighted pass gives as it walks the neighbourhoods, for the
+// thin-sheet fairing, which reads them on a result. A face with a zero normal spans none.
+template <typename ConcurrencyTag>
+std::vector<unsigned char> thin_sheet_faces(const Compressed_rows& neighbors, const std::vector<Vec3>& normals)
+{
+  std::vector<unsigned char> flags(normals.size(), 0);
+  parallel_for<ConcurrencyTag>(normals.size(), [&](std::size_t first, std::size_t last) {
+    std::vector<double> distances;
+    for(std::size_t i = first; i < last; ++i)
+    {
+      if(is_zero(normals[i]))
+        continue;
+      distances.clear();
+      for(Index j : neighbors.row(i))
+        if(!is_zero(normals[j]))
+          distances.push_back(length(normals[i] - normals[j]));
+      flags[i] = spans_a_thin_sheet(neighbors.row(i), normals, distances.data(), distances.size()) ? 1 : 0;
+    }
+  });
+  return flags;
+}
+
 // eqs. 10-11 for the faces of blocks [first_block, last_block) of statistics_lanes faces:
 // filtered_face() a block at a time (filtered_faces_block()), the last, partial block
 // face by face, the feature side by `side`. Which faces go through a block depends on

@@ -84,6 +84,10 @@ constexpr bool default_correlation_leaves_out_thin_sheets = true;
 // move back (doc/algorithm.md, "The curvature-flow fallback").
 constexpr bool default_curvature_flow_fallback = true;
 
+// Whether the default call fairs the vertices by thin sheets from their input where its
+// loops moved them beyond the noise (doc/algorithm.md, "Thin-sheet fairing").
+constexpr bool default_thin_sheet_fairing = true;
+
 // Whether the default call's near mean gives way to the guidance normals at high noise
 // (doc/algorithm.md, "Guidance normals at high noise").
 constexpr bool default_high_noise_guidance = true;
@@ -144,6 +148,8 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
                  default_correlation_leaves_out_thin_sheets);
   settings.curvature_flow_fallback =
     parameter_or(get_parameter(np, denoising_np::curvature_flow_fallback), default_curvature_flow_fallback);
+  settings.thin_sheet_fairing =
+    parameter_or(get_parameter(np, denoising_np::thin_sheet_fairing), default_thin_sheet_fairing);
   settings.high_noise_guidance =
     parameter_or(get_parameter(np, denoising_np::high_noise_guidance), default_high_noise_guidance);
   settings.tolerance = parameter_or(get_parameter(np, denoising_np::convergence_tolerance), 0.0);

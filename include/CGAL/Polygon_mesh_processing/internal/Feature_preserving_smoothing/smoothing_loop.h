@@ -20,6 +20,7 @@
 #include <functional>
 #include <limits>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -54,6 +55,8 @@ struct Smoothing_settings
   bool white_residual_bound_raise = false;  // the automatic bounds grow once where the estimate read the noise low
   bool correlation_leaves_out_thin_sheets = false; // the residual correlation leaves out faces by thin sheets
   bool curvature_flow_fallback = false;     // a curvature flow where the loops took every move back
+  bool thin_sheet_fairing = false;          // the vertices by thin sheets faired from the input where the
+                                            // loops moved them beyond the noise
   bool high_noise_guidance = false;         // the near mean gives way to the guidance normals at high noise
   double tangential_feature_spread = 0;     // > 0: the tangential relaxation along the features
   double tolerance = 0;                     // relative to the mean edge length; 0: run every iteration
@@ -847,6 +850,39 @@ constexpr double curvature_flow_most_first_correlation = 0.1;
 // reads mostly the clean surface's own variation (clean bunny00 0.008).
 constexpr double curvature_flow_least_noise_level = 0.01;
 
+// The schedule of the curvature-flow fallback and the thin-sheet fairing (the discrepancy
+// principle): lengths dt from curvature_flow_first_step times the squared mean edge
+// length, each curvature_flow_step_growth times the one before, at most
+// curvature_flow_most_steps; `step(dt, current, next)` makes the next positions from the
+// current ones (false: it failed or refused, and the flow ends where it is). The first
+// whose `displacement` reaches `target` ends the flow, `current` going back between the
+// last two to where the displacement equals it. Returns the steps taken (0: `current` as
+// it was).
+template <typename Step, typename Displacement>
+unsigned int flow_to_the_noise(double mean_edge_length, double target, std::vector<Vec3>& current, const Step& step,
+                               const Displacement& displacement)
+{
+  std::vector<Vec3> next;
+  double moved = 0.0, dt = curvature_flow_first_step * mean_edge_length * mean_edge_length;
+  unsigned int steps = 0;
+  for(; steps < curvature_flow_most_steps; ++steps, dt *= curvature_flow_step_growth)
+  {
+    if(!step(dt, current, next))
+      break;
+    const double next_moved = displacement(next);
+    if(next_moved >= target)
+    {
+      const double share = next_moved > moved ? (target - moved) / (next_moved - moved) : 1.0;
+      for(std::size_t v = 0; v < current.size(); ++v)
+        current[v] += share * (next[v] - current[v]);
+      return steps + 1;
+    }
+    current.swap(next);
+    moved = next_moved;
+  }
+  return steps;
+}
+
 // The curvature-flow fallback, from the input positions (`anchors`) of a call that
 // estimated their noise level above 0 (`outcome`): the implicit mean curvature flow
 // (curvature_flow_step()), the border and fixed vertices held, stops at the first step
@@ -872,39 +908,106 @@ void run_curvature_flow_fallback(Working_arrays& wm, const std::vector<unsigned 
                                        on_border, wm.is_fixed)
              : rms_displacement(positions, anchors, {}, wm.is_fixed);
   };
-  std::vector<Vec3> current = anchors.positions(n), next;
-  double moved = 0.0, dt = curvature_flow_first_step * wm.mean_edge_length * wm.mean_edge_length;
-  unsigned int steps = 0;
-  for(; steps < curvature_flow_most_steps; ++steps, dt *= curvature_flow_step_growth)
-  {
-    if(!curvature_flow_step(wm.triangles, wm.vertex_faces, current, held, dt, next))
-      break;
-    if(steps == 0)
-    {
-      Face_geometry geometry;
-      compute_face_geometry<ConcurrencyTag>(wm.triangles, next, geometry, false);
-      if(residual_correlation<ConcurrencyTag>(wm.triangles, next, anchors, {}, geometry.normals) >
-         curvature_flow_most_first_correlation)
-        break;
-    }
-    const double next_moved = displacement(next);
-    if(next_moved >= outcome.noise_level)
-    {
-      const double share = next_moved > moved ? (outcome.noise_level - moved) / (next_moved - moved) : 1.0;
-      for(std::size_t v = 0; v < n; ++v)
-        current[v] += share * (next[v] - current[v]);
-      ++steps;
-      break;
-    }
-    current.swap(next);
-    moved = next_moved;
-  }
+  std::vector<Vec3> current = anchors.positions(n);
+  bool first = true;
+  const auto step = [&](double dt, const std::vector<Vec3>& from, std::vector<Vec3>& next) {
+    if(!curvature_flow_step(wm.triangles, wm.vertex_faces, from, held, dt, next))
+      return false;
+    if(!std::exchange(first, false))
+      return true;
+    Face_geometry geometry;
+    compute_face_geometry<ConcurrencyTag>(wm.triangles, next, geometry, false);
+    return residual_correlation<ConcurrencyTag>(wm.triangles, next, anchors, {}, geometry.normals) <=
+           curvature_flow_most_first_correlation;
+  };
+  const unsigned int steps = flow_to_the_noise(wm.mean_edge_length, outcome.noise_level, current, step, displacement);
   if(steps == 0)
     return;
   for(std::size_t v = 0; v < n; ++v)
     current[v] = within_bound(current[v], anchors[v], outcome.displacement_bound);
   wm.positions = std::move(current);
   outcome.curvature_flow_steps = steps;
+}
+
+// Whether the call takes the curvature-flow fallback (run_smoothing()) for the loops'
+// result in `wm.positions`, their `outcome` given: on an input whose noise level it
+// estimated at curvature_flow_least_noise_level mean edge lengths or more, where the loops
+// took every move back or their result's feature tail ratio is below
+// curved_surface_least_tail_ratio while it still reads white_residual_most_reading of
+// the input's noise level or more. Records the tail read in the outcome when it takes it.
+template <typename ConcurrencyTag>
+bool takes_the_curvature_flow_fallback(const Working_arrays& wm, const Compressed_rows& neighbors,
+                                       Feature_preserving_smoothing_result& outcome)
+{
+  if(!(outcome.noise_level >= curvature_flow_least_noise_level * wm.mean_edge_length && outcome.noise_level > 0.0))
+    return false;
+  if(!outcome.moved_vertices())
+    return true;
+  const Feature_tail tail = feature_tail_of<ConcurrencyTag>(wm, neighbors);
+  if(!(tail.ratio < curved_surface_least_tail_ratio) ||
+     noise_level_of<ConcurrencyTag>(wm, neighbors) < white_residual_most_reading * outcome.noise_level)
+    return false;
+  outcome.feature_tail_ratio = tail.ratio;
+  outcome.feature_tail_rise = tail.rise;
+  return true;
+}
+
+// Thin-sheet fairing (doc/algorithm.md, "Thin-sheet fairing"): the vertices of the faces
+// whose neighbourhood spans a thin sheet on the loops' result (thin_sheet_faces(),
+// thin_sheet_vertices()), but border and fixed ones, are faired from their input
+// positions where the loops moved them, as a group, beyond the noise: where their root
+// mean square distance from the input is above the displacement bound. They go back to
+// their input positions, and one implicit flow step of length dt from there, every other
+// vertex held where the loops left it (curvature_flow_step()), fairs them: dt grows from
+// curvature_flow_first_step times the squared mean edge length by
+// curvature_flow_step_growth, at most curvature_flow_most_steps times, until their root
+// mean square displacement from the input (along the vertex normals with
+// `along_normals`, as the loop's bound) reaches the root mean square bound, and the
+// positions go back between the two last steps to where it equals it (the discrepancy
+// principle, as in the curvature-flow fallback); a vertex farther from its input than
+// the displacement bound is brought back onto it. Records the vertices faired in the
+// outcome; nothing changes when the first step does not converge.
+template <typename ConcurrencyTag>
+void fair_thin_sheets(Working_arrays& wm, const Compressed_rows& neighbors, const std::vector<unsigned char>& on_border,
+                      const Anchors& anchors, bool along_normals, Feature_preserving_smoothing_result& outcome)
+{
+  const std::size_t n = wm.positions.size();
+  Face_geometry geometry;
+  compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry, false);
+  std::vector<unsigned char> marked;
+  if(!thin_sheet_vertices(wm.triangles, thin_sheet_faces<ConcurrencyTag>(neighbors, geometry.normals), n, marked))
+    return;
+  std::vector<unsigned char> held(n);
+  for(std::size_t v = 0; v < n; ++v)
+    held[v] = !marked[v] || wm.is_fixed[v] || on_border[v];
+  if(!(rms_displacement(wm.positions, anchors, {}, held) > outcome.displacement_bound))
+    return;
+  std::vector<Vec3> start = wm.positions;
+  for(std::size_t v = 0; v < n; ++v)
+    if(!held[v])
+      start[v] = anchors[v];
+  const auto displacement = [&](const std::vector<Vec3>& positions) {
+    return along_normals
+             ? rms_normal_displacement(positions, anchors, {},
+                                       vertex_normals<ConcurrencyTag>(wm.triangles, wm.vertex_faces, positions),
+                                       on_border, held)
+             : rms_displacement(positions, anchors, {}, held);
+  };
+  std::vector<Vec3> current = start;
+  const auto step = [&](double dt, const std::vector<Vec3>&, std::vector<Vec3>& next) {
+    return curvature_flow_step(wm.triangles, wm.vertex_faces, start, held, dt, next);
+  };
+  if(flow_to_the_noise(wm.mean_edge_length, outcome.rms_displacement_bound, current, step, displacement) == 0)
+    return;
+  std::size_t faired = 0;
+  for(std::size_t v = 0; v < n; ++v)
+    if(!held[v])
+    {
+      current[v] = within_bound(current[v], anchors[v], outcome.displacement_bound);
+      ++faired;
+    }
+  wm.positions = std::move(current);
+  outcome.thin_sheet_faired_vertices = faired;
 }
 
 // The call: run_near_mean_first(), then, where the call may run again (may_run_again())
@@ -927,37 +1030,29 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
   const bool may_rerun = may_rerun_curved_surface(settings);
   const bool near_mean_first = may_run_again(settings) && settings.near_mean;
   const bool may_flow = may_run_again(settings) && settings.curvature_flow_fallback;
+  const bool may_fair = may_run_again(settings) && settings.thin_sheet_fairing;
   // the measure along the normals reads them: the loop's with the automatic bounds, the
   // low-pass candidate's hold, and the fallback, which holds them too
   const bool reads_border = (settings.rms_bound_along_normals && !settings.displacement_bound &&
                              !settings.rms_displacement_bound) ||
-                            (may_rerun && settings.curved_surface_low_pass) || may_flow;
+                            (may_rerun && settings.curved_surface_low_pass) || may_flow || may_fair;
   const std::vector<unsigned char> on_border =
     reads_border ? border_vertices<ConcurrencyTag>(wm.triangles, wm.vertex_faces) : std::vector<unsigned char>{};
   std::vector<Vec3> input_positions;
   std::optional<Anchors> anchors;
   if(input_points)
     anchors = Anchors{input_points->data(), wm.origin};
-  else if(may_rerun || near_mean_first || may_flow)
+  else if(may_rerun || near_mean_first || may_flow || may_fair)
   {
     input_positions = wm.positions;
     anchors = Anchors{input_positions.data(), Vec3{}};
   }
   Feature_preserving_smoothing_result outcome = run_near_mean_first<ConcurrencyTag>(
     wm, neighbors, on_border, settings, measures, anchors ? &*anchors : nullptr);
-  if(!(may_flow && outcome.noise_level >= curvature_flow_least_noise_level * wm.mean_edge_length &&
-       outcome.noise_level > 0.0))
-    return outcome;
-  if(outcome.moved_vertices())
-  {
-    const Feature_tail tail = feature_tail_of<ConcurrencyTag>(wm, neighbors);
-    if(!(tail.ratio < curved_surface_least_tail_ratio) ||
-       noise_level_of<ConcurrencyTag>(wm, neighbors) < white_residual_most_reading * outcome.noise_level)
-      return outcome;
-    outcome.feature_tail_ratio = tail.ratio;
-    outcome.feature_tail_rise = tail.rise;
-  }
-  run_curvature_flow_fallback<ConcurrencyTag>(wm, on_border, *anchors, settings.rms_bound_along_normals, outcome);
+  if(may_flow && takes_the_curvature_flow_fallback<ConcurrencyTag>(wm, neighbors, outcome))
+    run_curvature_flow_fallback<ConcurrencyTag>(wm, on_border, *anchors, settings.rms_bound_along_normals, outcome);
+  else if(may_fair && outcome.moved_vertices())
+    fair_thin_sheets<ConcurrencyTag>(wm, neighbors, on_border, *anchors, settings.rms_bound_along_normals, outcome);
   return outcome;
 }
 
