@@ -222,7 +222,7 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
                 << result.curvature_flow_steps << " steps of the curvature-flow fallback from the input";
     if(result.thin_sheet_faired_vertices > 0)
       std::cerr << ", " << result.thin_sheet_faired_vertices
-                << " vertices by thin sheets faired from the input (the loops moved them beyond the noise)";
+                << " vertices by thin sheets and beside them faired from the input (the loops moved them beyond the noise)";
     if(result.noise_level > 0 || (result.iterations == 0 && o.iterations > 0))
     {
       std::cerr << " (estimated noise level " << std::setprecision(6) << result.noise_level;
@@ -442,8 +442,9 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
   smooth->add_flag("--no-thin-sheet-fairing", a->no_thin_sheet_fairing,
                    "keep the loops' result by thin sheets (by default, where the vertices of the faces whose "
                    "neighbourhood holds normals more than 134 degrees apart moved, as a group, farther from the "
-                   "input than the displacement bound, they go back to the input and one implicit curvature-flow "
-                   "step fairs them, every other vertex held, until they moved by the root mean square bound)");
+                   "input than the displacement bound, they and their neighbours go back to the input and one "
+                   "implicit curvature-flow step fairs them, every other vertex held, until they moved by the root "
+                   "mean square bound)");
   smooth->add_flag("--no-high-noise-guidance", a->no_high_noise_guidance,
                    "keep the near mean on the feature side at every noise level (by default, where the estimated "
                    "noise level is above 0.3 mean edge lengths, each face's guidance normal takes its place, "

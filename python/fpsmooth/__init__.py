@@ -126,9 +126,9 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
         takes away something other than white noise (default True)
     thin_sheet_fairing : bool, whether, where the loops moved the vertices of the faces beside
         a part thinner than their neighbourhood, as a group, farther from the input than the
-        displacement bound, those vertices go back to the input and one implicit curvature-flow
-        step fairs them, every other vertex held, until they moved by the root mean square
-        bound (default True)
+        displacement bound, those vertices and their neighbours go back to the input and one
+        implicit curvature-flow step fairs them, every other vertex held, until they moved by
+        the root mean square bound (default True)
     high_noise_guidance : bool, whether, where the estimated noise level is above 0.3 mean
         edge lengths, the feature-weighted filter blends with each face's guidance normal (the
         mean normal of the most consistent patch around it, as in the guided filter) instead of

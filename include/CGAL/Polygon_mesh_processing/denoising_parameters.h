@@ -106,8 +106,9 @@ struct Feature_preserving_smoothing_result
   /// having taken every move back from an input it read noise on, or left a result too coarse for its
   /// creases that still read noise (`curvature_flow_fallback`; 0: no such flow)
   unsigned int curvature_flow_steps = 0;
-  /// the vertices by thin sheets that the call faired from their input positions after its loops, the loops
-  /// having moved them, as a group, farther than the displacement bound (`thin_sheet_fairing`; 0: none)
+  /// the vertices by thin sheets and their neighbours that the call faired from their input positions after
+  /// its loops, the loops having moved the sheets' vertices, as a group, farther than the displacement bound
+  /// (`thin_sheet_fairing`; 0: none)
   std::size_t thin_sheet_faired_vertices = 0;
 
   /// \brief whether the call moved any vertex.

@@ -73,8 +73,8 @@ namespace Polygon_mesh_processing {
 /// step takes away something other than white noise (`curvature_flow_fallback`).
 /// Where the loops moved the vertices beside a part thinner than their neighbourhood (the
 /// rims of thin blades), as a group, farther from the input than the displacement bound,
-/// those vertices go back to the input and one implicit flow step fairs them, every other
-/// vertex held (`thin_sheet_fairing`).
+/// those vertices and their neighbours go back to the input and one implicit flow step
+/// fairs them, every other vertex held (`thin_sheet_fairing`).
 /// At high noise (an estimate above 0.3 mean edge lengths) the near mean gives way to the
 /// guided filter's guidance normals (`high_noise_guidance`).
 /// Faces folded over by the noise are turned
@@ -269,10 +269,11 @@ namespace Polygon_mesh_processing {
 ///                           residual correlation stop, where the loops' result is the call's (no
 ///                           curvature-flow fallback), the call fairs the vertices of the faces whose
 ///                           neighbourhood spans a thin sheet on that result (two of its normals more than
-///                           134 degrees apart, as for `correlation_leaves_out_thin_sheets`), border and
-///                           constrained vertices left out, where their root mean square distance from the
-///                           input is above `displacement_bound`: the loops moved them, as a group, beyond the
-///                           noise. They go back to their input positions, and one implicit mean curvature
+///                           134 degrees apart, as for `correlation_leaves_out_thin_sheets`) and their
+///                           neighbours, border and constrained vertices left out, where the root mean square
+///                           distance of the sheet's vertices from the input is above `displacement_bound`:
+///                           the loops moved them, as a group, beyond the noise. They go back to their input
+///                           positions, and one implicit mean curvature
 ///                           flow step from there (cotangent weights of those positions, lumped areas, every
 ///                           other vertex held where the loops left it) fairs them, its length growing from
 ///                           0.001 squared mean edge lengths by 1.5 until their root mean square move from the

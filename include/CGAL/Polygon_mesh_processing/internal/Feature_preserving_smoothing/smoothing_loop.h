@@ -954,11 +954,12 @@ bool takes_the_curvature_flow_fallback(const Working_arrays& wm, const Compresse
 
 // Thin-sheet fairing (doc/algorithm.md, "Thin-sheet fairing"): the vertices of the faces
 // whose neighbourhood spans a thin sheet on the loops' result (thin_sheet_faces(),
-// thin_sheet_vertices()), but border and fixed ones, are faired from their input
-// positions where the loops moved them, as a group, beyond the noise: where their root
-// mean square distance from the input is above the displacement bound. They go back to
-// their input positions, and one implicit flow step of length dt from there, every other
-// vertex held where the loops left it (curvature_flow_step()), fairs them: dt grows from
+// thin_sheet_vertices()), but border and fixed ones, and their neighbours are faired from
+// their input positions where the loops moved the sheet's vertices, as a group, beyond
+// the noise: where their root mean square distance from the input is above the
+// displacement bound. They go back to their input positions, and one implicit flow step
+// of length dt from there, every other vertex held where the loops left it
+// (curvature_flow_step()), fairs them: dt grows from
 // curvature_flow_first_step times the squared mean edge length by
 // curvature_flow_step_growth, at most curvature_flow_most_steps times, until their root
 // mean square displacement from the input (along the vertex normals with
@@ -982,6 +983,15 @@ void fair_thin_sheets(Working_arrays& wm, const Compressed_rows& neighbors, cons
     held[v] = !marked[v] || wm.is_fixed[v] || on_border[v];
   if(!(rms_displacement(wm.positions, anchors, {}, held) > outcome.displacement_bound))
     return;
+  // the faired vertices: the sheet's and their neighbours (the corners of their faces),
+  // but border and fixed ones
+  std::vector<unsigned char> around = marked;
+  for(const Triangle& t : wm.triangles)
+    if(marked[t[0]] || marked[t[1]] || marked[t[2]])
+      for(Index v : t)
+        around[v] = 1;
+  for(std::size_t v = 0; v < n; ++v)
+    held[v] = !around[v] || wm.is_fixed[v] || on_border[v];
   std::vector<Vec3> start = wm.positions;
   for(std::size_t v = 0; v < n; ++v)
     if(!held[v])
