@@ -850,6 +850,32 @@ constexpr double curvature_flow_most_first_correlation = 0.1;
 // reads mostly the clean surface's own variation (clean bunny00 0.008).
 constexpr double curvature_flow_least_noise_level = 0.01;
 
+// The vertices a flow holds (curvature_flow_step()): the fixed and border ones, and those
+// `moving` does not mark (when given).
+inline std::vector<unsigned char> flow_held_vertices(const Working_arrays& wm, const std::vector<unsigned char>& on_border,
+                                                     const std::vector<unsigned char>* moving = nullptr)
+{
+  std::vector<unsigned char> held(wm.positions.size());
+  for(std::size_t v = 0; v < held.size(); ++v)
+    held[v] = wm.is_fixed[v] || on_border[v] || (moving && !(*moving)[v]);
+  return held;
+}
+
+// The root mean square move from the input (`anchors`) of the vertices `skipped` does not
+// mark, at `positions`: along the vertex normals with `along_normals` (a border vertex's
+// whole move), as the loop's bound measures it, else as distances. The measure of the
+// curvature-flow fallback and the thin-sheet fairing.
+template <typename ConcurrencyTag>
+double rms_flow_move(const Working_arrays& wm, const std::vector<Vec3>& positions, const Anchors& anchors,
+                     const std::vector<unsigned char>& on_border, const std::vector<unsigned char>& skipped,
+                     bool along_normals)
+{
+  return along_normals ? rms_normal_displacement(positions, anchors, {},
+                                                 vertex_normals<ConcurrencyTag>(wm.triangles, wm.vertex_faces, positions),
+                                                 on_border, skipped)
+                       : rms_displacement(positions, anchors, {}, skipped);
+}
+
 // The schedule of the curvature-flow fallback and the thin-sheet fairing (the discrepancy
 // principle): lengths dt from curvature_flow_first_step times the squared mean edge
 // length, each curvature_flow_step_growth times the one before, at most
@@ -898,15 +924,9 @@ void run_curvature_flow_fallback(Working_arrays& wm, const std::vector<unsigned 
                                  const Anchors& anchors, bool along_normals, Feature_preserving_smoothing_result& outcome)
 {
   const std::size_t n = wm.positions.size();
-  std::vector<unsigned char> held(n);
-  for(std::size_t v = 0; v < n; ++v)
-    held[v] = wm.is_fixed[v] || on_border[v];
+  const std::vector<unsigned char> held = flow_held_vertices(wm, on_border);
   const auto displacement = [&](const std::vector<Vec3>& positions) {
-    return along_normals
-             ? rms_normal_displacement(positions, anchors, {},
-                                       vertex_normals<ConcurrencyTag>(wm.triangles, wm.vertex_faces, positions),
-                                       on_border, wm.is_fixed)
-             : rms_displacement(positions, anchors, {}, wm.is_fixed);
+    return rms_flow_move<ConcurrencyTag>(wm, positions, anchors, on_border, wm.is_fixed, along_normals);
   };
   std::vector<Vec3> current = anchors.positions(n);
   bool first = true;
@@ -978,30 +998,23 @@ void fair_thin_sheets(Working_arrays& wm, const Compressed_rows& neighbors, cons
   std::vector<unsigned char> marked;
   if(!thin_sheet_vertices(wm.triangles, thin_sheet_faces<ConcurrencyTag>(neighbors, geometry.normals), n, marked))
     return;
-  std::vector<unsigned char> held(n);
-  for(std::size_t v = 0; v < n; ++v)
-    held[v] = !marked[v] || wm.is_fixed[v] || on_border[v];
-  if(!(rms_displacement(wm.positions, anchors, {}, held) > outcome.displacement_bound))
+  if(!(rms_displacement(wm.positions, anchors, {}, flow_held_vertices(wm, on_border, &marked)) >
+       outcome.displacement_bound))
     return;
   // the faired vertices: the sheet's and their neighbours (the corners of their faces),
-  // but border and fixed ones
+  // but border and fixed ones (flow_held_vertices())
   std::vector<unsigned char> around = marked;
   for(const Triangle& t : wm.triangles)
     if(marked[t[0]] || marked[t[1]] || marked[t[2]])
       for(Index v : t)
         around[v] = 1;
-  for(std::size_t v = 0; v < n; ++v)
-    held[v] = !around[v] || wm.is_fixed[v] || on_border[v];
+  const std::vector<unsigned char> held = flow_held_vertices(wm, on_border, &around);
   std::vector<Vec3> start = wm.positions;
   for(std::size_t v = 0; v < n; ++v)
     if(!held[v])
       start[v] = anchors[v];
   const auto displacement = [&](const std::vector<Vec3>& positions) {
-    return along_normals
-             ? rms_normal_displacement(positions, anchors, {},
-                                       vertex_normals<ConcurrencyTag>(wm.triangles, wm.vertex_faces, positions),
-                                       on_border, held)
-             : rms_displacement(positions, anchors, {}, held);
+    return rms_flow_move<ConcurrencyTag>(wm, positions, anchors, on_border, held, along_normals);
   };
   std::vector<Vec3> current = start;
   const auto step = [&](double dt, const std::vector<Vec3>&, std::vector<Vec3>& next) {
