@@ -18,6 +18,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -1182,17 +1183,34 @@ struct Flat_grid_residuals
   {}
 };
 
-TEST(CurvatureFlow, CornerCotangentKnownAnswers)
+TEST(CurvatureFlow, TriangleCotangentsKnownAnswers)
 {
-  EXPECT_NEAR(fps::corner_cotangent({1, 0, 0}, {0, 2, 0}), 0.0, 1e-15);
-  EXPECT_NEAR(fps::corner_cotangent({1, 0, 0}, {1, 1, 0}), 1.0, 1e-15);
-  EXPECT_NEAR(fps::corner_cotangent({1, 0, 0}, {0.5, std::sqrt(3.0) / 2, 0}), 1 / std::sqrt(3.0), 1e-15);
-  EXPECT_NEAR(fps::corner_cotangent({0, 0, 3}, {-1, 0, 1}), 1.0, 1e-15);
-  EXPECT_NEAR(fps::corner_cotangent({1, 0, 0}, {-1, 1, 0}), -1.0, 1e-15); // 135 degrees
-  // a degenerate corner weighs with the cap, not a division by its zero area
-  EXPECT_EQ(fps::corner_cotangent({1, 0, 0}, {2, 0, 0}), fps::curvature_flow_largest_cotangent);
-  EXPECT_EQ(fps::corner_cotangent({1, 0, 0}, {-2, 0, 0}), -fps::curvature_flow_largest_cotangent);
-  EXPECT_EQ(fps::corner_cotangent({0, 0, 0}, {1, 0, 0}), 0.0); // a zero-length edge
+  const auto near = [](const std::array<double, 3>& got, const std::array<double, 3>& want) {
+    for(int k = 0; k < 3; ++k)
+      EXPECT_NEAR(got[k], want[k], 1e-12) << k;
+  };
+  near(fps::triangle_cotangents({0, 0, 0}, {1, 0, 0}, {0, 1, 0}), {0.0, 1.0, 1.0}); // right angle at a
+  const double third = 1 / std::sqrt(3.0);
+  near(fps::triangle_cotangents({0, 0, 0}, {1, 0, 0}, {0.5, std::sqrt(3.0) / 2, 0}), {third, third, third});
+  near(fps::triangle_cotangents({0, 0, 0}, {1, 0, 0}, {-1, 1, 0}), {-1.0, 2.0, 3.0}); // 135 degrees at a
+  near(fps::triangle_cotangents({0, 0, 3}, {0, 1, 3}, {0, 0, 5}), {0.0, 0.5, 2.0});   // any plane, any scale
+  // cot(a) cot(b) + cot(b) cot(c) + cot(c) cot(a) = 1 on every proper triangle
+  const std::array<double, 3> obtuse = fps::triangle_cotangents({0, 0, 0}, {1, 0, 0}, {-1, 1, 0});
+  EXPECT_NEAR(obtuse[0] * obtuse[1] + obtuse[1] * obtuse[2] + obtuse[2] * obtuse[0], 1.0, 1e-12);
+  // a sliver (an angle of 180 degrees less 4e-7 radians at c) and a flat triangle: one
+  // denominator, the largest cotangent at the cap, and the stiffness still positive
+  // semidefinite (the sum of products at least 0), where cotangents clamped corner by
+  // corner would read 1000, 1000 and -1000 (a sum of products of -1e6)
+  for(const std::array<double, 3>& cot : {fps::triangle_cotangents({0, 0, 0}, {1, 0, 0}, {0.5, 1e-7, 0}),
+                                          fps::triangle_cotangents({0, 0, 0}, {1, 0, 0}, {2, 0, 0})})
+  {
+    EXPECT_NEAR((std::max)({std::abs(cot[0]), std::abs(cot[1]), std::abs(cot[2])}),
+                fps::curvature_flow_largest_cotangent, 1e-9);
+    EXPECT_GE(cot[0] * cot[1] + cot[1] * cot[2] + cot[2] * cot[0], -1e-6);
+    EXPECT_GE(cot[0] + cot[1] + cot[2], 0.0);
+  }
+  near(fps::triangle_cotangents({0, 0, 0}, {1, 0, 0}, {2, 0, 0}), {1000.0, -500.0, 1000.0});
+  near(fps::triangle_cotangents({1, 1, 1}, {1, 1, 1}, {1, 1, 1}), {0.0, 0.0, 0.0}); // one point
 }
 
 TEST(CurvatureFlow, FlowStepKnownAnswersOnAGrid)
@@ -1252,6 +1270,35 @@ TEST(CurvatureFlow, FlowStepKeepsDegenerateAndIsolatedVerticesFinite)
   for(const fps::Vec3& p : next)
     EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z));
   EXPECT_EQ(fps::length(next[vertices] - flat.positions[vertices]), 0.0); // no area: kept
+}
+
+TEST(CurvatureFlow, FlowStepConvergesOnASliver)
+{
+  // a grid whose middle vertex lies 1e-7 off the edge of two of its neighbours: with
+  // cotangents clamped corner by corner the sliver's stiffness was indefinite and the
+  // conjugate gradients failed at every step length
+  const int n = 4;
+  Flat_soup flat(grid(n));
+  const std::size_t vertices = flat.positions.size(), middle = std::size_t(n / 2 * (n + 1) + n / 2);
+  flat.positions[middle] = {0.4, 0.25 + 1e-7, 0.0};
+  const fps::Compressed_rows vertex_faces = fps::incident_faces(flat.triangles, vertices);
+  std::vector<unsigned char> held(vertices, 0);
+  for(std::size_t v = 0; v < vertices; ++v)
+    held[v] = v % (n + 1) == 0 || v % (n + 1) == std::size_t(n) || v <= std::size_t(n) || v >= vertices - n - 1;
+  for(double dt : {1e-4, 1e-2, 1.0})
+  {
+    std::vector<fps::Vec3> next;
+    ASSERT_TRUE(fps::curvature_flow_step(flat.triangles, vertex_faces, flat.positions, held, dt, next)) << dt;
+    const fps::Flow_system system = fps::flow_system(flat.triangles, vertex_faces, flat.positions, held, dt);
+    for(std::size_t v = 0; v < vertices; ++v)
+    {
+      fps::Vec3 row = system.diagonal[v] * next[v];
+      for(std::size_t e = system.offsets[v]; e < system.offsets[v + 1]; ++e)
+        row += system.values[e] * next[system.columns[e]];
+      EXPECT_NEAR(fps::length(row - system.rhs[v]), 0.0, 1e-8 * (1 + fps::length(system.rhs[v]))) << v;
+      EXPECT_NEAR(next[v].z, 0.0, 1e-12) << v; // the plane's points stay in it
+    }
+  }
 }
 
 TEST(ResidualCorrelationStop, KnownAnswersOnAFlatGrid)

@@ -9,6 +9,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vec3.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -29,23 +30,34 @@ namespace Feature_preserving_smoothing {
 // and K the cotangent stiffness matrix of the current positions: for the corner o of a
 // face, opposite the edge ij, w = cot(o) / 2 adds w to K_ii and K_jj and -w to K_ij and
 // K_ji. K is the Dirichlet energy of the piecewise linear positions, positive
-// semidefinite whatever the triangles' shapes, so M + dt K is positive definite and
+// semidefinite whatever the triangles' shapes (with the cotangents of a degenerate
+// triangle scaled together, triangle_cotangents()), so M + dt K is positive definite and
 // conjugate gradients solve it, one coordinate at a time, preconditioned by its diagonal.
 
 // The largest cotangent a corner weighs with (a corner of about 0.06 degrees): a
-// degenerate triangle's corners weigh with this, not with a division by its zero area.
+// degenerate triangle's largest weighs with this, not with a division by its zero area.
 constexpr double curvature_flow_largest_cotangent = 1e3;
 // The conjugate gradients' relative residual and most iterations per step.
 constexpr double curvature_flow_solver_tolerance = 1e-10;
 constexpr int curvature_flow_solver_iterations = 1000;
 
-// cot of the angle between a and b, its magnitude at most curvature_flow_largest_cotangent
-// (0 between zero-length edges).
-inline double corner_cotangent(const Vec3& a, const Vec3& b)
+// The cotangents of the corners of the triangle abc, in the order a, b, c, over one
+// denominator for the three: twice the triangle's area, or its largest |cosine part|
+// (dot product of the corner's edges) over curvature_flow_largest_cotangent where that
+// is larger (a degenerate triangle). The triangle's stiffness is then its exact one
+// times a positive factor of at most 1, so K stays positive semidefinite whatever the
+// triangles' shapes: cotangents clamped corner by corner break the identity
+// cot(a) cot(b) + cot(b) cot(c) + cot(c) cot(a) = 1 of a triangle, and a sliver's
+// stiffness turns indefinite. All 0 where the three points coincide.
+inline std::array<double, 3> triangle_cotangents(const Vec3& a, const Vec3& b, const Vec3& c)
 {
-  const double cosine_part = dot(a, b);
-  const double denominator = (std::max)(length(cross(a, b)), std::abs(cosine_part) / curvature_flow_largest_cotangent);
-  return denominator > 0 ? cosine_part / denominator : 0.0;
+  const std::array<double, 3> cosine_parts{dot(b - a, c - a), dot(c - b, a - b), dot(a - c, b - c)};
+  double denominator = length(cross(b - a, c - a));
+  for(double part : cosine_parts)
+    denominator = (std::max)(denominator, std::abs(part) / curvature_flow_largest_cotangent);
+  if(!(denominator > 0))
+    return {0.0, 0.0, 0.0};
+  return {cosine_parts[0] / denominator, cosine_parts[1] / denominator, cosine_parts[2] / denominator};
 }
 
 // The lumped vertex areas of M: a third of the area of each face around a vertex.
@@ -104,8 +116,9 @@ inline Flow_system flow_system(const std::vector<Triangle>& triangles, const Com
       const int k = corners[0] == v ? 0 : corners[1] == v ? 1 : 2;
       const Index i = corners[(k + 1) % 3], j = corners[(k + 2) % 3];
       // the edge vi is opposite the corner j, the edge vj opposite i
-      const double wi = 0.5 * dt * corner_cotangent(positions[v] - positions[j], positions[i] - positions[j]);
-      const double wj = 0.5 * dt * corner_cotangent(positions[v] - positions[i], positions[j] - positions[i]);
+      const std::array<double, 3> cotangents = triangle_cotangents(positions[v], positions[i], positions[j]);
+      const double wi = 0.5 * dt * cotangents[2];
+      const double wj = 0.5 * dt * cotangents[1];
       for(const auto& [neighbor, w] : {std::pair<Index, double>{i, wi}, std::pair<Index, double>{j, wj}})
       {
         diagonal += w;
