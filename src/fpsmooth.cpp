@@ -437,8 +437,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
                    "where the loops take every move back from an input the estimate reads noise on, or leave "
                    "a result too coarse for its creases that still reads a quarter of that noise, keep what they "
                    "did (by default the curvature-flow fallback then runs an implicit mean curvature flow from "
-                   "the input until the vertices moved by the estimated noise level, unless its first step's "
-                   "residual is not white)");
+                   "the input until what it takes away turns correlated or the vertices moved by twice the "
+                   "estimated noise level, unless its first step's residual is not white)");
   smooth->add_flag("--no-thin-sheet-fairing", a->no_thin_sheet_fairing,
                    "keep the loops' result by thin sheets (by default, where the vertices of the faces whose "
                    "neighbourhood holds normals more than 134 degrees apart moved, as a group, farther from the "

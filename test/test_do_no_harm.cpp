@@ -342,8 +342,8 @@ TEST(ThinSheetsInTheResidualCorrelation, LeavesMeshesWithFewOrMostlyThinSheetsAs
 
 TEST(CurvatureFlowFallback, SmoothsANoisyThinTriangleMeshWhoseMovesWereTakenBack)
 {
-  // joint at 0.1: every move of the loops is taken back; the flow moves the vertices by
-  // the estimated noise level along their normals, never farther than the vertex bound
+  // joint at 0.1: every move of the loops is taken back; the flow smooths the vertices,
+  // never farther than the vertex bound
   const auto [clean, noisy] = data_mesh_and_noisy_copy("joint.off", 0.1, fpsmooth::Noise_direction::NORMAL);
   fpsmooth::Mesh flowed = noisy, taken_back = noisy;
   const auto result = PMP::feature_preserving_smoothing(flowed);
@@ -356,6 +356,41 @@ TEST(CurvatureFlowFallback, SmoothsANoisyThinTriangleMeshWhoseMovesWereTakenBack
   const double error = fpsmooth::compare_meshes(clean, flowed).mean_normal_angle_degrees;
   const double error_without = fpsmooth::compare_meshes(clean, taken_back).mean_normal_angle_degrees;
   EXPECT_LT(error, 0.6 * error_without) << error << " against " << error_without;
+}
+
+TEST(CurvatureFlowFallback, StopsWhereItsResidualTurnsCorrelatedWhateverTheNoiseEstimateReads)
+{
+  // on coarse meshes of thin triangles the estimate misreads the noise: joint at 0.5 mean
+  // edge lengths reads about a third of it, and the flow goes on past that, up to twice
+  // it, until what it takes away turns correlated; part at 0.1 reads about twice it, and
+  // the flow stops short of that, where its residual turns correlated
+  struct Case
+  {
+    const char* name;
+    double level;
+    bool reads_low;
+  };
+  for(const Case c : {Case{"joint.off", 0.5, true}, Case{"part.off", 0.1, false}})
+  {
+    const auto [clean, noisy] = data_mesh_and_noisy_copy(c.name, c.level, fpsmooth::Noise_direction::NORMAL);
+    fpsmooth::Mesh flowed = noisy;
+    const auto result = PMP::feature_preserving_smoothing(flowed);
+    ASSERT_GT(result.curvature_flow_steps, 0u) << c.name;
+    const double noise = c.level * fpsmooth::mean_edge_length(clean), moved = rms_move(noisy, flowed);
+    if(c.reads_low)
+    {
+      EXPECT_LT(result.noise_level, 0.4 * noise) << c.name;
+      EXPECT_GT(moved, 1.5 * result.noise_level) << c.name << " " << moved / result.noise_level;
+    }
+    else
+    {
+      EXPECT_GT(result.noise_level, 1.5 * noise) << c.name;
+      EXPECT_LT(moved, 0.75 * result.noise_level) << c.name << " " << moved / result.noise_level;
+    }
+    const double error = fpsmooth::compare_meshes(clean, flowed).mean_normal_angle_degrees;
+    const double error_noisy = fpsmooth::compare_meshes(clean, noisy).mean_normal_angle_degrees;
+    EXPECT_LT(error, 0.8 * error_noisy) << c.name << " " << error << " against " << error_noisy;
+  }
 }
 
 TEST(CurvatureFlowFallback, ReplacesTheResultOfAMeshTooCoarseForItsCreases)

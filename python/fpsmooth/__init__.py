@@ -122,8 +122,9 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
     curvature_flow : bool, whether the call runs the curvature-flow fallback where its loops
         took every move back from an input it read noise on, or left a result too coarse for
         its creases (feature tail ratio below 3) that still reads a quarter of the noise: an implicit mean curvature flow from the
-        input until the vertices moved by the estimated noise level, unless its first step
-        takes away something other than white noise (default True)
+        input until what it takes away turns correlated or the vertices moved by twice the
+        estimated noise level, unless its first step takes away something other than white
+        noise (default True)
     thin_sheet_fairing : bool, whether, where the loops moved the vertices of the faces beside
         a part thinner than their neighbourhood, as a group, farther from the input than the
         displacement bound, those vertices and their neighbours go back to the input and one

@@ -69,8 +69,9 @@ namespace Polygon_mesh_processing {
 /// of the mean edge length or more, or leave a result too coarse for its creases (long thin
 /// triangles whose neighbourhoods span several facets) that still reads a quarter of that
 /// noise, an implicit mean curvature flow from the input
-/// smooths it until the vertices moved by the estimated noise level, unless its first
-/// step takes away something other than white noise (`curvature_flow_fallback`).
+/// smooths it until what it takes away turns correlated (or the vertices moved by twice
+/// the estimated noise level), unless its first step takes away something other than
+/// white noise (`curvature_flow_fallback`).
 /// Where the loops moved the vertices beside a part thinner than their neighbourhood (the
 /// rims of thin blades), as a group, farther from the input than the displacement bound,
 /// those vertices and their neighbours go back to the input and one implicit flow step
@@ -254,9 +255,12 @@ namespace Polygon_mesh_processing {
 ///                           estimated on it is still a quarter of the input's or more: implicit mean curvature
 ///                           flow steps (Desbrun et al. 1999, cotangent weights, lumped areas, border and
 ///                           constrained vertices held) from the input, each 1.5 times longer than the one
-///                           before, until the root mean square move of the vertices (along their normals
-///                           with `rms_bound_along_normals`) reaches the estimated noise level, then back
-///                           along the last step to that level, no vertex farther than `displacement_bound`.
+///                           before, until the residual correlation of what the flow took away reaches 0.3
+///                           (neighbouring vertices moving together: it takes away shape, not noise) or the
+///                           root mean square move of the vertices (along their normals with
+///                           `rms_bound_along_normals`) reaches twice the estimated noise level, whichever
+///                           comes first, then back along the last step to that limit, no vertex farther
+///                           than `displacement_bound`.
 ///                           Nothing changes where the first step's residual correlation is above 0.1 (the
 ///                           flow would take away the surface's own curvature, not white noise)}
 ///     \cgalParamType{bool}

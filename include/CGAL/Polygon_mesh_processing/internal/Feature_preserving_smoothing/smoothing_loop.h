@@ -845,6 +845,13 @@ constexpr unsigned int curvature_flow_most_steps = 40;
 // What the first step takes away is noise only when it is white: above this residual
 // correlation it is the surface's own curvature (clean curved meshes read 0.5 to 0.9).
 constexpr double curvature_flow_most_first_correlation = 0.1;
+// The flow stops where what it took away turns from noise to shape: where its residual
+// correlation reaches this (neighbouring vertices moving together), or where its root
+// mean square move reaches this many times the estimated noise level, which on coarse
+// meshes of thin triangles barely follows the noise (doc/algorithm.md, "The
+// curvature-flow fallback").
+constexpr double curvature_flow_stop_correlation = 0.3;
+constexpr double curvature_flow_most_rms_move = 2.0;
 // The fallback runs only where the estimated noise level is at least this fraction of the
 // mean edge length: below it noise tilts a face by about a degree at most, and the estimate
 // reads mostly the clean surface's own variation (clean bunny00 0.008).
@@ -876,14 +883,14 @@ double rms_flow_move(const Working_arrays& wm, const std::vector<Vec3>& position
                        : rms_displacement(positions, anchors, {}, skipped);
 }
 
-// The schedule of the curvature-flow fallback and the thin-sheet fairing (the discrepancy
-// principle): lengths dt from curvature_flow_first_step times the squared mean edge
-// length, each curvature_flow_step_growth times the one before, at most
-// curvature_flow_most_steps; `step(dt, current, next)` makes the next positions from the
-// current ones (false: it failed or refused, and the flow ends where it is). The first
-// whose `displacement` reaches `target` ends the flow, `current` going back between the
-// last two to where the displacement equals it. Returns the steps taken (0: `current` as
-// it was).
+// The schedule of the curvature-flow fallback and the thin-sheet fairing: lengths dt from
+// curvature_flow_first_step times the squared mean edge length, each
+// curvature_flow_step_growth times the one before, at most curvature_flow_most_steps;
+// `step(dt, current, next)` makes the next positions from the current ones (false: it
+// failed or refused, and the flow ends where it is). The first whose `displacement` (a
+// move from the input, or a share of the fallback's limits) reaches `target` ends the
+// flow, `current` going back between the last two to where the displacement equals it.
+// Returns the steps taken (0: `current` as it was).
 template <typename Step, typename Displacement>
 unsigned int flow_to_the_noise(double mean_edge_length, double target, std::vector<Vec3>& current, const Step& step,
                                const Displacement& displacement)
@@ -912,35 +919,40 @@ unsigned int flow_to_the_noise(double mean_edge_length, double target, std::vect
 // The curvature-flow fallback, from the input positions (`anchors`) of a call that
 // estimated their noise level above 0 (`outcome`): the implicit mean curvature flow
 // (curvature_flow_step()), the border and fixed vertices held, stops at the first step
-// whose root mean square displacement (along the vertex normals with `along_normals`, as
-// the loop's bound) reaches the noise level, and the positions go back along that step
-// to where the displacement equals it (the discrepancy principle); a vertex farther from
-// its input position than the displacement bound is brought back onto it. The positions are
-// left as they are (and no step counted) when the first step's residual correlation
-// (residual_correlation() against the faces' normals) is above
-// curvature_flow_most_first_correlation. Records the steps taken in the outcome.
+// whose residual correlation (residual_correlation() against the faces' normals) reaches
+// curvature_flow_stop_correlation, or whose root mean square displacement (along the
+// vertex normals with `along_normals`, as the loop's bound) reaches
+// curvature_flow_most_rms_move times the noise level, whichever comes first, and the
+// positions go back along that step to where the first of the two reaches its limit; a
+// vertex farther from its input position than the displacement bound is brought back onto
+// it. The positions are left as they are (and no step counted) when the first step's
+// residual correlation is above curvature_flow_most_first_correlation. Records the steps
+// taken in the outcome.
 template <typename ConcurrencyTag>
 void run_curvature_flow_fallback(Working_arrays& wm, const std::vector<unsigned char>& on_border,
                                  const Anchors& anchors, bool along_normals, Feature_preserving_smoothing_result& outcome)
 {
   const std::size_t n = wm.positions.size();
   const std::vector<unsigned char> held = flow_held_vertices(wm, on_border);
-  const auto displacement = [&](const std::vector<Vec3>& positions) {
-    return rms_flow_move<ConcurrencyTag>(wm, positions, anchors, on_border, wm.is_fixed, along_normals);
+  const auto correlation = [&](const std::vector<Vec3>& positions) {
+    Face_geometry geometry;
+    compute_face_geometry<ConcurrencyTag>(wm.triangles, positions, geometry, false);
+    return residual_correlation<ConcurrencyTag>(wm.triangles, positions, anchors, {}, geometry.normals);
+  };
+  // each limit as a share of itself: the flow stops where the larger share reaches 1
+  const auto reached = [&](const std::vector<Vec3>& positions) {
+    const double moved = rms_flow_move<ConcurrencyTag>(wm, positions, anchors, on_border, wm.is_fixed, along_normals);
+    return (std::max)(moved / (curvature_flow_most_rms_move * outcome.noise_level),
+                      correlation(positions) / curvature_flow_stop_correlation);
   };
   std::vector<Vec3> current = anchors.positions(n);
   bool first = true;
   const auto step = [&](double dt, const std::vector<Vec3>& from, std::vector<Vec3>& next) {
     if(!curvature_flow_step(wm.triangles, wm.vertex_faces, from, held, dt, next))
       return false;
-    if(!std::exchange(first, false))
-      return true;
-    Face_geometry geometry;
-    compute_face_geometry<ConcurrencyTag>(wm.triangles, next, geometry, false);
-    return residual_correlation<ConcurrencyTag>(wm.triangles, next, anchors, {}, geometry.normals) <=
-           curvature_flow_most_first_correlation;
+    return !std::exchange(first, false) || correlation(next) <= curvature_flow_most_first_correlation;
   };
-  const unsigned int steps = flow_to_the_noise(wm.mean_edge_length, outcome.noise_level, current, step, displacement);
+  const unsigned int steps = flow_to_the_noise(wm.mean_edge_length, 1.0, current, step, reached);
   if(steps == 0)
     return;
   for(std::size_t v = 0; v < n; ++v)
