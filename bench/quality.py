@@ -125,6 +125,8 @@ METHODS = {
     "default_no_thin_sheet_fairing": ("the default without its thin-sheet fairing (where the loops moved the "
                                       "vertices by thin sheets beyond the noise)",
                                       fpsmooth_args("--no-thin-sheet-fairing"), None),
+    "default_no_volume_restoration": ("the default without its volume restoration (the enclosed volume the loops "
+                                      "left on a closed mesh)", fpsmooth_args("--no-volume-restoration"), None),
     "default_no_high_noise_guidance": ("the default without its guidance normals at high noise (the near mean at "
                                        "every noise level)", fpsmooth_args("--no-high-noise-guidance"), None),
     "default_no_bound_raise": ("the default without its white-residual bound raise",
@@ -379,22 +381,29 @@ def wins(data, methods):
 
 
 def volume_changes(data, methods):
-    """Per closed model and case: the default call's relative volume change, the largest
-    magnitude over the seeds."""
+    """Per closed model and case: the default call's relative volume change and the noisy
+    input's, each the largest magnitude over the seeds."""
     records = data["records"]
     if "default" not in methods:
         return []
     lines = ["### Volume change", "",
-             "The default call's relative volume change, the largest magnitude over the seeds (closed models "
-             "only, '-' for open ones).", "", "| model | case | default: volume change |", "|---|---|---:|"]
+             "The default call's relative volume change against the clean mesh, and the noisy input's own, each "
+             "the largest magnitude over the seeds (closed models only, '-' for open ones). The noise's uniform part "
+             "along the normals changes the input's volume and cannot be told from an offset of the surface "
+             "itself, so the input's own change is what an estimate from it reaches (doc/algorithm.md, "
+             "\"Volume restoration\").", "", "| model | case | default: volume change | noisy input: volume change |",
+             "|---|---|---:|---:|"]
+
+    def largest(rows, method):
+        volumes = [r["results"].get(method, {}).get("volume") for r in rows]
+        return "-" if any(v is None for v in volumes) else f"{max(volumes, key=abs):+.4f}"
+
     for model in data["models"]:
         for c in data["cases"]:
             rows = [r for r in group(records, model, c) if "default" in r["results"]]
             if not rows:
                 continue
-            volumes = [r["results"]["default"].get("volume") for r in rows]
-            volume = "-" if any(v is None for v in volumes) else f"{max(volumes, key=abs):+.4f}"
-            lines.append(f"| {model} | {c} | {volume} |")
+            lines.append(f"| {model} | {c} | {largest(rows, 'default')} | {largest(rows, 'noisy')} |")
     return lines + [""]
 
 

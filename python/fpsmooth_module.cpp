@@ -165,7 +165,7 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
                            std::optional<bool> tangential_along_features, std::optional<bool> bound_raise,
                            std::optional<bool> thin_sheets_out_of_correlation,
                            std::optional<bool> curvature_flow, std::optional<bool> thin_sheet_fairing,
-                           std::optional<bool> high_noise_guidance)
+                           std::optional<bool> high_noise_guidance, std::optional<bool> volume_restoration)
 {
   Mesh mesh = checked_mesh(v, f);
   fpsmooth::Smoothing_request a;
@@ -207,6 +207,7 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
   a.curvature_flow_fallback = curvature_flow;
   a.thin_sheet_fairing = thin_sheet_fairing;
   a.high_noise_guidance = high_noise_guidance;
+  a.volume_restoration = volume_restoration;
   if(filter)
   {
     const auto named = fpsmooth::filter_names().find(*filter);
@@ -298,7 +299,7 @@ PYBIND11_MODULE(_fpsmooth, m)
         py::arg("near_mean") = py::none(), py::arg("tangential_along_features") = py::none(),
         py::arg("bound_raise") = py::none(), py::arg("thin_sheets_out_of_correlation") = py::none(),
         py::arg("curvature_flow") = py::none(), py::arg("thin_sheet_fairing") = py::none(),
-        py::arg("high_noise_guidance") = py::none());
+        py::arg("high_noise_guidance") = py::none(), py::arg("volume_restoration") = py::none());
   m.def("feature_measure", &feature_measure, py::arg("V"), py::arg("F"));
   m.def("add_noise", &add_noise, py::arg("V"), py::arg("F"), py::arg("level"), py::arg("seed") = 1,
         py::arg("direction") = "normal");

@@ -223,6 +223,9 @@ int run_smooth(const std::string& in, const std::string& out, bool in_place, boo
     if(result.thin_sheet_faired_vertices > 0)
       std::cerr << ", " << result.thin_sheet_faired_vertices
                 << " vertices by thin sheets and beside them faired from the input (the loops moved them beyond the noise)";
+    if(result.volume_restoration_offset != 0)
+      std::cerr << ", every vertex moved by " << std::setprecision(6) << result.volume_restoration_offset
+                << " along its normal to restore the input's enclosed volume";
     if(result.noise_level > 0 || (result.iterations == 0 && o.iterations > 0))
     {
       std::cerr << " (estimated noise level " << std::setprecision(6) << result.noise_level;
@@ -371,7 +374,7 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
          no_correlation_stop = false, no_low_pass = false, no_rerun_at_iteration_limit = false,
          rms_as_distances = false, nearest_normal = false, no_bound_raise = false,
          correlation_over_thin_sheets = false, tangential_along_features = false, no_curvature_flow = false,
-         no_thin_sheet_fairing = false, no_high_noise_guidance = false;
+         no_thin_sheet_fairing = false, no_high_noise_guidance = false, no_volume_restoration = false;
   };
   auto a = std::make_shared<Arguments>();
   Smooth_options& so = a->options;
@@ -445,6 +448,11 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
                    "input than the displacement bound, they and their neighbours go back to the input and one "
                    "implicit curvature-flow step fairs them, every other vertex held, until they moved by the root "
                    "mean square bound)");
+  smooth->add_flag("--no-volume-restoration", a->no_volume_restoration,
+                   "keep the enclosed volume the loops left on a closed mesh (by default, where they moved its "
+                   "vertices, every vertex then moves along its normal by the one distance that gives the result "
+                   "the input's enclosed volume, at most the root mean square bound; not after the curvature-flow "
+                   "fallback)");
   smooth->add_flag("--no-high-noise-guidance", a->no_high_noise_guidance,
                    "keep the near mean on the feature side at every noise level (by default, where the estimated "
                    "noise level is above 0.3 mean edge lengths, each face's guidance normal takes its place, "
@@ -547,6 +555,8 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
       a->options.request.thin_sheet_fairing = false;
     if(a->no_high_noise_guidance)
       a->options.request.high_noise_guidance = false;
+    if(a->no_volume_restoration)
+      a->options.request.volume_restoration = false;
     if(a->tangential_along_features)
       a->options.request.tangential_along_features = true;
     if(!a->encoding.empty())

@@ -60,6 +60,7 @@ auto named_parameters(const Smoothing_request& r)
     .correlation_leaves_out_thin_sheets(r.correlation_leaves_out_thin_sheets)
     .curvature_flow_fallback(r.curvature_flow_fallback)
     .thin_sheet_fairing(r.thin_sheet_fairing)
+    .volume_restoration(r.volume_restoration)
     .high_noise_guidance(r.high_noise_guidance)
     .tangential_along_features(r.tangential_along_features)
     .callback(r.callback);

@@ -28,7 +28,8 @@ struct Smoothing_request
     curved_surface_sigma_factor;
   std::optional<bool> count_untangling_in_bounds, curved_surface_low_pass, curved_surface_rerun_at_iteration_limit,
     rms_bound_along_normals, near_mean, tangential_along_features, white_residual_bound_raise,
-    correlation_leaves_out_thin_sheets, curvature_flow_fallback, thin_sheet_fairing, high_noise_guidance;
+    correlation_leaves_out_thin_sheets, curvature_flow_fallback, thin_sheet_fairing, high_noise_guidance,
+    volume_restoration;
   std::optional<double> sharp_angle;      // the edges detect_sharp_edges() finds at this angle are constrained
   std::vector<bool> constrained_vertices; // by vertex index; empty: none
   std::vector<bool> faces;                // the faces to smooth, by face index; empty: all of them

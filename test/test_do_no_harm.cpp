@@ -13,6 +13,7 @@
 
 #include <CGAL/Polygon_mesh_processing/feature_preserving_smoothing.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/low_pass_filter.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/volume_restoration.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/working_mesh.h>
 
 #include <gtest/gtest.h>
@@ -173,10 +174,13 @@ TEST(DoNoHarm, TheResidualNoiseCorrectionScalesTheUntanglingMovesToo)
   fpsmooth::Mesh corrected = noisy, uncorrected = noisy;
   // the loop's result, not the low-pass candidate's, with the bound as estimated (the
   // white-residual bound raise lets this loop run on to the correlation stop)
+  // (and the volume restoration's offset left out: it is not a scaling)
   const auto result = PMP::feature_preserving_smoothing(
-    corrected, dp::residual_noise_correction(1u).curved_surface_low_pass(false).white_residual_bound_raise(false));
+    corrected, dp::residual_noise_correction(1u).curved_surface_low_pass(false).white_residual_bound_raise(false)
+                 .volume_restoration(false));
   const auto plain = PMP::feature_preserving_smoothing(
-    uncorrected, dp::residual_noise_correction(0u).curved_surface_low_pass(false).white_residual_bound_raise(false));
+    uncorrected, dp::residual_noise_correction(0u).curved_surface_low_pass(false).white_residual_bound_raise(false)
+                   .volume_restoration(false));
   ASSERT_GT(plain.folded_faces, 0u);
   ASSERT_LT(result.rms_displacement_bound, plain.rms_displacement_bound);
   const double factor = rms_move(noisy, corrected) / rms_move(noisy, uncorrected);
@@ -260,7 +264,8 @@ TEST(ResidualCorrelationStop, LeavesARegularCadMeshAsTheRmsBoundDoes)
 {
   const fpsmooth::Mesh noisy = noisy_grid_cube(0.2);
   fpsmooth::Mesh stopped = noisy, run_on = noisy;
-  const auto result = PMP::feature_preserving_smoothing(stopped);
+  // (the volume restoration, which follows the stop's loops only, left out)
+  const auto result = PMP::feature_preserving_smoothing(stopped, dp::volume_restoration(false));
   const auto without = PMP::feature_preserving_smoothing(
     run_on, dp::residual_correlation_stop(std::numeric_limits<double>::infinity()));
   EXPECT_LT(result.residual_correlation, 0.0);
@@ -437,9 +442,10 @@ TEST(ThinSheetFairing, FairsTheTurbineRimsTheLoopsMovedBeyondTheNoise)
   // displacement bound (in root mean square); faired from the input, every other vertex
   // where the loops left it, the rims and the whole mesh have less error and fewer folds
   const auto [clean, noisy] = data_mesh_and_noisy_copy("turbine.off", 0.2, fpsmooth::Noise_direction::NORMAL);
-  fpsmooth::Mesh faired = noisy, looped = noisy;
-  const auto result = PMP::feature_preserving_smoothing(faired);
-  const auto without = PMP::feature_preserving_smoothing(looped, dp::thin_sheet_fairing(false));
+  fpsmooth::Mesh faired = noisy, looped = noisy; // (the volume restoration, which moves every vertex, left out)
+  const auto result = PMP::feature_preserving_smoothing(faired, dp::volume_restoration(false));
+  const auto without =
+    PMP::feature_preserving_smoothing(looped, dp::thin_sheet_fairing(false).volume_restoration(false));
   EXPECT_EQ(without.thin_sheet_faired_vertices, 0u);
   EXPECT_GT(result.thin_sheet_faired_vertices, 100u);
   EXPECT_LT(result.thin_sheet_faired_vertices, noisy.number_of_vertices() / 5);
@@ -513,7 +519,9 @@ TEST(CurvedSurfaceRerun, RerunsACurvedMeshAtTwiceTheSigma)
   fpsmooth::Mesh noisy = clean;
   fpsmooth::add_gaussian_noise(noisy, 0.2, fpsmooth::mean_edge_length(clean), 1, fpsmooth::Noise_direction::NORMAL);
   fpsmooth::Mesh rerun = noisy, once = noisy, given = noisy;
-  const auto result = PMP::feature_preserving_smoothing(rerun, dp::curved_surface_low_pass(false)); // the rerun alone
+  // the rerun alone (no low-pass candidate, no volume restoration, which a given sigma has not either)
+  const auto result =
+    PMP::feature_preserving_smoothing(rerun, dp::curved_surface_low_pass(false).volume_restoration(false));
   const auto first = PMP::feature_preserving_smoothing(once, dp::curved_surface_sigma_factor(1.0));
   EXPECT_TRUE(result.curved_surface_rerun);
   EXPECT_FALSE(first.curved_surface_rerun);
@@ -552,7 +560,8 @@ TEST(CurvedSurfaceRerun, RerunsACurvedMeshWhoseLoopRanEveryIteration)
   EXPECT_EQ(PMP::feature_preserving_smoothing(run_on, dp::curved_surface_sigma_factor(1.0).number_of_iterations(31))
               .iterations,
             31u);
-  const auto result = PMP::feature_preserving_smoothing(rerun, dp::curved_surface_low_pass(false));
+  const auto result =
+    PMP::feature_preserving_smoothing(rerun, dp::curved_surface_low_pass(false).volume_restoration(false));
   EXPECT_TRUE(result.curved_surface_rerun);
   EXPECT_FALSE(result.nearest_normal_rerun);
   EXPECT_GT(result.feature_tail_ratio, 3.0);
@@ -970,4 +979,97 @@ TEST(LowPassCandidate, ChoosesStepsNearTheBestOnADenseScan)
   EXPECT_EQ(e.lost.least_gcv, e.choice.least_gcv);
   EXPECT_EQ(e.lost.noise_variance, e.choice.noise_variance);
   EXPECT_LE(e.lost.steps, e.choice.steps);
+}
+
+namespace {
+
+namespace fps = PMP::internal::Feature_preserving_smoothing;
+
+// The regular tetrahedron of test_meshes::tetrahedron() (volume 8/3, outward) as flat arrays.
+struct Flat_tetrahedron
+{
+  std::vector<fps::Triangle> triangles;
+  std::vector<fps::Vec3> positions;
+  Flat_tetrahedron()
+  {
+    const Soup soup = tetrahedron();
+    for(const auto& t : soup.triangles)
+      triangles.push_back(fps::Triangle{fps::Index(t[0]), fps::Index(t[1]), fps::Index(t[2])});
+    for(const auto& p : soup.points)
+      positions.push_back(fps::Vec3{p[0], p[1], p[2]});
+  }
+};
+
+} // namespace
+
+TEST(VolumeRestoration, OffsetVolumeKnownAnswers)
+{
+  // moved along d(p) = p, the tetrahedron is scaled by 1 + t: V = 8/3 (1 + t)^3, V' = 8 (1 + t)^2
+  const Flat_tetrahedron tet;
+  for(double t : {0.0, 0.5, -0.25})
+  {
+    const std::array<double, 2> v = fps::offset_volume<CGAL::Sequential_tag>(tet.triangles, tet.positions, tet.positions, t);
+    EXPECT_NEAR(v[0], 8.0 / 3.0 * std::pow(1 + t, 3), 1e-12) << t;
+    EXPECT_NEAR(v[1], 8.0 * std::pow(1 + t, 2), 1e-12) << t;
+  }
+}
+
+TEST(VolumeRestoration, RestoresTheVolumeOfAShrunkTetrahedron)
+{
+  // shrunk to 0.9 about its centre, the tetrahedron gets 8/3 back by moving each vertex
+  // 0.1 sqrt(3) along its unit normal (which points from the centre); held within a
+  // smaller largest offset, or within 0.1 of where it was, it moves by that much; a
+  // vertex that may not move stays, and the others still restore the volume
+  Flat_tetrahedron tet;
+  for(fps::Vec3& p : tet.positions)
+    p = 0.9 * p;
+  const fps::Compressed_rows vertex_faces = fps::incident_faces(tet.triangles, 4);
+  const std::vector<unsigned char> all(4, 1);
+  const std::vector<double> unbounded(4, std::numeric_limits<double>::infinity()), tenth(4, 0.1);
+  auto restore = [&](const std::vector<unsigned char>& movable, const std::vector<double>& radii, double largest,
+                     std::vector<fps::Vec3>& p) {
+    return fps::restore_enclosed_volume<CGAL::Sequential_tag>(tet.triangles, vertex_faces, movable, tet.positions,
+                                                              radii, 8.0 / 3.0, largest, p);
+  };
+  std::vector<fps::Vec3> restored = tet.positions;
+  EXPECT_NEAR(restore(all, unbounded, 1.0, restored), 0.1 * std::sqrt(3.0), 1e-12);
+  for(std::size_t v = 0; v < 4; ++v)
+    EXPECT_NEAR(fps::length(restored[v] - (1.0 / 0.9) * tet.positions[v]), 0.0, 1e-12);
+  std::vector<fps::Vec3> held = tet.positions, in_balls = tet.positions;
+  EXPECT_EQ(restore(all, unbounded, 0.05, held), 0.05);
+  restore(all, tenth, 1.0, in_balls); // each vertex held within 0.1 of where it was
+  for(std::size_t v = 0; v < 4; ++v)
+  {
+    EXPECT_NEAR(fps::length(held[v] - tet.positions[v]), 0.05, 1e-12);
+    EXPECT_NEAR(fps::length(in_balls[v] - tet.positions[v]), 0.1, 1e-12);
+  }
+  std::vector<unsigned char> three = all;
+  three[0] = 0;
+  std::vector<fps::Vec3> partly = tet.positions;
+  restore(three, unbounded, 1.0, partly);
+  EXPECT_EQ(fps::length(partly[0] - tet.positions[0]), 0.0);
+  const std::vector<fps::Vec3> none(4);
+  EXPECT_NEAR(fps::offset_volume<CGAL::Sequential_tag>(tet.triangles, partly, none, 0.0)[0], 8.0 / 3.0, 1e-12);
+}
+
+TEST(VolumeRestoration, TheDefaultCallGivesAClosedMeshTheInputsVolumeBack)
+{
+  // the turbine at 0.2: the loops shrink its thin blades by about 4%; restored, the result
+  // encloses the noisy input's volume, for as much error; an open mesh keeps what the
+  // loops left
+  const fpsmooth::Mesh noisy = data_mesh_and_noisy_copy("turbine.off", 0.2, fpsmooth::Noise_direction::NORMAL).second;
+  fpsmooth::Mesh restored = noisy, looped = noisy;
+  const auto result = PMP::feature_preserving_smoothing(restored);
+  const auto without = PMP::feature_preserving_smoothing(looped, dp::volume_restoration(false));
+  EXPECT_EQ(without.volume_restoration_offset, 0.0);
+  EXPECT_GT(result.volume_restoration_offset, 0.0);
+  EXPECT_LE(result.volume_restoration_offset, result.rms_displacement_bound);
+  EXPECT_NEAR(*fpsmooth::compare_meshes(noisy, restored).volume_change, 0.0, 1e-9);
+  EXPECT_LT(*fpsmooth::compare_meshes(noisy, looped).volume_change, -0.02);
+  const fpsmooth::Mesh clean = data_mesh_and_noisy_copy("turbine.off", 0.2, fpsmooth::Noise_direction::NORMAL).first;
+  EXPECT_LT(fpsmooth::compare_meshes(clean, restored).mean_normal_angle_degrees,
+            1.01 * fpsmooth::compare_meshes(clean, looped).mean_normal_angle_degrees);
+  fpsmooth::Mesh open = to_mesh<fpsmooth::Mesh>(grid(16));
+  fpsmooth::add_gaussian_noise(open, 0.2, fpsmooth::mean_edge_length(open), 1, fpsmooth::Noise_direction::NORMAL);
+  EXPECT_EQ(PMP::feature_preserving_smoothing(open).volume_restoration_offset, 0.0);
 }

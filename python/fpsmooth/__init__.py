@@ -25,7 +25,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
            correlation_stop=None, curved_sigma_factor=None, low_pass=None, rerun_at_iteration_limit=None,
            rms_along_normals=None, near_mean=None, tangential_along_features=None, bound_raise=None,
            thin_sheets_out_of_correlation=None, curvature_flow=None, thin_sheet_fairing=None,
-           high_noise_guidance=None):
+           high_noise_guidance=None, volume_restoration=None):
     """Smooth a triangle mesh, keeping its sharp edges and corners.
 
     Filters the face normals over 1-ring face neighbourhoods and moves the vertices to fit
@@ -134,6 +134,10 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
         edge lengths, the feature-weighted filter blends with each face's guidance normal (the
         mean normal of the most consistent patch around it, as in the guided filter) instead of
         its near mean, wholly from 0.35 on (default True)
+    volume_restoration : bool, whether, where the loops moved the vertices of a closed mesh,
+        every vertex then moves along its normal by the one distance that gives the result
+        the input's enclosed volume, at most the root mean square bound; not after the
+        curvature-flow fallback (default True)
 
     Returns
     -------
@@ -151,7 +155,8 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
                    rms_along_normals=rms_along_normals, near_mean=near_mean,
                    tangential_along_features=tangential_along_features, bound_raise=bound_raise,
                    thin_sheets_out_of_correlation=thin_sheets_out_of_correlation, curvature_flow=curvature_flow,
-                   thin_sheet_fairing=thin_sheet_fairing, high_noise_guidance=high_noise_guidance)
+                   thin_sheet_fairing=thin_sheet_fairing, high_noise_guidance=high_noise_guidance,
+                   volume_restoration=volume_restoration)
 
 
 def feature_measure(V, F):

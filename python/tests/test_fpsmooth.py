@@ -110,6 +110,7 @@ def test_default_call_matches_the_tool_on_a_noisy_fandisk(noisy_fandisk):
     ({"curvature_flow": False}, ["--no-curvature-flow"]),
     ({"thin_sheet_fairing": False}, ["--no-thin-sheet-fairing"]),
     ({"high_noise_guidance": False}, ["--no-high-noise-guidance"]),
+    ({"volume_restoration": False}, ["--no-volume-restoration"]),
     ({"rms_displacement_bound": float("inf"), "iterations": 3}, ["--rms-unbounded", "--iterations", 3]),
     ({"filter": "bilateral", "spatial_sigma": 0.03, "range_sigma": 0.3, "iterations": 2},
      ["--filter", "bilateral", "--spatial-sigma", 0.03, "--range-sigma", 0.3, "--iterations", 2]),

@@ -110,6 +110,9 @@ struct Feature_preserving_smoothing_result
   /// its loops, the loops having moved the sheets' vertices, as a group, farther than the displacement bound
   /// (`thin_sheet_fairing`; 0: none)
   std::size_t thin_sheet_faired_vertices = 0;
+  /// the distance every vertex of a closed mesh moved along its normal after the loops, so that the
+  /// result encloses the input's volume (`volume_restoration`; negative: inwards; 0: none)
+  double volume_restoration_offset = 0;
 
   /// \brief whether the call moved any vertex.
   /// \return `true` when an iteration ran and the root mean square bound let the vertices
@@ -166,6 +169,8 @@ enum correlation_leaves_out_thin_sheets_t { correlation_leaves_out_thin_sheets /
 enum curvature_flow_fallback_t { curvature_flow_fallback /**< the tag's only value */ };
 /// tag of the named parameter `thin_sheet_fairing`
 enum thin_sheet_fairing_t { thin_sheet_fairing /**< the tag's only value */ };
+/// tag of the named parameter `volume_restoration`
+enum volume_restoration_t { volume_restoration /**< the tag's only value */ };
 /// tag of the named parameter `high_noise_guidance`
 enum high_noise_guidance_t { high_noise_guidance /**< the tag's only value */ };
 /// tag of the named parameter `displacement_bound`
@@ -212,6 +217,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
     correlation_leaves_out_thin_sheets)                                                  \
   X(CGAL::Polygon_mesh_processing::denoising_np::curvature_flow_fallback_t, curvature_flow_fallback) \
   X(CGAL::Polygon_mesh_processing::denoising_np::thin_sheet_fairing_t, thin_sheet_fairing) \
+  X(CGAL::Polygon_mesh_processing::denoising_np::volume_restoration_t, volume_restoration) \
   X(CGAL::Polygon_mesh_processing::denoising_np::high_noise_guidance_t, high_noise_guidance) \
   X(CGAL::Polygon_mesh_processing::denoising_np::face_feature_measure_map_t,             \
     face_feature_measure_map)
@@ -241,7 +247,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 /// `residual_correlation_stop()`, `curved_surface_sigma_factor()`, `curved_surface_low_pass()`,
 /// `curved_surface_rerun_at_iteration_limit()`, `rms_bound_along_normals()`,
 /// `near_mean()`, `white_residual_bound_raise()`, `correlation_leaves_out_thin_sheets()`,
-/// `curvature_flow_fallback()`, `thin_sheet_fairing()`, `high_noise_guidance()` and
+/// `curvature_flow_fallback()`, `thin_sheet_fairing()`, `volume_restoration()`, `high_noise_guidance()` and
 /// `face_feature_measure_map()`, and CGAL's
 /// `number_of_iterations()`, `vertex_point_map()`, `geom_traits()`,
 /// `vertex_is_constrained_map()`, `edge_is_constrained_map()`, `face_index_map()`,

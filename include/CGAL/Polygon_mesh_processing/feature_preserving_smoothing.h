@@ -76,6 +76,8 @@ namespace Polygon_mesh_processing {
 /// rims of thin blades), as a group, farther from the input than the displacement bound,
 /// those vertices and their neighbours go back to the input and one implicit flow step
 /// fairs them, every other vertex held (`thin_sheet_fairing`).
+/// On a closed mesh every vertex then moves along its normal by the one distance that
+/// gives the result the input's enclosed volume back (`volume_restoration`).
 /// At high noise (an estimate above 0.3 mean edge lengths) the near mean gives way to the
 /// guided filter's guidance normals (`high_noise_guidance`).
 /// Faces folded over by the noise are turned
@@ -267,6 +269,20 @@ namespace Polygon_mesh_processing {
 ///     \cgalParamDefault{`true`}
 ///     \cgalParamExtra{each step solves a sparse system of the vertices by conjugate gradients; typically
 ///                     8 to 12 steps where it runs, one where its first step stops it}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{volume_restoration}
+///     \cgalParamDescription{whether, with the feature-weighted filter and the automatic sigma, bounds and
+///                           residual correlation stop, where the loops' result is the call's (no
+///                           curvature-flow fallback) and they moved the vertices of a closed mesh (no border
+///                           edge), every vertex that may move (not constrained) goes along its unit
+///                           area-weighted normal, held within `displacement_bound` from its input, by the
+///                           one distance t that gives the result the enclosed volume of the input (V(t) =
+///                           1/6 sum over faces of a . (b x c), Newton's steps from t = 0), |t| at most the
+///                           root mean square bound: the loops' smoothing takes the noise away but shrinks
+///                           what it rounds, thin parts most. The result's `volume_restoration_offset` is t}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`true`}
+///     \cgalParamExtra{a few passes over the faces; nothing on a mesh with a border or where nothing moved}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{thin_sheet_fairing}
 ///     \cgalParamDescription{whether, with the feature-weighted filter and the automatic sigma, bounds and

@@ -88,6 +88,10 @@ constexpr bool default_curvature_flow_fallback = true;
 // loops moved them beyond the noise (doc/algorithm.md, "Thin-sheet fairing").
 constexpr bool default_thin_sheet_fairing = true;
 
+// Whether the default call gives a closed result the input's enclosed volume back
+// (doc/algorithm.md, "Volume restoration").
+constexpr bool default_volume_restoration = true;
+
 // Whether the default call's near mean gives way to the guidance normals at high noise
 // (doc/algorithm.md, "Guidance normals at high noise").
 constexpr bool default_high_noise_guidance = true;
@@ -152,6 +156,8 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
     parameter_or(get_parameter(np, denoising_np::thin_sheet_fairing), default_thin_sheet_fairing);
   settings.high_noise_guidance =
     parameter_or(get_parameter(np, denoising_np::high_noise_guidance), default_high_noise_guidance);
+  settings.volume_restoration =
+    parameter_or(get_parameter(np, denoising_np::volume_restoration), default_volume_restoration);
   settings.tolerance = parameter_or(get_parameter(np, denoising_np::convergence_tolerance), 0.0);
   settings.want_measures =
     !parameters::is_default_parameter<NamedParameters, denoising_np::face_feature_measure_map_t>::value;

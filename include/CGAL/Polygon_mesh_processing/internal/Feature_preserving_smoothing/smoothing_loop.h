@@ -13,6 +13,7 @@
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/low_pass_filter.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/noise_estimate.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/vertex_update.h>
+#include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/volume_restoration.h>
 #include <CGAL/Polygon_mesh_processing/internal/Feature_preserving_smoothing/working_mesh.h>
 
 #include <algorithm>
@@ -58,6 +59,7 @@ struct Smoothing_settings
   bool thin_sheet_fairing = false;          // the vertices by thin sheets faired from the input where the
                                             // loops moved them beyond the noise
   bool high_noise_guidance = false;         // the near mean gives way to the guidance normals at high noise
+  bool volume_restoration = false;          // a closed result gets the input's enclosed volume back
   double tangential_feature_spread = 0;     // > 0: the tangential relaxation along the features
   double tolerance = 0;                     // relative to the mean edge length; 0: run every iteration
   bool want_measures = false;
@@ -1045,6 +1047,33 @@ void fair_thin_sheets(Working_arrays& wm, const Compressed_rows& neighbors, cons
   outcome.thin_sheet_faired_vertices = faired;
 }
 
+// Volume restoration (doc/algorithm.md, "Volume restoration"): where the loops moved the
+// vertices of a closed mesh (no border vertex), every vertex that may move goes along its
+// unit normal by the one offset that gives the result the enclosed volume of the input
+// (`anchors`), at most the root mean square bound (restore_enclosed_volume()): every
+// vertex but the fixed ones and those on no face, none of them beyond the displacement
+// bound from its input for it (one the untangling took beyond it, whose moves the bounds
+// leave out, no farther). Records the offset in the outcome.
+template <typename ConcurrencyTag>
+void restore_the_input_volume(Working_arrays& wm, const std::vector<unsigned char>& on_border, const Anchors& anchors,
+                              Feature_preserving_smoothing_result& outcome)
+{
+  if(!outcome.moved_vertices() || std::find(on_border.begin(), on_border.end(), 1) != on_border.end())
+    return;
+  const std::size_t n = wm.positions.size();
+  const std::vector<Vec3> input = anchors.positions(n);
+  std::vector<unsigned char> movable(n);
+  std::vector<double> radii(n);
+  for(std::size_t v = 0; v < n; ++v)
+  {
+    movable[v] = !wm.is_fixed[v] && !wm.vertex_faces.row(v).empty();
+    radii[v] = (std::max)(outcome.displacement_bound, length(wm.positions[v] - input[v]));
+  }
+  const double target = offset_volume<ConcurrencyTag>(wm.triangles, input, std::vector<Vec3>(n), 0.0)[0];
+  outcome.volume_restoration_offset = restore_enclosed_volume<ConcurrencyTag>(
+    wm.triangles, wm.vertex_faces, movable, input, radii, target, outcome.rms_displacement_bound, wm.positions);
+}
+
 // The call: run_near_mean_first(), then, where the call may run again (may_run_again())
 // with `curvature_flow_fallback` on an input whose noise level it estimated at
 // curvature_flow_least_noise_level mean edge lengths or more, the curvature-flow
@@ -1066,18 +1095,19 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
   const bool near_mean_first = may_run_again(settings) && settings.near_mean;
   const bool may_flow = may_run_again(settings) && settings.curvature_flow_fallback;
   const bool may_fair = may_run_again(settings) && settings.thin_sheet_fairing;
+  const bool may_restore = may_run_again(settings) && settings.volume_restoration;
   // the measure along the normals reads them: the loop's with the automatic bounds, the
   // low-pass candidate's hold, and the fallback, which holds them too
   const bool reads_border = (settings.rms_bound_along_normals && !settings.displacement_bound &&
                              !settings.rms_displacement_bound) ||
-                            (may_rerun && settings.curved_surface_low_pass) || may_flow || may_fair;
+                            (may_rerun && settings.curved_surface_low_pass) || may_flow || may_fair || may_restore;
   const std::vector<unsigned char> on_border =
     reads_border ? border_vertices<ConcurrencyTag>(wm.triangles, wm.vertex_faces) : std::vector<unsigned char>{};
   std::vector<Vec3> input_positions;
   std::optional<Anchors> anchors;
   if(input_points)
     anchors = Anchors{input_points->data(), wm.origin};
-  else if(may_rerun || near_mean_first || may_flow || may_fair)
+  else if(may_rerun || near_mean_first || may_flow || may_fair || may_restore)
   {
     input_positions = wm.positions;
     anchors = Anchors{input_positions.data(), Vec3{}};
@@ -1085,9 +1115,14 @@ Feature_preserving_smoothing_result run_smoothing(Working_arrays& wm, const Comp
   Feature_preserving_smoothing_result outcome = run_near_mean_first<ConcurrencyTag>(
     wm, neighbors, on_border, settings, measures, anchors ? &*anchors : nullptr);
   if(may_flow && takes_the_curvature_flow_fallback<ConcurrencyTag>(wm, neighbors, outcome))
+  {
     run_curvature_flow_fallback<ConcurrencyTag>(wm, on_border, *anchors, settings.rms_bound_along_normals, outcome);
-  else if(may_fair && outcome.moved_vertices())
+    return outcome;
+  }
+  if(may_fair && outcome.moved_vertices())
     fair_thin_sheets<ConcurrencyTag>(wm, neighbors, on_border, *anchors, settings.rms_bound_along_normals, outcome);
+  if(may_restore)
+    restore_the_input_volume<ConcurrencyTag>(wm, on_border, *anchors, outcome);
   return outcome;
 }
 
