@@ -1004,8 +1004,14 @@ struct Flat_tetrahedron
 
 TEST(VolumeRestoration, OffsetVolumeKnownAnswers)
 {
-  // moved along d(p) = p, the tetrahedron is scaled by 1 + t: V = 8/3 (1 + t)^3, V' = 8 (1 + t)^2
+  // moved along d(p) = p, the tetrahedron is scaled by 1 + t: V = 8/3 (1 + t)^3, V' = 8 (1 + t)^2;
+  // enclosed_volume() is V(0), and its sign turns with the faces' orientation
   const Flat_tetrahedron tet;
+  EXPECT_NEAR(fps::enclosed_volume<CGAL::Parallel_if_available_tag>(tet.triangles, tet.positions), 8.0 / 3.0, 1e-12);
+  std::vector<fps::Triangle> reversed = tet.triangles;
+  for(fps::Triangle& t : reversed)
+    std::swap(t[1], t[2]);
+  EXPECT_NEAR(fps::enclosed_volume<CGAL::Sequential_tag>(reversed, tet.positions), -8.0 / 3.0, 1e-12);
   for(double t : {0.0, 0.5, -0.25})
   {
     const std::array<double, 2> v = fps::offset_volume<CGAL::Sequential_tag>(tet.triangles, tet.positions, tet.positions, t);

@@ -1069,7 +1069,7 @@ void restore_the_input_volume(Working_arrays& wm, const std::vector<unsigned cha
     movable[v] = !wm.is_fixed[v] && !wm.vertex_faces.row(v).empty();
     radii[v] = (std::max)(outcome.displacement_bound, length(wm.positions[v] - input[v]));
   }
-  const double target = offset_volume<ConcurrencyTag>(wm.triangles, input, std::vector<Vec3>(n), 0.0)[0];
+  const double target = enclosed_volume<ConcurrencyTag>(wm.triangles, input);
   outcome.volume_restoration_offset = restore_enclosed_volume<ConcurrencyTag>(
     wm.triangles, wm.vertex_faces, movable, input, radii, target, outcome.rms_displacement_bound, wm.positions);
 }

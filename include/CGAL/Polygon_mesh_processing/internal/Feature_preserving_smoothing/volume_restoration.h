@@ -21,7 +21,21 @@ namespace internal {
 namespace Feature_preserving_smoothing {
 
 // Volume restoration (doc/algorithm.md, "Volume restoration"): the enclosed volume of
-// the triangles at `positions` moved by `offset` along `directions`, and its derivative
+// the triangles at `positions`, V = 1/6 sum over faces abc of a . (b x c) (the divergence
+// theorem; meaningful where the triangles close a surface), in fixed blocks of faces, so
+// that the sum does not depend on the threads.
+template <typename ConcurrencyTag>
+double enclosed_volume(const std::vector<Triangle>& triangles, const std::vector<Vec3>& positions)
+{
+  const std::array<double, 1> sums = block_sums<ConcurrencyTag, 1>(triangles.size(), [&](std::size_t f) {
+    const Triangle& t = triangles[f];
+    return std::array<double, 1>{dot(positions[t[0]], cross(positions[t[1]], positions[t[2]]))};
+  });
+  return sums[0] / 6.0;
+}
+
+// The enclosed volume of the triangles at `positions` moved by `offset` along
+// `directions`, and its derivative
 // with respect to `offset`:
 //
 //   V(t)  = 1/6 sum over faces abc of a(t) . (b(t) x c(t)),   p(t) = p + t d(p),
@@ -68,9 +82,11 @@ double restore_enclosed_volume(const std::vector<Triangle>& triangles, const Com
       directions[v] = Vec3{};
   std::vector<Vec3> moved = positions;
   const auto place = [&](double offset) {
-    for(std::size_t v = 0; v < positions.size(); ++v)
-      if(movable[v])
-        moved[v] = within_bound(positions[v] + offset * directions[v], centres[v], radii[v]);
+    parallel_for<ConcurrencyTag>(positions.size(), [&](std::size_t first, std::size_t last) {
+      for(std::size_t v = first; v < last; ++v)
+        if(movable[v])
+          moved[v] = within_bound(positions[v] + offset * directions[v], centres[v], radii[v]);
+    });
   };
   double offset = 0;
   for(int step = 0; step < volume_restoration_most_steps; ++step)
