@@ -6,8 +6,8 @@
 # suite's CGAL, fetched by fetch_cgal.sh and never installed, into build-sanitize-SUITE/;
 # without, against the machine's CGAL 5.5 into build-sanitize/. CI runs it with trixie,
 # so that one build tests both CGAL 6 and the sanitizers.
-# It builds at -O1 with line tables only (-g1): 40% less compile time than -O2 -g, the
-# build being most of this script's time, and the stack traces still name file and line.
+# It builds at -O1 with line tables only (-g1), which compiles much faster than -O2 -g
+# (doc/robustness.md, "Sanitizers"), the stack traces still naming file and line.
 # It builds for the generic x86-64 processor (FPSMOOTH_NATIVE=OFF), so that the code a
 # target without AVX runs, one face at a time, is tested too; the other builds test the
 # SIMD lanes where the machine has them.

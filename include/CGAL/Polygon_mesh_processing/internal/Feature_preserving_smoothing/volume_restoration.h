@@ -34,15 +34,13 @@ double enclosed_volume(const std::vector<Triangle>& triangles, const std::vector
   return sums[0] / 6.0;
 }
 
-// The enclosed volume of the triangles at `positions` moved by `offset` along
-// `directions`, and its derivative
-// with respect to `offset`:
+// The enclosed volume (enclosed_volume()) of the triangles at `positions` moved by
+// `offset` along `directions`, and its derivative with respect to `offset`:
 //
 //   V(t)  = 1/6 sum over faces abc of a(t) . (b(t) x c(t)),   p(t) = p + t d(p),
 //   V'(t) = 1/6 sum over faces of d_a . (b x c) + d_b . (c x a) + d_c . (a x b)
 //
-// (the divergence theorem; meaningful where the triangles close a surface). In fixed
-// blocks of faces, so that the sums do not depend on the threads.
+// in the same fixed blocks of faces.
 template <typename ConcurrencyTag>
 std::array<double, 2> offset_volume(const std::vector<Triangle>& triangles, const std::vector<Vec3>& positions,
                                     const std::vector<Vec3>& directions, double offset)
