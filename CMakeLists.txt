@@ -184,3 +184,12 @@ if(FPSMOOTH_BENCHMARKS AND TARGET benchmark::benchmark AND TARGET CGAL::TBB_supp
              COMMAND benchmark_blocks --benchmark_filter=/5 --benchmark_min_time=0.001)
   endif()
 endif()
+# bench/other_meshes.py as a smoke run: the data folder's meshes of 150 to 250 faces, one case
+if(BUILD_TESTING AND EXISTS ${CGAL_DATA_ARCHIVE} AND EXISTS /usr/bin/python3)
+  add_test(NAME other_meshes_smoke
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench/other_meshes.py ${CMAKE_BINARY_DIR}
+                   --variant=--tangential=0 --faces 150:250 --cases normal:0.1 --seeds 1
+                   --archive ${CGAL_DATA_ARCHIVE})
+  set_tests_properties(other_meshes_smoke PROPERTIES
+                       PASS_REGULAR_EXPRESSION "The variant `--tangential=0` against the default call on [1-9]")
+endif()

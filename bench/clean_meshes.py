@@ -25,23 +25,32 @@ from fpsmooth_runs import measure, taubin_script
 ANGLE_GOAL, HAUSDORFF_GOAL = 0.5, 0.001
 
 
-def off_members(archive):
+def extract_meshes(archive, workdir):
+    """Extracts the OFF meshes of CGAL's data archive into `workdir`; their paths, sorted."""
     with tarfile.open(archive) as tar:
-        return [m for m in tar.getmembers() if m.isfile() and m.name.startswith("data/meshes/")
-                and m.name.endswith(".off")]
+        members = [m for m in tar.getmembers() if m.isfile() and m.name.startswith("data/meshes/")
+                   and m.name.endswith(".off")]
+        tar.extractall(workdir, members=members)
+    return sorted(os.path.join(workdir, m.name) for m in members)
 
 
-def has_polygons(path):
-    """Whether the ASCII OFF file at `path` has a face of more than three vertices."""
+def off_faces(path):
+    """The face records (lists of fields) of the ASCII OFF file at `path`, or None where
+    its header cannot be read (the tool then decides)."""
     with open(path, errors="replace") as f:
         records = [r for r in (line.split("#")[0].split() for line in f) if r]
     try:
         counts, first = (records[0][1:], 1) if len(records[0]) > 2 else (records[1], 2)
         vertices, faces = int(counts[0]), int(counts[1])
     except (IndexError, ValueError):
-        return False  # the tool decides
-    faces = records[first + vertices:first + vertices + faces]
-    return any(r[0].isdigit() and int(r[0]) > 3 for r in faces)
+        return None
+    return records[first + vertices:first + vertices + faces]
+
+
+def has_polygons(path):
+    """Whether the ASCII OFF file at `path` has a face of more than three vertices."""
+    faces = off_faces(path)
+    return faces is not None and any(r[0].isdigit() and int(r[0]) > 3 for r in faces)
 
 
 def run_mesh(tool, path, workdir, script):
@@ -90,41 +99,53 @@ def markdown(rows, skipped):
     return "\n".join(lines) + "\n"
 
 
-def main():
-    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def data_folder_parser(description):
+    """The arguments of a run over CGAL's data folder: the build, the archive, the outputs
+    and the number of meshes processed at once."""
+    p = argparse.ArgumentParser(description=description)
     p.add_argument("build")
     p.add_argument("--archive", default="/usr/share/doc/libcgal-dev/data.tar.gz")
     p.add_argument("--markdown")
     p.add_argument("--json")
     p.add_argument("--jobs", type=int, default=2)
+    return p
+
+
+def parsed_data_folder_arguments(p):
     a = p.parse_args()
     if not os.path.exists(a.archive):
         sys.exit(f"{a.archive}: no such file (Debian's libcgal-dev has it)")
-    tool = os.path.join(a.build, "fpsmooth")
-    have_meshlab = bool(shutil.which("meshlabserver") and shutil.which("xvfb-run"))
-    if not have_meshlab:
-        print("note: meshlabserver or xvfb-run missing: MeshLab's Taubin is left out", file=sys.stderr)
-    with tempfile.TemporaryDirectory() as workdir:
-        with tarfile.open(a.archive) as tar:
-            members = off_members(a.archive)
-            tar.extractall(workdir, members=members)
-        script = None
-        if have_meshlab:
-            script = os.path.join(workdir, "taubin.mlx")
-            with open(script, "w") as f:
-                f.write(taubin_script())
-        paths = sorted(os.path.join(workdir, m.name) for m in members)
-        with ThreadPoolExecutor(a.jobs) as ex:
-            results = list(ex.map(lambda path: run_mesh(tool, path, workdir, script), paths))
-    rows = {n: r for n, r in results if r}
-    text = markdown(rows, len(results) - len(rows))
+    return a
+
+
+def write_outputs(a, text, data):
+    """Prints `text` and writes it to --markdown, `data` to --json, where given."""
     print(text)
     if a.markdown:
         with open(a.markdown, "w") as f:
             f.write(text)
     if a.json:
         with open(a.json, "w") as f:
-            json.dump(rows, f, indent=1)
+            json.dump(data, f, indent=1)
+
+
+def main():
+    a = parsed_data_folder_arguments(data_folder_parser(__doc__.splitlines()[0]))
+    tool = os.path.join(a.build, "fpsmooth")
+    have_meshlab = bool(shutil.which("meshlabserver") and shutil.which("xvfb-run"))
+    if not have_meshlab:
+        print("note: meshlabserver or xvfb-run missing: MeshLab's Taubin is left out", file=sys.stderr)
+    with tempfile.TemporaryDirectory() as workdir:
+        paths = extract_meshes(a.archive, workdir)
+        script = None
+        if have_meshlab:
+            script = os.path.join(workdir, "taubin.mlx")
+            with open(script, "w") as f:
+                f.write(taubin_script())
+        with ThreadPoolExecutor(a.jobs) as ex:
+            results = list(ex.map(lambda path: run_mesh(tool, path, workdir, script), paths))
+    rows = {n: r for n, r in results if r}
+    write_outputs(a, markdown(rows, len(results) - len(rows)), rows)
 
 
 if __name__ == "__main__":
