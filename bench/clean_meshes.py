@@ -34,6 +34,11 @@ def extract_meshes(archive, workdir):
     return sorted(os.path.join(workdir, m.name) for m in members)
 
 
+def mesh_name(path):
+    """The name of the mesh file at `path`: its base name without `.off`."""
+    return os.path.basename(path)[:-4]
+
+
 def off_faces(path):
     """The face records (lists of fields) of the ASCII OFF file at `path`, or None where
     its header cannot be read (the tool then decides)."""
@@ -54,7 +59,7 @@ def has_polygons(path):
 
 
 def run_mesh(tool, path, workdir, script):
-    name = os.path.basename(path)[:-4]
+    name = mesh_name(path)
     if has_polygons(path):
         return name, None
     out = os.path.join(workdir, name + "_default.off")

@@ -24,7 +24,7 @@ import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
-from clean_meshes import (data_folder_parser, extract_meshes, off_faces, parsed_data_folder_arguments,
+from clean_meshes import (data_folder_parser, extract_meshes, mesh_name, off_faces, parsed_data_folder_arguments,
                           write_outputs)
 from fpsmooth_runs import measure, run
 from quality import CAD_MODELS, ORGANIC_MODELS
@@ -34,7 +34,7 @@ BENCHMARK_MODELS = set(CAD_MODELS + ORGANIC_MODELS)
 
 def selected(path, least, most):
     """Whether the mesh at `path` is a triangle mesh of `least` to `most` faces outside the benchmark."""
-    if os.path.basename(path)[:-4] in BENCHMARK_MODELS:
+    if mesh_name(path) in BENCHMARK_MODELS:
         return False
     faces = off_faces(path)
     return faces is not None and least <= len(faces) <= most and all(r[0] == "3" for r in faces)
@@ -44,7 +44,7 @@ def run_case(tool, variant, clean, case, seed, workdir):
     """One noisy copy of `clean`: the default's and the variant's error and folds, or None
     where the tool refused the mesh."""
     direction, level = case.split(":")
-    stem = os.path.join(workdir, f"{os.path.basename(clean)[:-4]}_{direction}{level}_{seed}")
+    stem = os.path.join(workdir, f"{mesh_name(clean)}_{direction}{level}_{seed}")
     try:
         run([tool, "noise", clean, stem + ".off", "--level", level, "--seed", seed, "--direction", direction])
         figures = {}
@@ -91,7 +91,8 @@ def summary(records, variant):
 
 def main():
     p = data_folder_parser(__doc__.splitlines()[0])
-    p.add_argument("--variant", required=True, help="fpsmooth smooth options of the variant, in one argument: --variant=\"--tangential 0\"")
+    p.add_argument("--variant", required=True,
+                   help="fpsmooth smooth options of the variant, in one argument: --variant=\"--tangential 0\"")
     p.add_argument("--cases", default="normal:0.1,normal:0.3,random:0.3")
     p.add_argument("--seeds", default="1,2,3")
     p.add_argument("--faces", default="150:40000", help="LEAST:MOST faces of the meshes taken")
@@ -103,7 +104,7 @@ def main():
         jobs = [(m, c, s) for m in meshes for c in a.cases.split(",") for s in a.seeds.split(",")]
         with ThreadPoolExecutor(a.jobs) as ex:
             results = list(ex.map(lambda j: run_case(tool, variant, *j, workdir), jobs))
-    records = [{"mesh": os.path.basename(m)[:-4], "case": c, "seed": s, **f}
+    records = [{"mesh": mesh_name(m), "case": c, "seed": s, **f}
                for (m, c, s), f in zip(jobs, results) if f]
     if not any(r["default"]["angle"] > 0 and r["variant"]["angle"] > 0 for r in records):
         sys.exit(f"no mesh of {a.archive} with {a.faces} faces gave both results")
