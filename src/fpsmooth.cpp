@@ -456,7 +456,7 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
   smooth->add_flag("--no-high-noise-guidance", a->no_high_noise_guidance,
                    "keep the near mean on the feature side at every noise level (by default, where the estimated "
                    "noise level is above 0.3 mean edge lengths, each face's guidance normal takes its place, "
-                   "wholly from 0.35 on: the mean normal of the most consistent patch around the face, as in the "
+                   "wholly from 0.31 on: the mean normal of the most consistent patch around the face, as in the "
                    "guided filter)");
   smooth->add_flag("--tangential-along-features", a->tangential_along_features,
                    "the tangential smoothing keeps to the features: a vertex beside a crease moves along it "

@@ -607,9 +607,9 @@ TEST(NearMean, TheCorrelationStopSendsTheCallBackToTheNearestNormal)
 
 // Guidance normals at high noise (doc/algorithm.md, "Guidance normals at high noise"):
 // their share of the feature side grows linearly from 0 at an estimated noise level of
-// 0.3 mean edge lengths to 1 at 0.35, in the near mean's loop of the feature-weighted
+// 0.3 mean edge lengths to 1 at 0.31, in the near mean's loop of the feature-weighted
 // filter only.
-TEST(HighNoiseGuidance, ShareGrowsFromThreeTenthsToSevenTwentiethsOfTheEdgeLength)
+TEST(HighNoiseGuidance, ShareGrowsFromThreeTenthsToThirtyOneHundredthsOfTheEdgeLength)
 {
   namespace fps = PMP::internal::Feature_preserving_smoothing;
   fps::Smoothing_settings settings;
@@ -624,7 +624,8 @@ TEST(HighNoiseGuidance, ShareGrowsFromThreeTenthsToSevenTwentiethsOfTheEdgeLengt
   };
   EXPECT_EQ(share_at(0.0), 0.0);
   EXPECT_EQ(share_at(0.3), 0.0);
-  EXPECT_NEAR(share_at(0.325), 0.5, 1e-12);
+  EXPECT_NEAR(share_at(0.305), 0.5, 1e-9);
+  EXPECT_EQ(share_at(0.31), 1.0);
   EXPECT_EQ(share_at(0.35), 1.0);
   EXPECT_EQ(share_at(0.6), 1.0);
   settings.near_mean = false;

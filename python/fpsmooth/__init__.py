@@ -133,7 +133,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
     high_noise_guidance : bool, whether, where the estimated noise level is above 0.3 mean
         edge lengths, the feature-weighted filter blends with each face's guidance normal (the
         mean normal of the most consistent patch around it, as in the guided filter) instead of
-        its near mean, wholly from 0.35 on (default True)
+        its near mean, wholly from 0.31 on (default True)
     volume_restoration : bool, whether, where the loops moved the vertices of a closed mesh,
         every vertex then moves along its normal by the one distance that gives the result
         the input's enclosed volume, at most the root mean square bound; not after the

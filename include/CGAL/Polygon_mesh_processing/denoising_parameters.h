@@ -100,7 +100,7 @@ struct Feature_preserving_smoothing_result
   bool nearest_normal_rerun = false;
   /// the share of the faces' guidance normals (the mean normal of the most consistent patch around each
   /// face, as in the guided filter) in the feature side of the near mean's loop: 0 up to an estimated noise
-  /// level of 0.3 mean edge lengths, 1 from 0.35 on, linear between (`high_noise_guidance`)
+  /// level of 0.3 mean edge lengths, 1 from 0.31 on, linear between (`high_noise_guidance`)
   double high_noise_guidance = 0;
   /// the steps of the implicit mean curvature flow from the input whose result the call returned, its loops
   /// having taken every move back from an input it read noise on, or left a result too coarse for its

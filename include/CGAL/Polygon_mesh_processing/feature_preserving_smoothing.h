@@ -312,7 +312,7 @@ namespace Polygon_mesh_processing {
 ///                           the input is above 0.3 mean edge lengths: the area-weighted mean normal of the
 ///                           most consistent of the patches (a face and its neighbourhood) around the face, as
 ///                           the guided filter of Zhang et al. 2015 chooses it, blended with the near mean,
-///                           its share growing linearly from 0 at 0.3 to 1 at 0.35 mean edge lengths. At
+///                           its share growing linearly from 0 at 0.3 to 1 at 0.31 mean edge lengths. At
 ///                           such levels the noise tilts a face by 30 degrees or more and the nearest third
 ///                           of its neighbours' normals is mostly noise; the most consistent patch lies on
 ///                           one side of a crease. Up to 0.3 nothing changes}

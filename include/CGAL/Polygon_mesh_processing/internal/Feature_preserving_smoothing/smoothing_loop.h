@@ -428,7 +428,7 @@ inline bool stopped_short_of_the_noise(Loop_end end, bool at_iteration_limit)
 // guidance normals' share of the feature side grows from 0 at the first of these estimated
 // noise levels to 1 at the second, in mean edge lengths.
 constexpr double high_noise_guidance_first_noise_level = 0.3;
-constexpr double high_noise_guidance_full_noise_level = 0.35;
+constexpr double high_noise_guidance_full_noise_level = 0.31;
 
 // The share of the faces' guidance normals in the feature side of a loop with the near
 // mean: with `high_noise_guidance`, 0 up to high_noise_guidance_first_noise_level mean edge
