@@ -660,6 +660,23 @@ TEST(HighNoiseGuidance, SmoothsAVeryNoisyFandiskCloserToTheCleanOne)
   EXPECT_EQ(positions(by_default), positions(without));
 }
 
+// At 0.5 mean edge lengths of noise fandisk's estimate reads 0.32 of them, past the full
+// share's 0.31: the feature side is the guidance normal alone, and the call ends closer to
+// the clean mesh than the guided filter at its published settings (20 iterations of 10
+// vertex steps; doc/algorithm.md, "Guidance normals at high noise").
+TEST(HighNoiseGuidance, TakesTheWholeFeatureSideOnAVeryNoisyFandiskAndBeatsTheGuidedFilter)
+{
+  const fpsmooth::Mesh clean = fpsmooth::read_triangle_mesh(std::string(FPSMOOTH_TEST_DATA) + "/fandisk.off");
+  fpsmooth::Mesh by_default =
+                   with_noise(clean, 0.5, fpsmooth::mean_edge_length(clean), 1, fpsmooth::Noise_direction::NORMAL),
+                 guided = by_default;
+  EXPECT_EQ(PMP::feature_preserving_smoothing(by_default).high_noise_guidance, 1.0);
+  PMP::feature_preserving_smoothing(guided, dp::normal_filter(PMP::Normal_filter::GUIDED).number_of_iterations(20));
+  const double error = fpsmooth::compare_meshes(clean, by_default).mean_normal_angle_degrees;
+  const double guided_error = fpsmooth::compare_meshes(clean, guided).mean_normal_angle_degrees;
+  EXPECT_LT(error, guided_error) << error << " against " << guided_error;
+}
+
 // Where the correlation stop ends the nearest normal's loop on `noisy` (the loop that runs
 // where it ended the near mean's) and the result's feature tail ratio lies in [lowest,
 // highest], outside the curved-surface band, the call keeps it.
