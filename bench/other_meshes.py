@@ -24,9 +24,8 @@ import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
-from clean_meshes import (data_folder_parser, extract_meshes, mesh_name, off_faces, parsed_data_folder_arguments,
-                          write_outputs)
-from fpsmooth_runs import measure, run
+from fpsmooth_runs import (data_folder_parser, extract_meshes, mesh_name, measure, off_faces,
+                           parsed_data_folder_arguments, run, write_outputs)
 from quality import CAD_MODELS, ORGANIC_MODELS
 
 BENCHMARK_MODELS = set(CAD_MODELS + ORGANIC_MODELS)
