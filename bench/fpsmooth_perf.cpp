@@ -56,7 +56,7 @@ bool smooth_by(fpsmooth::Mesh& mesh, const std::string& method, unsigned int ite
     PMP::feature_preserving_smoothing<ConcurrencyTag>(mesh, CGAL::parameters::number_of_iterations(iterations));
   else if(method == "paper")
     PMP::feature_preserving_smoothing<ConcurrencyTag>(
-      mesh, PMP::denoising_parameters::number_of_iterations(iterations).normal_filter_iterations(1).tangential_smoothing(0.0).fold_untangling(0.0).near_mean(false));
+      mesh, PMP::denoising_parameters::number_of_iterations(iterations).normal_filter_iterations(1).tangential_smoothing(0.0).fold_untangling(0.0).near_mean(false).vertex_area_exponent(1.0));
   else if(method == "smooth_shape")
     PMP::smooth_shape(mesh, time_step, CGAL::parameters::number_of_iterations(iterations));
   else if(method == "angle_and_area")

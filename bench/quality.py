@@ -95,9 +95,9 @@ def meshsdfilter_args(tools, noisy, out):
 METHODS = {
     "default": ("this package, default call", fpsmooth_args(), None),
     "paper": ("the paper's method (feature-weighted with the nearest normal, 1 pass, no tangential relaxation or "
-              "fold untangling, no displacement bound)",
+              "fold untangling, no displacement bound, area weights in the vertex update)",
               fpsmooth_args("--filter", "feature", "--normal-passes", "1", "--tangential", "0", "--untangle", "0",
-                            "--unbounded", "--nearest-normal"), None),
+                            "--unbounded", "--nearest-normal", "--vertex-area-exponent", "1"), None),
     "default_nearest_normal": ("the default with the paper's nearest normal instead of the near mean",
                                fpsmooth_args("--nearest-normal"), None),
     "default_unbounded": ("the default without its displacement bounds", fpsmooth_args("--unbounded"), None),
@@ -109,6 +109,8 @@ METHODS = {
                                fpsmooth_args("--vertex-steps", "2"), None),
     "feature_3": ("feature-weighted, 3 passes", fpsmooth_args("--filter", "feature", "--normal-passes", "3"), None),
     "default_no_tangential": ("the default without its tangential relaxation", fpsmooth_args("--tangential", "0"), None),
+    "default_area_weights": ("the default with the paper's area weights in the vertex update instead of the area "
+                             "to the power 3/4", fpsmooth_args("--vertex-area-exponent", "1"), None),
     "default_tangential_along_features": ("the default with its tangential relaxation along the features "
                                           "(beside a crease along it, not across)",
                                           fpsmooth_args("--tangential-along-features"), None),

@@ -62,15 +62,17 @@ int main(int argc, char** argv)
   }
 
   // the library call runs the same loop: the paper's method, one filter pass per vertex
-  // update with the nearest normal, no tangential relaxation or fold untangling and no
-  // displacement bound (the default runs two passes, a second feature-weighted pass over
-  // `targets`, blends the mean with the near mean, relaxes the vertices tangentially,
-  // untangles folded faces and bounds their moves by the estimated noise level)
+  // update with the nearest normal, no tangential relaxation or fold untangling, area
+  // weights in the vertex update and no displacement bound (the default runs two passes, a
+  // second feature-weighted pass over `targets`, blends the mean with the near mean, weighs
+  // the faces by their area to the power 3/4, relaxes the vertices tangentially, untangles
+  // folded faces and bounds their moves by the estimated noise level)
   const auto result = PMP::feature_preserving_smoothing(
     reference, PMP::denoising_parameters::number_of_iterations(iterations).normal_filter_iterations(1)
                  .tangential_smoothing(0.0)
                  .fold_untangling(0.0)
                  .near_mean(false)
+                 .vertex_area_exponent(1.0)
                  .displacement_bound(std::numeric_limits<double>::infinity()));
 
   double largest_difference = 0;

@@ -165,7 +165,8 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
                            std::optional<bool> tangential_along_features, std::optional<bool> bound_raise,
                            std::optional<bool> thin_sheets_out_of_correlation,
                            std::optional<bool> curvature_flow, std::optional<bool> thin_sheet_fairing,
-                           std::optional<bool> high_noise_guidance, std::optional<bool> volume_restoration)
+                           std::optional<bool> high_noise_guidance, std::optional<bool> volume_restoration,
+                           std::optional<double> vertex_area_exponent)
 {
   Mesh mesh = checked_mesh(v, f);
   fpsmooth::Smoothing_request a;
@@ -179,6 +180,7 @@ py::array_t<double> smooth(const py::array& v, const py::array& f, std::optional
   a.range_sigma = checked_number<double>(range_sigma, "range_sigma", 1e-300, 1e300);
   a.tangential = checked_number<double>(tangential, "tangential", 0, 1);
   a.fold_untangling = checked_number<double>(untangle, "untangle", 0, 1);
+  a.vertex_area_exponent = checked_number<double>(vertex_area_exponent, "vertex_area_exponent", 0, 1);
   a.noise_corrections = checked_number<unsigned int>(noise_corrections, "noise_corrections", 0, 10);
   if(noise_corrections && *noise_corrections != std::floor(*noise_corrections))
     throw py::value_error("noise_corrections must be a whole number");
@@ -299,7 +301,8 @@ PYBIND11_MODULE(_fpsmooth, m)
         py::arg("near_mean") = py::none(), py::arg("tangential_along_features") = py::none(),
         py::arg("bound_raise") = py::none(), py::arg("thin_sheets_out_of_correlation") = py::none(),
         py::arg("curvature_flow") = py::none(), py::arg("thin_sheet_fairing") = py::none(),
-        py::arg("high_noise_guidance") = py::none(), py::arg("volume_restoration") = py::none());
+        py::arg("high_noise_guidance") = py::none(), py::arg("volume_restoration") = py::none(),
+        py::arg("vertex_area_exponent") = py::none());
   m.def("feature_measure", &feature_measure, py::arg("V"), py::arg("F"));
   m.def("add_noise", &add_noise, py::arg("V"), py::arg("F"), py::arg("level"), py::arg("seed") = 1,
         py::arg("direction") = "normal");

@@ -25,7 +25,7 @@ smooth() { "$tool" smooth "$@" --quiet --threads 1; }
 variants() { # NAME NOISY.ply
   local name=$1 noisy=$2
   smooth "$noisy" "$work/${name}_default.ply"
-  smooth "$noisy" "$work/${name}_paper.ply" --normal-passes 1 --tangential 0 --untangle 0 --unbounded --nearest-normal
+  smooth "$noisy" "$work/${name}_paper.ply" --normal-passes 1 --tangential 0 --untangle 0 --unbounded --nearest-normal --vertex-area-exponent 1
   smooth "$noisy" "$work/${name}_mean.ply" --filter mean
   smooth "$noisy" "$work/${name}_median.ply" --filter median
   smooth "$noisy" "$work/${name}_bilateral.ply" --filter bilateral

@@ -474,6 +474,10 @@ CLI::App* add_smooth_command(CLI::App& app, std::function<int()>& command)
                      "tangential smoothing at faces folded against their neighbours, whose targets become their "
                      "neighbours' (default 0.25; 0: none, the paper's update)")
     ->check(finite_number(0, 1));
+  smooth->add_option("--vertex-area-exponent", sr.vertex_area_exponent,
+                     "the vertex update weighs each face by its area to this power (default 0.75 for feature, "
+                     "1 for the other filters; 1: the paper's update, 0: every face alike)")
+    ->check(finite_number(0, 1));
   smooth->add_option("--spatial-sigma", sr.spatial_sigma,
                      "sigma of the bilateral and guided filters' centroid-distance weight (default: automatic)")
     ->check(finite_number(0, std::numeric_limits<double>::max(), true));

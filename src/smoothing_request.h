@@ -23,8 +23,8 @@ struct Smoothing_request
 {
   std::optional<unsigned int> iterations, normal_passes, vertex_steps, noise_corrections;
   std::optional<CGAL::Polygon_mesh_processing::Normal_filter> filter;
-  std::optional<double> sigma, spatial_sigma, range_sigma, tangential, fold_untangling, tolerance,
-    displacement_bound, rms_displacement_bound, clean_surface_reading, correlation_stop,
+  std::optional<double> sigma, spatial_sigma, range_sigma, tangential, fold_untangling, vertex_area_exponent,
+    tolerance, displacement_bound, rms_displacement_bound, clean_surface_reading, correlation_stop,
     curved_surface_sigma_factor;
   std::optional<bool> count_untangling_in_bounds, curved_surface_low_pass, curved_surface_rerun_at_iteration_limit,
     rms_bound_along_normals, near_mean, tangential_along_features, white_residual_bound_raise,

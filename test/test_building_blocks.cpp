@@ -872,6 +872,39 @@ TEST(VertexUpdateEq4Eq5Eq6, AreaWeightsTheFacesAroundAVertex)
   EXPECT_EQ(p.z(), 0.0);
 }
 
+// The face weights w(T) = A(T)^q of the vertex update (doc/algorithm.md, "The vertex
+// update's face weights"): known values, and the vertex of the test above with q = 0,
+// 1/2 and 3/4 in place of the area.
+TEST(VertexUpdateEq4Eq5Eq6, AreaExponentSetsTheFaceWeights)
+{
+  EXPECT_EQ(fps::face_weight(16.0, 1.0), 16.0);
+  EXPECT_EQ(fps::face_weight(16.0, 0.75), 8.0);
+  EXPECT_EQ(fps::face_weight(16.0, 0.5), 4.0);
+  EXPECT_EQ(fps::face_weight(16.0, 0.0), 1.0);
+  EXPECT_NEAR(fps::face_weight(8.0, 1.0 / 3.0), 2.0, 1e-15);
+  for(double q : {0.0, 1.0 / 3.0, 0.5, 0.75, 1.0})
+    EXPECT_EQ(fps::face_weight(0.0, q), 0.0) << "a degenerate face keeps the weight 0 at q = " << q;
+
+  for(double q : {0.0, 0.5, 0.75})
+  {
+    Soup soup{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-2, 0, 0}, {0, -2, 0}}, {{0, 1, 2}, {0, 3, 4}}};
+    Mesh mesh = to_mesh<Mesh>(soup);
+    auto target = vector_map(mesh, "f:t");
+    target[face_descriptor(0)] = Vector(1, 0, 0);
+    target[face_descriptor(1)] = Vector(0, 1, 0);
+    PMP::fit_vertices_to_face_normals(
+      mesh, target,
+      PMP::denoising_parameters::vertex_area_exponent(q).vertex_is_constrained_map(
+        CGAL::Constant_property_map<Mesh::Vertex_index, bool>(false)));
+    // areas 1/2 and 2, PC . m = 1/3 and -2/3, as above, weighed by A^q
+    const double small = std::pow(0.5, q), large = std::pow(2.0, q);
+    const Point p = mesh.point(Mesh::Vertex_index(0));
+    EXPECT_NEAR(p.x(), small * (1.0 / 3) / (small + large), 1e-15) << "q = " << q;
+    EXPECT_NEAR(p.y(), large * (-2.0 / 3) / (small + large), 1e-15) << "q = " << q;
+    EXPECT_EQ(p.z(), 0.0);
+  }
+}
+
 TEST(VertexUpdateEq4Eq5Eq6, ConstrainedAndOutsideVerticesStay)
 {
   Soup soup{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0.9}, {1, 1, 0.5}}, {{0, 1, 2}, {1, 3, 2}}};
@@ -943,7 +976,7 @@ TEST(VertexUpdateEq4Eq5Eq6, NormalMovesReadTheMovesAlongTheFittedNormalsOnly)
   fps::Face_geometry geometry;
   fps::compute_face_geometry<CGAL::Sequential_tag>(flat.triangles, flat.positions, geometry, false);
   const std::vector<fps::Vec3> targets(flat.triangles.size(), fps::Vec3{0, 0, 1});
-  const fps::Tangential_weights weights{0.5, 0, nullptr};
+  const fps::Vertex_update_weights weights{0.5, 0, nullptr};
   const fps::Displacement_limit limit{fps::Anchors{flat.positions.data(), fps::Vec3{}}, 10.0, nullptr};
   std::vector<fps::Vec3> moved;
   fps::Normal_moves moves;
@@ -1091,7 +1124,7 @@ TEST(TangentialRelaxationAlongFeatures, AVertexUpdateKeepsARidgeVertexOnTheRidge
     std::vector<fps::Vec3> result;
     fps::fit_vertices_to_targets<CGAL::Sequential_tag>(flat.triangles, flat.positions, is_fixed, vertex_faces,
                                                       geometry, targets, result,
-                                                      fps::Tangential_weights{0.5, 0, nullptr, spread});
+                                                      fps::Vertex_update_weights{0.5, 0, nullptr, spread});
     return result[1] - flat.positions[1];
   };
   double left = 0, total = 0;

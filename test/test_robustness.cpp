@@ -180,9 +180,14 @@ TEST(Robustness, ScalingAndTranslationCommuteWithSmoothing)
   PMP::feature_preserving_smoothing(reference);
   const double edge = fpsmooth::mean_edge_length(noisy);
   struct Case { double scale; Vector shift; double tolerance; };
-  // rank-based choices (the nearest normal, the near mean's cut) may go the other way
-  // between two distances equal to rounding, which moves a vertex by more than rounding
-  for(const Case& c : {Case{1e6, CGAL::NULL_VECTOR, 1e-8}, Case{1e-6, CGAL::NULL_VECTOR, 1e-8},
+  // scaling by a power of two rounds nothing differently: no length, area or threshold
+  // of the call is absolute, so the result is the reference's, scaled. Other scales and
+  // shifts round differently, and rank-based choices (the nearest normal, the near mean's
+  // cut) may go the other way between two distances equal to rounding, which moves a
+  // vertex by more than rounding and, over the loop, its neighbours: at 1e6 one such
+  // turn moves a vertex by 1e-3 edge lengths (with the vertex update's A^(3/4) weights)
+  for(const Case& c : {Case{1048576.0, CGAL::NULL_VECTOR, 1e-12}, Case{1.0 / 1048576.0, CGAL::NULL_VECTOR, 1e-12},
+                       Case{1e6, CGAL::NULL_VECTOR, 1e-2}, Case{1e-6, CGAL::NULL_VECTOR, 1e-8},
                        Case{1.0, Vector(1e6, -2e6, 3e6), 1e-6},
                        // 1e3 away, a mesh of edges 1.7e-7 long is itself rounded to 7e-7 edge lengths
                        Case{1e-6, Vector(1e3, 1e3, 0), 2e-6}})

@@ -637,6 +637,7 @@ TEST(PaperMethodPin, LibraryMatchesTheTranscribedEquations)
                               .tangential_smoothing(0.0)
                               .fold_untangling(0.0)
                               .near_mean(false)
+                              .vertex_area_exponent(1.0)
                               .displacement_bound(std::numeric_limits<double>::infinity());
   const Noisy_cube cube(4, 0.3, 5);
   const Soup soup = soup_of(cube.noisy);

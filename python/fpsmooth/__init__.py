@@ -25,7 +25,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
            correlation_stop=None, curved_sigma_factor=None, low_pass=None, rerun_at_iteration_limit=None,
            rms_along_normals=None, near_mean=None, tangential_along_features=None, bound_raise=None,
            thin_sheets_out_of_correlation=None, curvature_flow=None, thin_sheet_fairing=None,
-           high_noise_guidance=None, volume_restoration=None):
+           high_noise_guidance=None, volume_restoration=None, vertex_area_exponent=None):
     """Smooth a triangle mesh, keeping its sharp edges and corners.
 
     Filters the face normals over 1-ring face neighbourhoods and moves the vertices to fit
@@ -57,6 +57,9 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
         the paper)
     vertex_steps : int, vertex-update steps per normal pass (default 10 for "guided",
         1 for the others)
+    vertex_area_exponent : float in [0, 1], the vertex update weighs each face by its area
+        to this power (default 0.75 for "feature", so that small faces beside large ones keep
+        their planes; 1 for the others, the paper's update; 0: every face alike)
     tolerance : float >= 0, stop when no vertex moved more than this many mean edge
         lengths (default 0: run every iteration)
     constrained : (n,) bool array, vertices that never move
@@ -156,7 +159,7 @@ def smooth(V, F, *, iterations=None, filter=None, sigma=None, normal_passes=None
                    tangential_along_features=tangential_along_features, bound_raise=bound_raise,
                    thin_sheets_out_of_correlation=thin_sheets_out_of_correlation, curvature_flow=curvature_flow,
                    thin_sheet_fairing=thin_sheet_fairing, high_noise_guidance=high_noise_guidance,
-                   volume_restoration=volume_restoration)
+                   volume_restoration=volume_restoration, vertex_area_exponent=vertex_area_exponent)
 
 
 def feature_measure(V, F):

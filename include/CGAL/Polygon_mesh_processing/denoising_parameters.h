@@ -51,6 +51,19 @@ constexpr unsigned int default_vertex_update_iterations(Normal_filter filter)
 }
 
 /// \ingroup PkgFeaturePreservingSmoothingRef
+/// The default of the named parameter `vertex_area_exponent` for `filter`: 3/4 for the
+/// feature-weighted filter (its faces weigh A(T)^(3/4) in the vertex update, so that a
+/// small face beside large ones holds its plane better; doc/algorithm.md, "The vertex
+/// update's face weights"), 1 for the others (the paper's eq. 5, A(T); not measured with
+/// them).
+/// \param filter the normal filter
+/// \returns the exponent of each face's area in the vertex update's weights
+constexpr double default_vertex_area_exponent(Normal_filter filter)
+{
+  return filter == Normal_filter::FEATURE_WEIGHTED ? 0.75 : 1.0;
+}
+
+/// \ingroup PkgFeaturePreservingSmoothingRef
 /// What a call of `feature_preserving_smoothing()` did: the values it chose (or was given)
 /// and how many iterations ran. The filters read their sigmas from it.
 struct Feature_preserving_smoothing_result
@@ -145,6 +158,8 @@ enum tangential_smoothing_t { tangential_smoothing /**< the tag's only value */ 
 enum tangential_along_features_t { tangential_along_features /**< the tag's only value */ };
 /// tag of the named parameter `fold_untangling`
 enum fold_untangling_t { fold_untangling /**< the tag's only value */ };
+/// tag of the named parameter `vertex_area_exponent`
+enum vertex_area_exponent_t { vertex_area_exponent /**< the tag's only value */ };
 /// tag of the named parameter `residual_noise_correction`
 enum residual_noise_correction_t { residual_noise_correction /**< the tag's only value */ };
 /// tag of the named parameter `clean_surface_reading_factor`
@@ -199,6 +214,7 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
   X(CGAL::Polygon_mesh_processing::denoising_np::tangential_smoothing_t, tangential_smoothing) \
   X(CGAL::Polygon_mesh_processing::denoising_np::tangential_along_features_t, tangential_along_features) \
   X(CGAL::Polygon_mesh_processing::denoising_np::fold_untangling_t, fold_untangling)     \
+  X(CGAL::Polygon_mesh_processing::denoising_np::vertex_area_exponent_t, vertex_area_exponent) \
   X(CGAL::Polygon_mesh_processing::denoising_np::displacement_bound_t, displacement_bound) \
   X(CGAL::Polygon_mesh_processing::denoising_np::rms_displacement_bound_t, rms_displacement_bound) \
   X(CGAL::Polygon_mesh_processing::denoising_np::count_untangling_in_bounds_t, count_untangling_in_bounds) \
@@ -242,7 +258,8 @@ enum face_feature_measure_map_t { face_feature_measure_map /**< the tag's only v
 /// Its members, each taking the parameter's value and returning the longer chain, are
 /// the package's `sigma()`, `normal_filter()`, `vertex_update_iterations()`,
 /// `convergence_tolerance()`, `normal_filter_iterations()`, `spatial_sigma()`,
-/// `range_sigma()`, `tangential_smoothing()`, `tangential_along_features()`, `fold_untangling()`, `displacement_bound()`,
+/// `range_sigma()`, `tangential_smoothing()`, `tangential_along_features()`, `fold_untangling()`,
+/// `vertex_area_exponent()`, `displacement_bound()`,
 /// `rms_displacement_bound()`, `count_untangling_in_bounds()`, `residual_noise_correction()`, `clean_surface_reading_factor()`,
 /// `residual_correlation_stop()`, `curved_surface_sigma_factor()`, `curved_surface_low_pass()`,
 /// `curved_surface_rerun_at_iteration_limit()`, `rms_bound_along_normals()`,

@@ -81,9 +81,11 @@ namespace Polygon_mesh_processing {
 /// At high noise (an estimate above 0.3 mean edge lengths) the near mean gives way to the
 /// guided filter's guidance normals (`high_noise_guidance`).
 /// Faces folded over by the noise are turned
-/// back (`fold_untangling`). The paper's method lets vertices move freely
-/// (`displacement_bound(infinity)`) and has neither `tangential_smoothing` nor
-/// `fold_untangling`, nor the `near_mean`.
+/// back (`fold_untangling`). The vertex update of the feature-weighted filter weighs each
+/// face by its area to the power 3/4, not by its area, so that small faces beside large ones
+/// keep their planes (`vertex_area_exponent`). The paper's method lets vertices move freely
+/// (`displacement_bound(infinity)`), weighs by the area (`vertex_area_exponent(1)`) and has
+/// neither `tangential_smoothing` nor `fold_untangling`, nor the `near_mean`.
 /// Only vertices move whose faces all belong to `faces` and that are not constrained;
 /// border vertices move too (along face normals only, so a border never shrinks inward).
 ///
@@ -437,6 +439,17 @@ namespace Polygon_mesh_processing {
 ///     \cgalParamType{unsigned int}
 ///     \cgalParamDefault{`default_vertex_update_iterations(filter)`: 10 for `Normal_filter::GUIDED`
 ///                       (Zhang et al. 2015), 1 for the others, as in the paper}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_area_exponent}
+///     \cgalParamDescription{the vertex update (eqs. 4-5) and its tangential relaxation weigh each face
+///                           around a vertex by its area to this power: 1 is the paper's A(T), 0 gives
+///                           every face the same weight (the vertex update of Sun et al. 2007); below 1
+///                           a small face beside large ones (the wall of a step one face high, a sliver
+///                           at a crease) holds its plane against theirs}
+///     \cgalParamType{double, at least 0}
+///     \cgalParamDefault{`default_vertex_area_exponent(filter)`: 3/4 for `Normal_filter::FEATURE_WEIGHTED`
+///                       (0.8% less error over the benchmark than 1, measured in doc/results.md, "The
+///                       vertex update's face weights"), 1 for the others}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{convergence_tolerance}
 ///     \cgalParamDescription{stop before `number_of_iterations` when no vertex moved farther than this

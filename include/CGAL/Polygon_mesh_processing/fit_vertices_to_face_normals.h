@@ -24,9 +24,10 @@ namespace Polygon_mesh_processing {
 /// target normals (eqs. 4-6 of the paper, the simplified nonlinear diffusion of Ohtake
 /// et al.).
 ///
-/// Each step moves every free vertex P to P + (sum_T A(T) [PC . m(T)] m(T)) / sum_T A(T)
-/// over its faces T, with C the centroid of T and m(T) its target normal: P moves toward
-/// the plane through C orthogonal to m(T). All new positions are computed from the old
+/// Each step moves every free vertex P to P + (sum_T w(T) [PC . m(T)] m(T)) / sum_T w(T)
+/// over its faces T, with C the centroid of T, m(T) its target normal and w(T) = A(T)^q its
+/// area to the power q = `vertex_area_exponent` (1, the paper's A(T), by default): P moves
+/// toward the plane through C orthogonal to m(T). All new positions are computed from the old
 /// ones (a Jacobi step). Degenerate faces and faces with a null target take no part; a
 /// vertex without any other face stays where it is.
 ///
@@ -46,6 +47,12 @@ namespace Polygon_mesh_processing {
 ///     \cgalParamDescription{the number of Jacobi steps, all toward the same targets}
 ///     \cgalParamType{unsigned int}
 ///     \cgalParamDefault{`1`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_area_exponent}
+///     \cgalParamDescription{the exponent q of each face's area in its weight w(T) = A(T)^q}
+///     \cgalParamType{double, at least 0}
+///     \cgalParamDefault{`1`: the paper's eq. 5 (`feature_preserving_smoothing()`'s feature-weighted filter
+///                       takes 3/4); `0` gives every face the same weight}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map}
 ///     \cgalParamDescription{a property map associating points to the vertices of `tmesh`}
@@ -93,6 +100,8 @@ double fit_vertices_to_face_normals(const FaceRange& faces, TriangleMesh& tmesh,
   auto vcm = choose_parameter(get_parameter(np, internal_np::vertex_is_constrained),
                               Static_boolean_property_map<vertex_descriptor, false>());
   const unsigned int steps = choose_parameter(get_parameter(np, internal_np::number_of_iterations), 1);
+  fps::Vertex_update_weights weights;
+  weights.area_exponent = fps::parameter_or(get_parameter(np, denoising_np::vertex_area_exponent), 1.0);
   const auto vim = fps::vertex_index_map_of(tmesh, np);
   const auto fim = fps::face_index_map_of(tmesh, np);
 
@@ -107,7 +116,8 @@ double fit_vertices_to_face_normals(const FaceRange& faces, TriangleMesh& tmesh,
   {
     fps::compute_face_geometry<ConcurrencyTag>(wm.triangles, wm.positions, geometry, false);
     largest_move = fps::fit_vertices_to_targets<ConcurrencyTag>(wm.triangles, wm.positions, wm.is_fixed,
-                                                                wm.vertex_faces, geometry, targets, new_positions);
+                                                                wm.vertex_faces, geometry, targets, new_positions,
+                                                                weights);
     wm.positions.swap(new_positions);
   }
   fps::write_positions<TriangleMesh, decltype(vpm), typename GT::Point_3>(wm, vpm);

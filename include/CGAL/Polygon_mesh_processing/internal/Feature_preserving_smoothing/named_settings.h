@@ -120,6 +120,8 @@ Smoothing_settings smoothing_settings_of(const NamedParameters& np)
     parameter_or(get_parameter(np, denoising_np::tangential_smoothing), default_tangential_smoothing);
   settings.fold_untangling =
     parameter_or(get_parameter(np, denoising_np::fold_untangling), default_fold_untangling);
+  settings.vertex_area_exponent = parameter_or(get_parameter(np, denoising_np::vertex_area_exponent),
+                                               default_vertex_area_exponent(settings.filter));
   settings.tangential_feature_spread =
     parameter_or(get_parameter(np, denoising_np::tangential_along_features), default_tangential_along_features)
       ? tangential_feature_spread

@@ -39,6 +39,7 @@ struct Smoothing_settings
   unsigned int vertex_steps = 1;
   double tangential = 0;                    // tangential relaxation per vertex update (0: the paper's update)
   double fold_untangling = 0;               // tangential relaxation at folded faces (0: no fold untangling)
+  double vertex_area_exponent = 1;          // the vertex update weighs each face by its area to this power
   std::optional<double> spatial_sigma;      // bilateral filter: centroid-distance sigma
   std::optional<double> range_sigma;        // bilateral filter: normal-difference sigma
   std::optional<double> displacement_bound; // largest distance a vertex may move from its input position
@@ -537,8 +538,9 @@ Feature_preserving_smoothing_result run_smoothing_once(Working_arrays& wm, const
       buffers.untangling_moves.assign(wm.positions.size(), Untangling_move{});
       limit.untangling_moves = &buffers.untangling_moves;
     }
-    const Tangential_weights weights{settings.tangential, settings.fold_untangling,
-                                     untangle ? &buffers.folded : nullptr, settings.tangential_feature_spread};
+    const Vertex_update_weights weights{settings.tangential, settings.fold_untangling,
+                                        untangle ? &buffers.folded : nullptr, settings.tangential_feature_spread,
+                                        settings.vertex_area_exponent};
     // the automatic bound is the noise estimate's, which reads along the normals: with
     // rms_bound_along_normals the moves are measured along the vertices' fitted normals,
     // a border vertex's whole (its tangential move changes the shape)

@@ -19,20 +19,21 @@ namespace Polygon_mesh_processing {
 namespace internal {
 namespace Feature_preserving_smoothing {
 
-// The tangential relaxation of P: `lambda` times the part of (the area-weighted mean of
-// the centroids of its faces - P) orthogonal to `n`, the unit area-weighted mean of their
-// target normals (zero when it vanishes), from the sum `weighted_centroids` of A(T) C(T)
-// over faces of total area `total_area` > 0. It evens out the triangles (noise in random
-// directions has a tangential part that eqs. 4-5, which move P along normals only, never
-// remove) without moving P off the surface to first order.
-inline Vec3 tangential_relaxation(const Vec3& p, const Vec3& weighted_centroids, const Vec3& n, double total_area,
+// The tangential relaxation of P: `lambda` times the part of (the weighted mean of the
+// centroids of its faces - P) orthogonal to `n`, the unit weighted mean of their target
+// normals (zero when it vanishes), from the sum `weighted_centroids` of w(T) C(T) over
+// faces of total weight `total_weight` > 0 (w(T) = A(T) but for the default call's
+// exponent; face_weight()). It evens out the triangles (noise in random directions has a
+// tangential part that eqs. 4-5, which move P along normals only, never remove) without
+// moving P off the surface to first order.
+inline Vec3 tangential_relaxation(const Vec3& p, const Vec3& weighted_centroids, const Vec3& n, double total_weight,
                                   double lambda)
 {
-  const Vec3 d = (1.0 / total_area) * weighted_centroids - p;
+  const Vec3 d = (1.0 / total_weight) * weighted_centroids - p;
   return lambda * (d - dot(d, n) * n);
 }
 
-// A symmetric 3 x 3 matrix: here the area-weighted sum of m m^T over a vertex's faces.
+// A symmetric 3 x 3 matrix: here the weighted sum of m m^T over a vertex's faces.
 struct Symmetric3
 {
   double xx = 0, xy = 0, xz = 0, yy = 0, yz = 0, zz = 0;
@@ -71,17 +72,18 @@ inline Vec3 solve_identity_plus(const Symmetric3& S, double s, const Vec3& b)
 // relaxation along the features"):
 // `move`, orthogonal to the unit normal n, becomes (I + S / spread)^-1 move, where
 // S = P M P is the spread of the target normals across the tangent plane (M = the sum
-// `normal_tensor` of A(T) m m^T over the faces, divided by their total area; P = I - n n^T).
+// `normal_tensor` of w(T) m m^T over the faces, divided by their total weight, w(T) as in
+// fitted_position(); P = I - n n^T).
 // On a flat patch S is about 0 and the move stays; beside a crease whose two sides' normals
 // are each half its dihedral angle theta from n, S has the eigenvalue sin^2(theta / 2)
 // across the crease, and the move across it is divided by 1 + sin^2(theta / 2) / spread
 // while the move along it stays; at a corner every direction is divided. A zero n (no
 // usable normal) leaves S = M. With a `strength` below 1 the map is (I + strength S /
 // spread)^-1: strength 0 leaves the move whole.
-inline Vec3 along_features(const Vec3& move, const Vec3& n, const Symmetric3& normal_tensor, double total_area,
+inline Vec3 along_features(const Vec3& move, const Vec3& n, const Symmetric3& normal_tensor, double total_weight,
                            double spread, double strength = 1.0)
 {
-  const double w = 1.0 / total_area;
+  const double w = 1.0 / total_weight;
   const Symmetric3 m{w * normal_tensor.xx, w * normal_tensor.xy, w * normal_tensor.xz,
                      w * normal_tensor.yy, w * normal_tensor.yz, w * normal_tensor.zz};
   const Vec3 v = m * n;
@@ -98,85 +100,105 @@ inline Vec3 along_features(const Vec3& move, const Vec3& n, const Symmetric3& no
 constexpr double along_features_small_face_share = 0.35;
 
 // The strength of the relaxation along the features at a vertex (doc/algorithm.md, "Small
-// faces beside the features"): with r its smallest face's area over its `faces` faces'
-// mean (`total_area` / `faces`), 0 up to r = along_features_small_face_share, rising
-// linearly to 1 at twice that, so that where a face is small the isotropic relaxation
-// grows it, as without the option, rather than holding its vertices beside a crease.
-inline double along_features_strength(double smallest_area, std::size_t faces, double total_area)
+// faces beside the features"): with r its smallest face's weight over its `faces` faces'
+// mean (`total_weight` / `faces`; the weights of fitted_position(), the areas at the
+// paper's exponent), 0 up to r = along_features_small_face_share, rising linearly to 1 at
+// twice that, so that where a face is small the isotropic relaxation grows it, as
+// without the option, rather than holding its vertices beside a crease.
+inline double along_features_strength(double smallest_weight, std::size_t faces, double total_weight)
 {
-  const double r = smallest_area * double(faces) / total_area;
+  const double r = smallest_weight * double(faces) / total_weight;
   return (std::min)(1.0, (std::max)(0.0, r / along_features_small_face_share - 1.0));
 }
 
-// The weights of the tangential relaxation in a vertex update: `everywhere` for every
+// The weights of a vertex update: of the tangential relaxation, `everywhere` for every
 // vertex, and `at_folds` instead when it is larger for the vertices of the faces flagged
-// in `folded` (fold untangling, step 3; no flags: none).
-struct Tangential_weights
+// in `folded` (fold untangling, step 3; no flags: none); and the exponent of each face's
+// area in the weights of eq. 5 and of the relaxation (face_weight()).
+struct Vertex_update_weights
 {
   double everywhere = 0;
   double at_folds = 0;
   const std::vector<unsigned char>* folded = nullptr;
   double feature_spread = 0; // > 0: `everywhere` along the features (along_features())
+  double area_exponent = 1;  // 1: eq. 5 as the paper writes it
 };
 
-// eqs. 4-5 for one vertex P: P' = P + (1 / sum A(T)) sum_T A(T) [PC . m(T)] m(T) over
-// the faces T around P that are not degenerate and have a target normal m(T); P stays
-// where it is when there is none. The centroids C come from `triangles` and
+// The weight w(T) = A(T)^q of a face of area `area` in a vertex update
+// (doc/algorithm.md, "The vertex update's face weights"): the paper's A(T) at q = 1, the
+// same weight for every face (Sun et al. 2007) at q = 0; a degenerate face (A = 0) keeps
+// the weight 0 at every q. q = 3/4 (the default call's) and 1/2 are spelled out with
+// square roots, cheaper than std::pow.
+inline double face_weight(double area, double exponent)
+{
+  if(exponent == 1.0 || area == 0.0)
+    return area;
+  if(exponent == 0.75)
+    return std::sqrt(area * std::sqrt(area));
+  if(exponent == 0.5)
+    return std::sqrt(area);
+  return std::pow(area, exponent);
+}
+
+// eqs. 4-5 for one vertex P: P' = P + (1 / sum w(T)) sum_T w(T) [PC . m(T)] m(T) over
+// the faces T around P that are not degenerate and have a target normal m(T), with
+// w(T) = face_weight(A(T), weights.area_exponent) (the paper's A(T) at exponent 1); P
+// stays where it is when there is none. The centroids C come from `triangles` and
 // `positions` (eq. 6), the areas from `geometry`. With a tangential weight > 0, the
-// tangential relaxation above is added, its sums taken in the same walk over the faces;
-// where it is the fold untangling's (`at_folds`), it is also added to `*untangling_move`
-// when given. `*fitted_normal`, when given, becomes the vertex's fitted normal: the
-// area-weighted mean of the target normals of those faces, normalised (zero when there
-// is none).
+// tangential relaxation above is added, its sums taken in the same walk over the faces
+// with the same w(T) in place of A(T); where it is the fold untangling's (`at_folds`), it
+// is also added to `*untangling_move` when given. `*fitted_normal`, when given, becomes
+// the vertex's fitted normal: the w-weighted mean of the target normals of those faces,
+// normalised (zero when there is none).
 inline Vec3 fitted_position(const Vec3& p, Index_row incident_faces, const std::vector<Triangle>& triangles,
                             const std::vector<Vec3>& positions, const Face_geometry& geometry,
-                            const std::vector<Vec3>& targets, const Tangential_weights& weights = {},
+                            const std::vector<Vec3>& targets, const Vertex_update_weights& weights = {},
                             Vec3* untangling_move = nullptr, Vec3* fitted_normal = nullptr)
 {
   Vec3 displacement, weighted_centroids, weighted_normals;
   Symmetric3 normal_tensor;
   const bool spread = weights.feature_spread > 0.0 && weights.everywhere > 0.0;
-  double total_area = 0.0, smallest_area = std::numeric_limits<double>::infinity();
+  double total_weight = 0.0, smallest_weight = std::numeric_limits<double>::infinity();
   std::size_t faces = 0;
   bool at_fold = false;
   for(Index t : incident_faces)
   {
     at_fold = at_fold || (weights.folded && (*weights.folded)[t]);
     const Vec3& m = targets[t];
-    const double area = geometry.areas[t];
-    if(area == 0.0 || is_zero(m))
+    const double weight = face_weight(geometry.areas[t], weights.area_exponent);
+    if(weight == 0.0 || is_zero(m))
       continue;
     const Triangle& tri = triangles[t];
     const Vec3 c = triangle_centroid(positions[tri[0]], positions[tri[1]], positions[tri[2]]);
-    displacement += (area * dot(c - p, m)) * m; // eq. 5
-    weighted_centroids += area * c;
-    weighted_normals += area * m;
+    displacement += (weight * dot(c - p, m)) * m; // eq. 5
+    weighted_centroids += weight * c;
+    weighted_normals += weight * m;
     if(spread)
     {
-      normal_tensor.add(area, m);
-      smallest_area = (std::min)(smallest_area, area);
+      normal_tensor.add(weight, m);
+      smallest_weight = (std::min)(smallest_weight, weight);
       ++faces;
     }
-    total_area += area;
+    total_weight += weight;
   }
-  if(!(total_area > 0.0))
+  if(!(total_weight > 0.0))
     return p;
-  const Vec3 fitted = p + (1.0 / total_area) * displacement; // eq. 4
+  const Vec3 fitted = p + (1.0 / total_weight) * displacement; // eq. 4
   const bool untangling = at_fold && weights.at_folds > weights.everywhere;
   const double lambda = untangling ? weights.at_folds : weights.everywhere;
   if(!fitted_normal && !(lambda > 0.0))
     return fitted;
-  const Vec3 n = normalized_or_zero(weighted_normals, min_normal_length * total_area);
+  const Vec3 n = normalized_or_zero(weighted_normals, min_normal_length * total_weight);
   if(fitted_normal)
     *fitted_normal = n;
   if(!(lambda > 0.0))
     return fitted;
-  const Vec3 relaxation = tangential_relaxation(p, weighted_centroids, n, total_area, lambda);
+  const Vec3 relaxation = tangential_relaxation(p, weighted_centroids, n, total_weight, lambda);
   if(untangling && untangling_move)
     *untangling_move += relaxation;
   if(spread && !untangling)
-    return fitted + along_features(relaxation, n, normal_tensor, total_area, weights.feature_spread,
-                                   along_features_strength(smallest_area, faces, total_area));
+    return fitted + along_features(relaxation, n, normal_tensor, total_weight, weights.feature_spread,
+                                   along_features_strength(smallest_weight, faces, total_weight));
   return fitted + relaxation;
 }
 
@@ -265,7 +287,7 @@ double fit_vertices_to_targets(const std::vector<Triangle>& triangles, const std
                                const std::vector<unsigned char>& is_fixed,
                                const Compressed_rows& vertex_faces, const Face_geometry& geometry,
                                const std::vector<Vec3>& targets, std::vector<Vec3>& new_positions,
-                               const Tangential_weights& weights = {}, const Displacement_limit& limit = {},
+                               const Vertex_update_weights& weights = {}, const Displacement_limit& limit = {},
                                Normal_moves* normal_moves = nullptr)
 {
   new_positions.resize(positions.size());
