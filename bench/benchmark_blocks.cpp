@@ -123,13 +123,17 @@ void BM_normal_filter(benchmark::State& state)
   set_counters(state, s.wm.triangles.size());
 }
 
+// eqs. 4-5 with the faces weighed by their area to the power range(1) / 100 (100: the
+// paper's A(T); 75: the default call's feature-weighted filter)
 template <typename Tag>
 void BM_vertex_update(benchmark::State& state)
 {
   Iteration_state s(int(state.range(0)));
+  fps::Vertex_update_weights weights;
+  weights.area_exponent = double(state.range(1)) / 100.0;
   for(auto _ : state)
     benchmark::DoNotOptimize(fps::fit_vertices_to_targets<Tag>(s.wm.triangles, s.wm.positions, s.wm.is_fixed, s.wm.vertex_faces,
-                                                                s.geometry, s.targets, s.new_positions));
+                                                                s.geometry, s.targets, s.new_positions, weights));
   set_counters(state, s.wm.triangles.size());
 }
 
@@ -179,8 +183,8 @@ BENCHMARK(BM_feature_measure<Par>) FPS_SIZES;
 BENCHMARK(BM_normal_filter<Seq, FW>) FPS_SIZES;
 BENCHMARK(BM_normal_filter<Par, FW>) FPS_SIZES;
 BENCHMARK(BM_normal_filter<Seq, MED>) FPS_SIZES;
-BENCHMARK(BM_vertex_update<Seq>) FPS_SIZES;
-BENCHMARK(BM_vertex_update<Par>) FPS_SIZES;
+BENCHMARK(BM_vertex_update<Seq>)->ArgsProduct({{5, 7}, {100, 75}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_vertex_update<Par>)->ArgsProduct({{5, 7}, {100, 75}})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_feature_preserving_smoothing_10<Seq>) FPS_SIZES;
 BENCHMARK(BM_feature_preserving_smoothing_10<Par>) FPS_SIZES;
 

@@ -95,8 +95,8 @@ inline Vec3 along_features(const Vec3& move, const Vec3& n, const Symmetric3& no
   return solve_identity_plus(across, strength / spread, move);
 }
 
-// Below this share of its faces' mean area, a vertex's smallest face gives it the
-// isotropic relaxation (along_features_strength()).
+// Below this share of its faces' mean weight (their area at the paper's exponent), a
+// vertex's smallest face gives it the isotropic relaxation (along_features_strength()).
 constexpr double along_features_small_face_share = 0.35;
 
 // The strength of the relaxation along the features at a vertex (doc/algorithm.md, "Small
@@ -128,7 +128,8 @@ struct Vertex_update_weights
 // (doc/algorithm.md, "The vertex update's face weights"): the paper's A(T) at q = 1, the
 // same weight for every face (Sun et al. 2007) at q = 0; a degenerate face (A = 0) keeps
 // the weight 0 at every q. q = 3/4 (the default call's) and 1/2 are spelled out with
-// square roots, cheaper than std::pow.
+// square roots: with std::pow the vertex update takes twice as long (doc/performance.md,
+// "The vertex update's face weights").
 inline double face_weight(double area, double exponent)
 {
   if(exponent == 1.0 || area == 0.0)
